@@ -1,0 +1,71 @@
+# Vertex-model reproduction of Yu, Brauns & Marchetti (see README.md).
+#
+#   make            build the library and programs into bin/
+#   make check      unit tests, physics checks, CLI tests, figure regression gate
+#   make check SAN=1   the same under AddressSanitizer + UBSan (build/san/)
+#   make bench      speed of the step loop (microseconds per step)
+#   make figN       one figure of the paper (recipes/figN.mk); make figures: all
+#
+# Figure targets take SCALE=paper (default) or SCALE=quick.
+
+SHELL := /bin/bash
+CC := gcc
+CSTD := -std=c99 -Wall -Wextra -pedantic -Werror -ffp-contract=off \
+        -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith -Wcast-qual \
+        -Wwrite-strings -Wundef -Wformat=2
+PKG_CFLAGS := $(shell pkg-config --cflags hdf5 gsl 2>/dev/null)
+PKG_LIBS := $(shell pkg-config --libs hdf5 gsl 2>/dev/null) -lqhull_r -lm
+
+ifeq ($(SAN),1)
+  BUILD := build/san
+  BIN := build/san/bin
+  OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+else
+  BUILD := build/opt
+  BIN := bin
+  OPT := -O2 -g
+endif
+CFLAGS := $(CSTD) $(OPT) $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
+LDFLAGS := $(if $(filter 1,$(SAN)),-fsanitize=address,undefined)
+
+CORE_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/core/*.c))
+ANALYSIS_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/analysis/*.c))
+MEANFIELD_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/meanfield/*.c))
+# link order: analysis and meanfield use the core
+LIBS := $(if $(ANALYSIS_OBJ),$(BUILD)/libvmanalysis.a) \
+        $(if $(MEANFIELD_OBJ),$(BUILD)/libvmmeanfield.a) $(BUILD)/libvmcore.a
+PROGS := $(patsubst src/prog/%.c,$(BIN)/%,$(wildcard src/prog/*.c))
+TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
+
+.PHONY: all check bench clean figures paper update-reference
+.DEFAULT_GOAL := all
+all: $(PROGS)
+
+$(BUILD)/%.o: src/%.c $(wildcard src/*/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -c $< -o $@
+$(BUILD)/libvmcore.a: $(CORE_OBJ)
+	ar rcs $@ $^
+$(BUILD)/libvmanalysis.a: $(ANALYSIS_OBJ)
+	ar rcs $@ $^
+$(BUILD)/libvmmeanfield.a: $(MEANFIELD_OBJ)
+	ar rcs $@ $^
+$(BIN)/%: $(BUILD)/prog/%.o $(LIBS)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
+$(BUILD)/tests/%: tests/unit/%.c tests/unit/testlib.h $(LIBS) $(wildcard src/*/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Itests/unit $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
+
+# The test runner prints one PASS/FAIL line per check and ends with
+# "N passed, N failed".  CHECK_FIGURES=0 skips the figure regression gate.
+check: $(PROGS) $(TESTS)
+	@BIN=$(BIN) BUILD=$(BUILD) SAN=$(SAN) tests/run.sh
+
+bench: $(PROGS)
+	@tests/bench.sh $(BIN)
+
+clean:
+	rm -rf build bin
+
+-include $(wildcard recipes/*.mk)

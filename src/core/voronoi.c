@@ -1,0 +1,239 @@
+#include "voronoi.h"
+
+#include <gsl/gsl_rng.h>
+#include <libqhull_r/qhull_ra.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    int p[3];        /* original point index of each corner */
+    int ox[3], oy[3];/* image offset of each corner */
+} tri_t;
+
+/* lexicographic order of corners (index, ox, oy) */
+static int corner_less(const tri_t *t, int i, int j)
+{
+    if (t->p[i] != t->p[j]) return t->p[i] < t->p[j];
+    if (t->ox[i] != t->ox[j]) return t->ox[i] < t->ox[j];
+    return t->oy[i] < t->oy[j];
+}
+
+typedef struct {
+    double ang;
+    int v;
+} angv_t;
+
+static int angv_cmp(const void *a, const void *b)
+{
+    double x = ((const angv_t *)a)->ang, y = ((const angv_t *)b)->ang;
+    return (x > y) - (x < y);
+}
+
+mesh_t *voronoi_periodic(double Lx, double Ly, int n, const double *px, const double *py,
+                         char *err, int errlen)
+{
+    /* tiny systems have long Delaunay edges: replicate further */
+    int R = n < 64 ? 2 : 1, side = 2 * R + 1;
+    int np = n * side * side;
+    double *pts = malloc(sizeof(double) * 2 * (size_t)np);
+    tri_t *tris = NULL;
+    double *ccx = NULL, *ccy = NULL;
+    angv_t *ring = NULL;
+    int *ringn = NULL;
+    mesh_t *m = NULL;
+    int ntri = 0, cap = 2 * n + 8, ok = 0;
+    qhT qh_qh;
+    qhT *qh = &qh_qh;
+
+    if (!pts) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        return NULL;
+    }
+    for (int iy = -R, q = 0; iy <= R; iy++)
+        for (int ix = -R; ix <= R; ix++)
+            for (int i = 0; i < n; i++, q++) {
+                pts[2 * q] = px[i] + ix * Lx;
+                pts[2 * q + 1] = py[i] + iy * Ly;
+            }
+    tris = malloc(sizeof(tri_t) * (size_t)cap);
+    ccx = malloc(sizeof(double) * (size_t)cap);
+    ccy = malloc(sizeof(double) * (size_t)cap);
+    if (!tris || !ccx || !ccy) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        goto done;
+    }
+
+    qh_zero(qh, stderr);
+    char flags[] = "qhull d Qt Qbb Qz";
+    int exitcode = qh_new_qhull(qh, 2, np, pts, False, flags, NULL, stderr);
+    if (exitcode) {
+        snprintf(err, (size_t)errlen, "qhull failed (code %d)", exitcode);
+        goto freeqh;
+    }
+    facetT *facet;
+    vertexT *vertex, **vertexp;
+    FORALLfacets {
+        if (facet->upperdelaunay) continue;
+        tri_t t;
+        double cx[3], cy[3];
+        int k = 0;
+        FOREACHvertex_(facet->vertices) {
+            int id = qh_pointid(qh, vertex->point);
+            if (k < 3) {
+                int img = id / n;
+                t.p[k] = id % n;
+                t.ox[k] = img % side - R;
+                t.oy[k] = img / side - R;
+                cx[k] = pts[2 * id];
+                cy[k] = pts[2 * id + 1];
+            }
+            k++;
+        }
+        if (k != 3) {
+            snprintf(err, (size_t)errlen, "qhull returned a facet with %d vertices", k);
+            goto freeqh;
+        }
+        int lo = 0;
+        for (int i = 1; i < 3; i++)
+            if (corner_less(&t, i, lo)) lo = i;
+        if (t.ox[lo] != 0 || t.oy[lo] != 0) continue;
+        /* orient CCW */
+        double cr = (cx[1] - cx[0]) * (cy[2] - cy[0]) - (cy[1] - cy[0]) * (cx[2] - cx[0]);
+        if (cr < 0) {
+            tri_t s = t;
+            double sx = cx[1], sy = cy[1];
+            t.p[1] = s.p[2]; t.ox[1] = s.ox[2]; t.oy[1] = s.oy[2];
+            t.p[2] = s.p[1]; t.ox[2] = s.ox[1]; t.oy[2] = s.oy[1];
+            cx[1] = cx[2]; cy[1] = cy[2];
+            cx[2] = sx; cy[2] = sy;
+        }
+        /* circumcentre relative to corner 0 */
+        double bx = cx[1] - cx[0], by = cy[1] - cy[0];
+        double gx = cx[2] - cx[0], gy = cy[2] - cy[0];
+        double d = 2.0 * (bx * gy - by * gx);
+        if (!(fabs(d) > 0.0)) {
+            snprintf(err, (size_t)errlen, "degenerate Delaunay triangle");
+            goto freeqh;
+        }
+        double b2 = bx * bx + by * by, g2 = gx * gx + gy * gy;
+        double ux = (gy * b2 - by * g2) / d, uy = (bx * g2 - gx * b2) / d;
+        if (ntri == cap) {
+            snprintf(err, (size_t)errlen,
+                     "more than %d Delaunay triangles for %d points: not a torus triangulation",
+                     cap, n);
+            goto freeqh;
+        }
+        tris[ntri] = t;
+        ccx[ntri] = cx[0] + ux;
+        ccy[ntri] = cy[0] + uy;
+        ntri++;
+    }
+    if (ntri != 2 * n) {
+        snprintf(err, (size_t)errlen, "%d Delaunay triangles for %d points, expected %d", ntri,
+                 n, 2 * n);
+        goto freeqh;
+    }
+
+    m = mesh_alloc(n, ntri);
+    ring = malloc(sizeof(angv_t) * (size_t)n * MESH_KMAX);
+    ringn = calloc((size_t)n, sizeof(int));
+    if (!m || !ring || !ringn) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        goto freeqh;
+    }
+    m->box = box_make(Lx, Ly, 0.0);
+    for (int v = 0; v < ntri; v++) {
+        for (int k = 0; k < 3; k++) {
+            int c = tris[v].p[k];
+            if (ringn[c] == MESH_KMAX) {
+                snprintf(err, (size_t)errlen, "Voronoi cell %d has more than %d sides", c,
+                         MESH_KMAX);
+                goto freeqh;
+            }
+            double gxk = px[c] + tris[v].ox[k] * Lx, gyk = py[c] + tris[v].oy[k] * Ly;
+            angv_t *e = ring + (size_t)c * MESH_KMAX + ringn[c]++;
+            e->ang = atan2(ccy[v] - gyk, ccx[v] - gxk);
+            e->v = v;
+        }
+        m->x[v] = ccx[v];
+        m->y[v] = ccy[v];
+        box_wrap(&m->box, &m->x[v], &m->y[v]);
+    }
+    for (int c = 0; c < n; c++) {
+        angv_t *r = ring + (size_t)c * MESH_KMAX;
+        qsort(r, (size_t)ringn[c], sizeof *r, angv_cmp);
+        m->nv[c] = ringn[c];
+        for (int j = 0; j < ringn[c]; j++) m->cv[(size_t)c * MESH_KMAX + j] = r[j].v;
+    }
+    if (mesh_build_vertex_view(m, err, errlen) != 0) goto freeqh;
+    ok = 1;
+
+freeqh:
+    {
+        int curlong, totlong;
+        qh_freeqhull(qh, !qh_ALL);
+        qh_memfreeshort(qh, &curlong, &totlong);
+    }
+done:
+    free(pts);
+    free(tris);
+    free(ccx);
+    free(ccy);
+    free(ring);
+    free(ringn);
+    if (!ok) {
+        mesh_free(m);
+        return NULL;
+    }
+    return m;
+}
+
+mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen)
+{
+    double L = sqrt((double)N);
+    double *p = malloc(sizeof(double) * 2 * (size_t)N);
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    mesh_t *m = NULL;
+    if (!p || !r) {
+        snprintf(err, (size_t)errlen, "out of memory");
+    } else {
+        gsl_rng_set(r, seed);
+        for (int i = 0; i < N; i++) {
+            p[i] = L * gsl_rng_uniform(r);
+            p[N + i] = L * gsl_rng_uniform(r);
+        }
+        m = voronoi_periodic(L, L, N, p, p + N, err, errlen);
+    }
+    free(p);
+    if (r) gsl_rng_free(r);
+    return m;
+}
+
+mesh_t *voronoi_hexagonal(int ncol, int nrow, double area, char *err, int errlen)
+{
+    if (ncol < 2 || ncol % 2 || nrow < 1) {
+        snprintf(err, (size_t)errlen, "hexagonal tissue needs an even ncol >= 2 and nrow >= 1");
+        return NULL;
+    }
+    int N = ncol * nrow;
+    double a = sqrt(2.0 * area / (3.0 * sqrt(3.0)));
+    double h = sqrt(3.0) * a;
+    double *p = malloc(sizeof(double) * 2 * (size_t)N);
+    if (!p) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        return NULL;
+    }
+    /* centres of flat-top hexagons; shifted off the box edges so that no
+     * Voronoi vertex falls exactly on a boundary */
+    for (int i = 0; i < ncol; i++)
+        for (int j = 0; j < nrow; j++) {
+            int c = i * nrow + j;
+            p[c] = (i + 0.5) * 1.5 * a;
+            p[N + c] = (j + 0.25 + (i % 2 ? 0.5 : 0.0)) * h;
+        }
+    mesh_t *m = voronoi_periodic(ncol * 1.5 * a, nrow * h, N, p, p + N, err, errlen);
+    free(p);
+    return m;
+}
