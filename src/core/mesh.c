@@ -417,3 +417,30 @@ void mesh_t1_undo(mesh_t *m, const mesh_t1_undo_t *u)
     m->x[b] = u->xb;
     m->y[b] = u->yb;
 }
+
+void mesh_cell_centroid(const mesh_t *m, int c, double *cx, double *cy)
+{
+    const int *l = m->cv + (size_t)c * MESH_KMAX;
+    int n = m->nv[c];
+    /* polygon centroid of the positions unwrapped relative to vertex 0 */
+    double px = 0.0, py = 0.0, a2 = 0.0, sx = 0.0, sy = 0.0;
+    for (int j = 0; j < n; j++) {
+        int u = l[j], v = l[(j + 1) % n];
+        double dx = m->x[v] - m->x[u], dy = m->y[v] - m->y[u];
+        box_min_image(&m->box, &dx, &dy);
+        double qx = px + dx, qy = py + dy, cr = px * qy - qx * py;
+        a2 += cr;
+        sx += (px + qx) * cr;
+        sy += (py + qy) * cr;
+        px = qx;
+        py = qy;
+    }
+    double x = m->x[l[0]], y = m->y[l[0]];
+    if (a2 != 0.0) {
+        x += sx / (3.0 * a2);
+        y += sy / (3.0 * a2);
+    }
+    box_wrap(&m->box, &x, &y);
+    *cx = x;
+    *cy = y;
+}

@@ -90,4 +90,7 @@ void mesh_t1_undo(mesh_t *m, const mesh_t1_undo_t *undo);
  * from the mesh (mech.h has the batched version for the step loop). */
 void mesh_cell_area_perimeter(const mesh_t *m, int c, double *area, double *perim);
 
+/* Area-weighted centroid of cell c, wrapped into the box. */
+void mesh_cell_centroid(const mesh_t *m, int c, double *cx, double *cy);
+
 #endif

@@ -1,0 +1,241 @@
+#include "params.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+const param_info_t params_table[] = {
+    {"N", PT_INT, "1000", "number of cells (box side sqrt(N))"},
+    {"Ka", PT_DOUBLE, "1", "area stiffness"},
+    {"A0", PT_DOUBLE, "1", "target area"},
+    {"Kp", PT_DOUBLE, "0.1", "perimeter stiffness"},
+    {"P0", PT_DOUBLE, "-0.5", "target perimeter (target shape index, A0 = 1)"},
+    {"alpha", PT_DOUBLE, "0", "active stress alpha Q (alpha < 0: extensile)"},
+    {"beta", PT_DOUBLE, "0", "alignment of Q to elastic shear stress (beta < 0: parallel)"},
+    {"m", PT_DOUBLE, "-1", "linear coefficient of the Q equation"},
+    {"tau_q", PT_DOUBLE, "1", "relaxation time of Q"},
+    {"nu", PT_DOUBLE, "1", "vertex friction"},
+    {"align", PT_ALIGN, "neighbours",
+     "stress average for alignment: neighbours (J and edge neighbours) or radius:n "
+     "(centroids within n*1.075, n = 0 is J alone)"},
+    {"dt", PT_DOUBLE, "0.02", "time step (forward Euler)"},
+    {"t1_threshold", PT_DOUBLE, "0.01", "edges shorter than this are T1 candidates"},
+    {"t1_new_len", PT_DOUBLE, "0.015", "length of the edge a T1 creates (> t1_threshold)"},
+    {"relax_ftol", PT_DOUBLE, "1e-6",
+     "initial relaxation ends when the largest vertex force is below this"},
+    {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},
+    {"seed", PT_ULONG, "1", "random seed of the initial Voronoi points"},
+    {"shear_dgamma", PT_DOUBLE, "0", "Lees-Edwards strain added every shear_every (0: no shear)"},
+    {"shear_every", PT_DOUBLE, "100", "time between strain increments"},
+    {"t_end", PT_DOUBLE, "100", "absolute end time (0: write the relaxed tissue only)"},
+    {"frame_every", PT_DOUBLE, "10", "time between frames (dt: every step)"},
+    {"series_every", PT_DOUBLE, "1", "time between rows of /series"},
+    {"out", PT_STRING, "run.h5", "output file (written as OUT.tmp, renamed when complete)"},
+    {"init", PT_STRING, "",
+     "start from the last frame of this vmsim file (its tissue, Q, time, strain) "
+     "instead of a new relaxed Voronoi tissue"},
+    {"quiet", PT_INT, "0", "1: no progress line on stderr"},
+    {"inject_nan_step", PT_LONG, "-1", "testing only: make vertex 0 NaN at this step"},
+    {NULL, PT_INT, NULL, NULL},
+};
+
+static const param_info_t *find(const char *key)
+{
+    for (const param_info_t *q = params_table; q->key; q++)
+        if (strcmp(q->key, key) == 0) return q;
+    return NULL;
+}
+
+/* Address of the field behind a key. */
+static void *field(params_t *p, const char *key)
+{
+#define F(name) if (strcmp(key, #name) == 0) return &p->name
+    F(N); F(Ka); F(A0); F(Kp); F(P0); F(alpha); F(beta); F(m); F(tau_q); F(nu);
+    F(dt); F(t1_threshold); F(t1_new_len); F(relax_ftol); F(relax_tmax); F(seed);
+    F(shear_dgamma); F(shear_every); F(t_end); F(frame_every); F(series_every);
+    F(out); F(init); F(quiet); F(inject_nan_step);
+#undef F
+    if (strcmp(key, "align") == 0) return &p->align;
+    return NULL;
+}
+
+void params_defaults(params_t *p)
+{
+    char err[256];
+    memset(p, 0, sizeof *p);
+    for (const param_info_t *q = params_table; q->key; q++)
+        if (params_set(p, q->key, q->def, err, sizeof err) != 0) {
+            /* the table's own defaults must parse */
+            fprintf(stderr, "internal error: %s\n", err);
+            abort();
+        }
+}
+
+static int parse_double(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    double d = strtod(s, &end);
+    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(d)) return -1;
+    *v = d;
+    return 0;
+}
+
+static int parse_long(const char *s, long *v)
+{
+    char *end;
+    errno = 0;
+    long d = strtol(s, &end, 10);
+    if (end == s || *end != '\0' || errno == ERANGE) return -1;
+    *v = d;
+    return 0;
+}
+
+int params_set(params_t *p, const char *key, const char *value, char *err, int errlen)
+{
+    const param_info_t *q = find(key);
+    if (!q) {
+        snprintf(err, (size_t)errlen, "%s: unknown key (see --help)", key);
+        return -1;
+    }
+    void *f = field(p, key);
+    double d;
+    long l;
+    switch (q->type) {
+    case PT_DOUBLE:
+        if (parse_double(value, &d) != 0) {
+            snprintf(err, (size_t)errlen, "%s: '%s' is not a finite number", key, value);
+            return -1;
+        }
+        *(double *)f = d;
+        return 0;
+    case PT_INT:
+    case PT_LONG:
+    case PT_ULONG:
+        if (parse_long(value, &l) != 0 || (q->type == PT_INT && (l < -2147483647L || l > 2147483647L))) {
+            snprintf(err, (size_t)errlen, "%s: '%s' is not an integer", key, value);
+            return -1;
+        }
+        if (q->type == PT_ULONG && l < 0) {
+            snprintf(err, (size_t)errlen, "%s: '%s' must not be negative", key, value);
+            return -1;
+        }
+        if (q->type == PT_INT) *(int *)f = (int)l;
+        else if (q->type == PT_LONG) *(long *)f = l;
+        else *(unsigned long *)f = (unsigned long)l;
+        return 0;
+    case PT_STRING:
+        if (strlen(value) >= PARAMS_PATH_MAX) {
+            snprintf(err, (size_t)errlen, "%s: value longer than %d characters", key,
+                     PARAMS_PATH_MAX - 1);
+            return -1;
+        }
+        strcpy((char *)f, value);
+        return 0;
+    case PT_ALIGN:
+        if (strcmp(value, "neighbours") == 0 || strcmp(value, "neighbors") == 0) {
+            p->align = ALIGN_NEIGHBOURS;
+            p->align_n = 0;
+            return 0;
+        }
+        if (strncmp(value, "radius:", 7) == 0 && parse_long(value + 7, &l) == 0 && l >= 0 &&
+            l <= 10) {
+            p->align = ALIGN_RADIUS;
+            p->align_n = (int)l;
+            return 0;
+        }
+        snprintf(err, (size_t)errlen, "%s: '%s' is not 'neighbours' or 'radius:n' (n = 0..10)",
+                 key, value);
+        return -1;
+    }
+    return -1;
+}
+
+int params_parse(params_t *p, int argc, char **argv, char *err, int errlen)
+{
+    for (int i = 0; i < argc; i++) {
+        const char *eq = strchr(argv[i], '=');
+        if (!eq || eq == argv[i]) {
+            snprintf(err, (size_t)errlen, "%s: expected key=value", argv[i]);
+            return -1;
+        }
+        char key[64];
+        size_t kl = (size_t)(eq - argv[i]);
+        if (kl >= sizeof key) {
+            snprintf(err, (size_t)errlen, "%.40s...: unknown key", argv[i]);
+            return -1;
+        }
+        memcpy(key, argv[i], kl);
+        key[kl] = '\0';
+        if (params_set(p, key, eq + 1, err, errlen) != 0) return -1;
+    }
+    return 0;
+}
+
+int params_validate(const params_t *p, char *err, int errlen)
+{
+#define BAD(key, ...) do { snprintf(err, (size_t)errlen, key ": " __VA_ARGS__); return -1; } while (0)
+    if (p->N < 2) BAD("N", "must be at least 2 (got %d)", p->N);
+    if (p->N > 10000000) BAD("N", "at most 10^7");
+    if (!(p->dt > 0)) BAD("dt", "must be positive");
+    if (!(p->Ka >= 0)) BAD("Ka", "must not be negative");
+    if (!(p->Kp >= 0)) BAD("Kp", "must not be negative");
+    if (!(p->A0 > 0)) BAD("A0", "must be positive");
+    if (!(p->nu > 0)) BAD("nu", "must be positive");
+    if (!(p->tau_q > 0)) BAD("tau_q", "must be positive");
+    if (!(p->t1_threshold >= 0)) BAD("t1_threshold", "must not be negative");
+    if (!(p->t1_new_len > p->t1_threshold)) BAD("t1_new_len", "must exceed t1_threshold");
+    if (!(p->relax_ftol > 0)) BAD("relax_ftol", "must be positive");
+    if (!(p->relax_tmax >= 0)) BAD("relax_tmax", "must not be negative");
+    if (!(p->t_end >= 0)) BAD("t_end", "must not be negative");
+    if (!(p->frame_every > 0)) BAD("frame_every", "must be positive");
+    if (!(p->series_every > 0)) BAD("series_every", "must be positive");
+    if (!(p->shear_every > 0)) BAD("shear_every", "must be positive");
+    if (p->out[0] == '\0') BAD("out", "must name a file");
+    if (p->quiet != 0 && p->quiet != 1) BAD("quiet", "must be 0 or 1");
+#undef BAD
+    return 0;
+}
+
+void params_format(const params_t *p, const char *key, char *buf, int buflen)
+{
+    const param_info_t *q = find(key);
+    void *f = field((params_t *)(size_t)p, key);  /* read only */
+    if (!q) {
+        buf[0] = '\0';
+        return;
+    }
+    switch (q->type) {
+    case PT_DOUBLE: snprintf(buf, (size_t)buflen, "%.17g", *(double *)f); break;
+    case PT_INT: snprintf(buf, (size_t)buflen, "%d", *(int *)f); break;
+    case PT_LONG: snprintf(buf, (size_t)buflen, "%ld", *(long *)f); break;
+    case PT_ULONG: snprintf(buf, (size_t)buflen, "%lu", *(unsigned long *)f); break;
+    case PT_STRING: snprintf(buf, (size_t)buflen, "%s", (const char *)f); break;
+    case PT_ALIGN:
+        if (p->align == ALIGN_NEIGHBOURS) snprintf(buf, (size_t)buflen, "neighbours");
+        else snprintf(buf, (size_t)buflen, "radius:%d", p->align_n);
+        break;
+    }
+}
+
+int params_numeric(const params_t *p, const char *key, double *value)
+{
+    const param_info_t *q = find(key);
+    void *f = field((params_t *)(size_t)p, key);
+    if (!q) return 0;
+    switch (q->type) {
+    case PT_DOUBLE: *value = *(double *)f; return 1;
+    case PT_INT: *value = *(int *)f; return 1;
+    case PT_LONG: *value = (double)*(long *)f; return 1;
+    case PT_ULONG: *value = (double)*(unsigned long *)f; return 1;
+    default: *value = 0; return 0;
+    }
+}
+
+void params_print_help(FILE *f, const char *program, const char *summary)
+{
+    fprintf(f, "usage: %s key=value ...\n%s\n\nkeys (default):\n", program, summary);
+    for (const param_info_t *q = params_table; q->key; q++)
+        fprintf(f, "  %-16s %-12s %s\n", q->key, q->def[0] ? q->def : "''", q->help);
+}

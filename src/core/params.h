@@ -1,0 +1,69 @@
+/* params.h - every run parameter, its command-line key, default and meaning.
+ *
+ * One table (params.c) drives parsing of key=value arguments, --help, and
+ * the root attributes of the HDF5 output, so the three never disagree. */
+#ifndef VM_PARAMS_H
+#define VM_PARAMS_H
+
+#include <stdio.h>
+
+#define PARAMS_PATH_MAX 1024
+#define R0_HEX 1.075   /* centroid distance of the regular hexagonal tissue (Appendix B) */
+
+typedef enum { ALIGN_NEIGHBOURS = 0, ALIGN_RADIUS = 1 } align_mode_t;
+
+typedef struct {
+    /* model (paper Eqs. 1-7) */
+    int N;
+    double Ka, A0, Kp, P0;
+    double alpha, beta, m, tau_q, nu;
+    align_mode_t align;
+    int align_n;               /* radius mode: disk of radius align_n * R0_HEX */
+    /* numerics */
+    double dt, t1_threshold, t1_new_len;
+    double relax_ftol, relax_tmax;
+    unsigned long seed;
+    /* shear protocol (Appendix C) */
+    double shear_dgamma, shear_every;
+    /* run control and output */
+    double t_end, frame_every, series_every;
+    char out[PARAMS_PATH_MAX], init[PARAMS_PATH_MAX];
+    int quiet;
+    long inject_nan_step;      /* testing: poison a vertex at this step (-1: never) */
+} params_t;
+
+typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN } param_type_t;
+
+typedef struct {
+    const char *key;
+    param_type_t type;
+    const char *def;           /* default as text */
+    const char *help;
+} param_info_t;
+
+/* The table, terminated by a NULL key. */
+extern const param_info_t params_table[];
+
+/* Fill p with every default. */
+void params_defaults(params_t *p);
+
+/* Set one key from text.  Returns 0, or -1 with one line in err naming the
+ * key and what is wrong (unknown key, malformed or non-finite number). */
+int params_set(params_t *p, const char *key, const char *value, char *err, int errlen);
+
+/* Parse "key=value" arguments.  Returns 0 or -1 with err. */
+int params_parse(params_t *p, int argc, char **argv, char *err, int errlen);
+
+/* Check ranges and combinations (N >= 2, dt > 0, ...). 0 or -1 with err. */
+int params_validate(const params_t *p, char *err, int errlen);
+
+/* The value of key in p as text (for attributes and logs); "align" gives
+ * "neighbours" or "radius:n". */
+void params_format(const params_t *p, const char *key, char *buf, int buflen);
+
+/* Numeric value of a numeric key (0 for strings); returns 1 if numeric. */
+int params_numeric(const params_t *p, const char *key, double *value);
+
+void params_print_help(FILE *f, const char *program, const char *summary);
+
+#endif

@@ -1,0 +1,479 @@
+#include "trajio.h"
+
+#include <hdf5.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define MAX_SERIES 32
+
+struct traj_writer {
+    hid_t file;
+    int N, V;
+    hsize_t nframes, nrows;
+    hid_t d_time, d_box, d_vert, d_cells, d_Q, d_t1;
+    int nseries;
+    hid_t d_series[MAX_SERIES];
+    int *cellbuf;
+    double *vbuf, *qbuf;
+};
+
+struct traj_reader {
+    hid_t file;
+    int F, N, V, K;
+    int *cellbuf;
+    double *vbuf, *qbuf;
+};
+
+static void quiet_hdf5(void)
+{
+    /* errors are reported once, by us, with the file name */
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+}
+
+static int attr_string(hid_t obj, const char *name, const char *value)
+{
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, strlen(value) + 1);
+    hid_t s = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate2(obj, name, t, s, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t e = a < 0 ? -1 : H5Awrite(a, t, value);
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(s);
+    H5Tclose(t);
+    return e < 0 ? -1 : 0;
+}
+
+static int attr_double(hid_t obj, const char *name, double v)
+{
+    hid_t s = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t e = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(s);
+    return e < 0 ? -1 : 0;
+}
+
+static int attr_long(hid_t obj, const char *name, long long v)
+{
+    hid_t s = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate2(obj, name, H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t e = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_LLONG, &v);
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(s);
+    return e < 0 ? -1 : 0;
+}
+
+/* An extensible dataset [0, d1, d2] (rank 1..3) of type t. */
+static hid_t make_ext(hid_t grp, const char *name, hid_t t, int rank, hsize_t d1, hsize_t d2,
+                      hsize_t chunk0)
+{
+    hsize_t dims[3] = {0, d1, d2}, maxd[3] = {H5S_UNLIMITED, d1, d2};
+    hsize_t chunk[3] = {chunk0, d1, d2};
+    hid_t s = H5Screate_simple(rank, dims, maxd);
+    hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(pl, rank, chunk);
+    H5Pset_obj_track_times(pl, 0);
+    if (rank > 1) {
+        H5Pset_shuffle(pl);
+        H5Pset_deflate(pl, 1);
+    }
+    hid_t d = H5Dcreate2(grp, name, t, s, H5P_DEFAULT, pl, H5P_DEFAULT);
+    H5Pclose(pl);
+    H5Sclose(s);
+    return d;
+}
+
+/* Append one record (rank-1 slab of shape [1, d1, d2]) at index n. */
+static int append(hid_t d, hid_t memt, int rank, hsize_t n, hsize_t d1, hsize_t d2,
+                  const void *buf)
+{
+    hsize_t newd[3] = {n + 1, d1, d2}, start[3] = {n, 0, 0}, cnt[3] = {1, d1, d2};
+    if (H5Dset_extent(d, newd) < 0) return -1;
+    hid_t fs = H5Dget_space(d);
+    H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, cnt, NULL);
+    hid_t ms = H5Screate_simple(rank, cnt, NULL);
+    herr_t e = H5Dwrite(d, memt, ms, fs, H5P_DEFAULT, buf);
+    H5Sclose(ms);
+    H5Sclose(fs);
+    return e < 0 ? -1 : 0;
+}
+
+traj_writer_t *traj_create(const char *path, const params_t *p, const traj_provenance_t *prov,
+                           int N, int V, int nseries, const char *const *series_names,
+                           char *err, int errlen)
+{
+    quiet_hdf5();
+    if (nseries > MAX_SERIES) {
+        snprintf(err, (size_t)errlen, "too many series columns");
+        return NULL;
+    }
+    traj_writer_t *w = calloc(1, sizeof *w);
+    if (!w) goto oom;
+    w->N = N;
+    w->V = V;
+    w->cellbuf = malloc(sizeof(int) * (size_t)N * MESH_KMAX);
+    w->vbuf = malloc(sizeof(double) * 2 * (size_t)V);
+    w->qbuf = malloc(sizeof(double) * 2 * (size_t)N);
+    if (!w->cellbuf || !w->vbuf || !w->qbuf) goto oom;
+    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+    w->file = H5Fcreate(path, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+    H5Pclose(fcpl);
+    if (w->file < 0) {
+        snprintf(err, (size_t)errlen, "cannot create %s", path);
+        free(w->cellbuf);
+        free(w->vbuf);
+        free(w->qbuf);
+        free(w);
+        return NULL;
+    }
+    int e = 0;
+    for (const param_info_t *q = params_table; q->key; q++) {
+        double v;
+        char buf[PARAMS_PATH_MAX + 16];
+        if (q->type == PT_INT || q->type == PT_LONG || q->type == PT_ULONG) {
+            params_numeric(p, q->key, &v);
+            e |= attr_long(w->file, q->key, (long long)v);
+        } else if (params_numeric(p, q->key, &v)) {
+            e |= attr_double(w->file, q->key, v);
+        } else {
+            params_format(p, q->key, buf, sizeof buf);
+            e |= attr_string(w->file, q->key, buf);
+        }
+    }
+    char stamp[32];
+    time_t now = time(NULL);
+    strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
+    e |= attr_long(w->file, "format", TRAJ_FORMAT);
+    e |= attr_string(w->file, "program", prov->program);
+    e |= attr_string(w->file, "version", prov->version);
+    e |= attr_string(w->file, "git_commit", prov->git_commit);
+    e |= attr_string(w->file, "command_line", prov->command_line);
+    e |= attr_string(w->file, "created_utc", stamp);
+
+    hid_t gpl = H5Pcreate(H5P_GROUP_CREATE);
+    H5Pset_obj_track_times(gpl, 0);
+    hid_t gf = H5Gcreate2(w->file, "frames", H5P_DEFAULT, gpl, H5P_DEFAULT);
+    hid_t gs = H5Gcreate2(w->file, "series", H5P_DEFAULT, gpl, H5P_DEFAULT);
+    H5Pclose(gpl);
+    w->d_time = make_ext(gf, "time", H5T_IEEE_F64LE, 1, 0, 0, 64);
+    w->d_box = make_ext(gf, "box", H5T_IEEE_F64LE, 2, 3, 0, 64);
+    w->d_vert = make_ext(gf, "vertices", H5T_IEEE_F64LE, 3, (hsize_t)V, 2, 1);
+    w->d_cells = make_ext(gf, "cell_vertices", H5T_STD_I32LE, 3, (hsize_t)N, MESH_KMAX, 1);
+    w->d_Q = make_ext(gf, "Q", H5T_IEEE_F64LE, 3, (hsize_t)N, 2, 1);
+    w->d_t1 = make_ext(gf, "t1_count", H5T_STD_I64LE, 1, 0, 0, 64);
+    w->nseries = nseries;
+    for (int i = 0; i < nseries; i++) {
+        w->d_series[i] = make_ext(gs, series_names[i], H5T_IEEE_F64LE, 1, 0, 0, 256);
+        e |= w->d_series[i] < 0;
+    }
+    H5Gclose(gf);
+    H5Gclose(gs);
+    if (e || w->d_time < 0 || w->d_box < 0 || w->d_vert < 0 || w->d_cells < 0 || w->d_Q < 0 ||
+        w->d_t1 < 0) {
+        snprintf(err, (size_t)errlen, "cannot write the layout of %s", path);
+        traj_close(w, err, 0);
+        return NULL;
+    }
+    return w;
+oom:
+    snprintf(err, (size_t)errlen, "out of memory");
+    if (w) {
+        free(w->cellbuf);
+        free(w->vbuf);
+        free(w->qbuf);
+        free(w);
+    }
+    return NULL;
+}
+
+int traj_write_frame(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
+                     double time, long long t1_count, char *err, int errlen)
+{
+    for (int v = 0; v < w->V; v++) {
+        w->vbuf[2 * v] = m->x[v];
+        w->vbuf[2 * v + 1] = m->y[v];
+    }
+    for (int c = 0; c < w->N; c++) {
+        w->qbuf[2 * c] = Qxx[c];
+        w->qbuf[2 * c + 1] = Qxy[c];
+    }
+    memcpy(w->cellbuf, m->cv, sizeof(int) * (size_t)w->N * MESH_KMAX);
+    double box[3] = {m->box.Lx, m->box.Ly, m->box.gamma};
+    hsize_t n = w->nframes;
+    int e = 0;
+    e |= append(w->d_time, H5T_NATIVE_DOUBLE, 1, n, 0, 0, &time);
+    e |= append(w->d_box, H5T_NATIVE_DOUBLE, 2, n, 3, 0, box);
+    e |= append(w->d_vert, H5T_NATIVE_DOUBLE, 3, n, (hsize_t)w->V, 2, w->vbuf);
+    e |= append(w->d_cells, H5T_NATIVE_INT, 3, n, (hsize_t)w->N, MESH_KMAX, w->cellbuf);
+    e |= append(w->d_Q, H5T_NATIVE_DOUBLE, 3, n, (hsize_t)w->N, 2, w->qbuf);
+    e |= append(w->d_t1, H5T_NATIVE_LLONG, 1, n, 0, 0, &t1_count);
+    if (e) {
+        snprintf(err, (size_t)errlen, "cannot write frame %llu (disk full?)",
+                 (unsigned long long)n);
+        return -1;
+    }
+    w->nframes++;
+    return 0;
+}
+
+int traj_write_series(traj_writer_t *w, const double *row, char *err, int errlen)
+{
+    for (int i = 0; i < w->nseries; i++)
+        if (append(w->d_series[i], H5T_NATIVE_DOUBLE, 1, w->nrows, 0, 0, &row[i]) < 0) {
+            snprintf(err, (size_t)errlen, "cannot write series row %llu",
+                     (unsigned long long)w->nrows);
+            return -1;
+        }
+    w->nrows++;
+    return 0;
+}
+
+int traj_close(traj_writer_t *w, char *err, int errlen)
+{
+    herr_t e = 0;
+    hid_t ds[6] = {w->d_time, w->d_box, w->d_vert, w->d_cells, w->d_Q, w->d_t1};
+    for (int i = 0; i < 6; i++)
+        if (ds[i] > 0) e |= H5Dclose(ds[i]);
+    for (int i = 0; i < w->nseries; i++)
+        if (w->d_series[i] > 0) e |= H5Dclose(w->d_series[i]);
+    if (w->file > 0) e |= H5Fclose(w->file);
+    free(w->cellbuf);
+    free(w->vbuf);
+    free(w->qbuf);
+    free(w);
+    if (e < 0 && errlen > 0) {
+        snprintf(err, (size_t)errlen, "cannot finish writing the file");
+        return -1;
+    }
+    return e < 0 ? -1 : 0;
+}
+
+/* ---- reading ---- */
+
+static int dims_of(hid_t file, const char *name, hsize_t *dims, int maxrank)
+{
+    hid_t d = H5Dopen2(file, name, H5P_DEFAULT);
+    if (d < 0) return -1;
+    hid_t s = H5Dget_space(d);
+    int r = H5Sget_simple_extent_ndims(s);
+    if (r > maxrank) r = -1;
+    else H5Sget_simple_extent_dims(s, dims, NULL);
+    H5Sclose(s);
+    H5Dclose(d);
+    return r;
+}
+
+traj_reader_t *traj_open(const char *path, char *err, int errlen)
+{
+    quiet_hdf5();
+    htri_t ish5 = H5Fis_hdf5(path);
+    if (ish5 <= 0) {
+        snprintf(err, (size_t)errlen, "%s: %s", path,
+                 ish5 < 0 ? "cannot open" : "not an HDF5 file");
+        return NULL;
+    }
+    traj_reader_t *r = calloc(1, sizeof *r);
+    if (!r) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        return NULL;
+    }
+    r->file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (r->file < 0) {
+        snprintf(err, (size_t)errlen, "%s: cannot open", path);
+        free(r);
+        return NULL;
+    }
+    hsize_t dv[3], dc[3], dq[3], dt[3], db[3];
+    if (dims_of(r->file, "/frames/vertices", dv, 3) != 3 ||
+        dims_of(r->file, "/frames/cell_vertices", dc, 3) != 3 ||
+        dims_of(r->file, "/frames/Q", dq, 3) != 3 || dims_of(r->file, "/frames/time", dt, 1) != 1 ||
+        dims_of(r->file, "/frames/box", db, 2) != 2 || dc[0] != dv[0] || dt[0] != dv[0] ||
+        dq[0] != dv[0] || dq[1] != dc[1] || db[0] != dv[0] ||
+        dc[2] != MESH_KMAX || dv[2] != 2) {
+        snprintf(err, (size_t)errlen, "%s: not a vmsim trajectory (missing or malformed /frames)",
+                 path);
+        traj_reader_close(r);
+        return NULL;
+    }
+    r->F = (int)dv[0];
+    r->V = (int)dv[1];
+    r->N = (int)dc[1];
+    r->K = (int)dc[2];
+    r->cellbuf = malloc(sizeof(int) * (size_t)r->N * MESH_KMAX);
+    r->vbuf = malloc(sizeof(double) * 2 * (size_t)r->V);
+    r->qbuf = malloc(sizeof(double) * 2 * (size_t)r->N);
+    if (!r->cellbuf || !r->vbuf || !r->qbuf) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        traj_reader_close(r);
+        return NULL;
+    }
+    return r;
+}
+
+void traj_reader_close(traj_reader_t *r)
+{
+    if (!r) return;
+    if (r->file > 0) H5Fclose(r->file);
+    free(r->cellbuf);
+    free(r->vbuf);
+    free(r->qbuf);
+    free(r);
+}
+
+int traj_nframes(const traj_reader_t *r) { return r->F; }
+int traj_ncells(const traj_reader_t *r) { return r->N; }
+int traj_nvertices(const traj_reader_t *r) { return r->V; }
+
+/* Read record k of a dataset of shape [F, d1, d2]. */
+static int read_rec(hid_t file, const char *name, hid_t memt, int rank, hsize_t k, hsize_t d1,
+                    hsize_t d2, void *buf)
+{
+    hid_t d = H5Dopen2(file, name, H5P_DEFAULT);
+    if (d < 0) return -1;
+    hsize_t start[3] = {k, 0, 0}, cnt[3] = {1, d1, d2};
+    hid_t fs = H5Dget_space(d);
+    H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, cnt, NULL);
+    hid_t ms = H5Screate_simple(rank, cnt, NULL);
+    herr_t e = H5Dread(d, memt, ms, fs, H5P_DEFAULT, buf);
+    H5Sclose(ms);
+    H5Sclose(fs);
+    H5Dclose(d);
+    return e < 0 ? -1 : 0;
+}
+
+int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy,
+                    double *time, long long *t1_count, char *err, int errlen)
+{
+    if (k < 0) k += r->F;
+    if (k < 0 || k >= r->F) {
+        snprintf(err, (size_t)errlen, "frame %d does not exist (file has %d)", k, r->F);
+        return -1;
+    }
+    if (m->N != r->N || m->V != r->V) {
+        snprintf(err, (size_t)errlen, "mesh size does not match the file");
+        return -1;
+    }
+    double box[3], t = 0;
+    long long t1 = 0;
+    hsize_t hk = (hsize_t)k;
+    if (read_rec(r->file, "/frames/vertices", H5T_NATIVE_DOUBLE, 3, hk, (hsize_t)r->V, 2,
+                 r->vbuf) < 0 ||
+        read_rec(r->file, "/frames/cell_vertices", H5T_NATIVE_INT, 3, hk, (hsize_t)r->N,
+                 MESH_KMAX, r->cellbuf) < 0 ||
+        read_rec(r->file, "/frames/box", H5T_NATIVE_DOUBLE, 2, hk, 3, 0, box) < 0 ||
+        read_rec(r->file, "/frames/time", H5T_NATIVE_DOUBLE, 1, hk, 0, 0, &t) < 0 ||
+        (Qxx && read_rec(r->file, "/frames/Q", H5T_NATIVE_DOUBLE, 3, hk, (hsize_t)r->N, 2,
+                         r->qbuf) < 0)) {
+        snprintf(err, (size_t)errlen, "cannot read frame %d", k);
+        return -1;
+    }
+    /* t1_count is optional for readers of foreign files */
+    if (read_rec(r->file, "/frames/t1_count", H5T_NATIVE_LLONG, 1, hk, 0, 0, &t1) < 0) t1 = 0;
+    if (!(box[0] > 0) || !(box[1] > 0)) {
+        snprintf(err, (size_t)errlen, "frame %d: bad box", k);
+        return -1;
+    }
+    m->box = box_make(box[0], box[1], box[2]);
+    for (int v = 0; v < r->V; v++) {
+        m->x[v] = r->vbuf[2 * v];
+        m->y[v] = r->vbuf[2 * v + 1];
+    }
+    for (int c = 0; c < r->N; c++) {
+        int n = 0;
+        for (int j = 0; j < MESH_KMAX; j++) {
+            int v = r->cellbuf[(size_t)c * MESH_KMAX + j];
+            m->cv[(size_t)c * MESH_KMAX + j] = v;
+            if (v >= 0) n = j + 1;
+        }
+        m->nv[c] = n;
+    }
+    if (Qxx)
+        for (int c = 0; c < r->N; c++) {
+            Qxx[c] = r->qbuf[2 * c];
+            Qxy[c] = r->qbuf[2 * c + 1];
+        }
+    if (time) *time = t;
+    if (t1_count) *t1_count = t1;
+    char e2[200];
+    if (mesh_build_vertex_view(m, e2, sizeof e2) != 0) {
+        snprintf(err, (size_t)errlen, "frame %d: %s", k, e2);
+        return -1;
+    }
+    return 0;
+}
+
+int traj_read_times(traj_reader_t *r, double *times, char *err, int errlen)
+{
+    hid_t d = H5Dopen2(r->file, "/frames/time", H5P_DEFAULT);
+    herr_t e = d < 0 ? -1 : H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, times);
+    if (d >= 0) H5Dclose(d);
+    if (e < 0) {
+        snprintf(err, (size_t)errlen, "cannot read /frames/time");
+        return -1;
+    }
+    return 0;
+}
+
+int traj_attr_double(traj_reader_t *r, const char *name, double *v)
+{
+    if (H5Aexists(r->file, name) <= 0) return -1;
+    hid_t a = H5Aopen(r->file, name, H5P_DEFAULT);
+    if (a < 0) return -1;
+    hid_t t = H5Aget_type(a);
+    herr_t e = H5Tget_class(t) == H5T_STRING ? -1 : H5Aread(a, H5T_NATIVE_DOUBLE, v);
+    H5Tclose(t);
+    H5Aclose(a);
+    return e < 0 ? -1 : 0;
+}
+
+int traj_attr_string(traj_reader_t *r, const char *name, char *buf, int buflen)
+{
+    if (H5Aexists(r->file, name) <= 0) return -1;
+    hid_t a = H5Aopen(r->file, name, H5P_DEFAULT);
+    if (a < 0) return -1;
+    hid_t t = H5Aget_type(a);
+    int rc = -1;
+    if (H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t)) {
+        size_t n = H5Tget_size(t);
+        char *tmp = malloc(n + 1);
+        if (tmp && H5Aread(a, t, tmp) >= 0) {
+            tmp[n] = '\0';
+            snprintf(buf, (size_t)buflen, "%s", tmp);
+            rc = 0;
+        }
+        free(tmp);
+    }
+    H5Tclose(t);
+    H5Aclose(a);
+    return rc;
+}
+
+long traj_series_length(traj_reader_t *r, const char *name)
+{
+    char path[128];
+    hsize_t d[1];
+    snprintf(path, sizeof path, "/series/%s", name);
+    if (H5Lexists(r->file, "/series", H5P_DEFAULT) <= 0 ||
+        H5Lexists(r->file, path, H5P_DEFAULT) <= 0)
+        return -1;
+    if (dims_of(r->file, path, d, 1) != 1) return -1;
+    return (long)d[0];
+}
+
+int traj_read_series(traj_reader_t *r, const char *name, double *buf, char *err, int errlen)
+{
+    char path[128];
+    snprintf(path, sizeof path, "/series/%s", name);
+    hid_t d = H5Lexists(r->file, "/series", H5P_DEFAULT) > 0 &&
+                      H5Lexists(r->file, path, H5P_DEFAULT) > 0
+                  ? H5Dopen2(r->file, path, H5P_DEFAULT)
+                  : -1;
+    herr_t e = d < 0 ? -1 : H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+    if (d >= 0) H5Dclose(d);
+    if (e < 0) {
+        snprintf(err, (size_t)errlen, "cannot read %s", path);
+        return -1;
+    }
+    return 0;
+}

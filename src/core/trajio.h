@@ -1,0 +1,66 @@
+/* trajio.h - the HDF5 trajectory: writing it during a run, reading it back.
+ *
+ * Schema (format 1; a stable interface, see DESIGN.md):
+ *   /                      attributes: every parameter by its key (params.h),
+ *                          format, program, version, git_commit,
+ *                          command_line, created_utc
+ *   /frames/time           float64 [F]
+ *   /frames/box            float64 [F,3]   Lx, Ly, gamma
+ *   /frames/vertices       float64 [F,V,2] wrapped vertex positions
+ *   /frames/cell_vertices  int32   [F,N,K] CCW vertex lists padded with -1,
+ *                                          K = MESH_KMAX
+ *   /frames/Q              float64 [F,N,2] Qxx, Qxy
+ *   /frames/t1_count       int64   [F]     T1 transitions since t = 0
+ *   /series/<name>         float64 [S]     one dataset per column
+ *
+ * Datasets are chunked and extended frame by frame, with object time
+ * stamps off, so identical runs give identical datasets. */
+#ifndef VM_TRAJIO_H
+#define VM_TRAJIO_H
+
+#include "mesh.h"
+#include "params.h"
+
+#define TRAJ_FORMAT 1
+
+typedef struct traj_writer traj_writer_t;
+typedef struct traj_reader traj_reader_t;
+
+/* Provenance written as root attributes next to the parameters. */
+typedef struct {
+    const char *program, *version, *git_commit, *command_line;
+} traj_provenance_t;
+
+/* Create path (truncating) with the root attributes and empty datasets for
+ * frames of N cells and V vertices, and the named series columns.  NULL
+ * with err on failure. */
+traj_writer_t *traj_create(const char *path, const params_t *p, const traj_provenance_t *prov,
+                           int N, int V, int nseries, const char *const *series_names,
+                           char *err, int errlen);
+int traj_write_frame(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
+                     double time, long long t1_count, char *err, int errlen);
+int traj_write_series(traj_writer_t *w, const double *row, char *err, int errlen);
+/* Flush and close; returns 0 or -1 with err.  w is freed either way. */
+int traj_close(traj_writer_t *w, char *err, int errlen);
+
+/* Reading. */
+traj_reader_t *traj_open(const char *path, char *err, int errlen);
+void traj_reader_close(traj_reader_t *r);
+int traj_nframes(const traj_reader_t *r);
+int traj_ncells(const traj_reader_t *r);
+int traj_nvertices(const traj_reader_t *r);
+/* Frame k (negative: from the end, -1 the last) into a mesh allocated by
+ * the caller with traj_ncells/traj_nvertices; rebuilds the vertex view.
+ * Qxx, Qxy may be NULL.  0, or -1 with err. */
+int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy,
+                    double *time, long long *t1_count, char *err, int errlen);
+/* All frame times [nframes] (caller's buffer). */
+int traj_read_times(traj_reader_t *r, double *times, char *err, int errlen);
+/* A root attribute: numeric (0 on success) or string. */
+int traj_attr_double(traj_reader_t *r, const char *name, double *v);
+int traj_attr_string(traj_reader_t *r, const char *name, char *buf, int buflen);
+/* Length of /series/<name> (or -1 when absent) and its values. */
+long traj_series_length(traj_reader_t *r, const char *name);
+int traj_read_series(traj_reader_t *r, const char *name, double *buf, char *err, int errlen);
+
+#endif
