@@ -19,14 +19,15 @@ PKG_LIBS := $(shell pkg-config --libs hdf5 gsl 2>/dev/null) -lqhull_r -lm
 ifeq ($(SAN),1)
   BUILD := build/san
   BIN := build/san/bin
-  OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+  SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all
+  OPT := -O1 -g -fno-omit-frame-pointer $(SANFLAGS)
 else
   BUILD := build/opt
   BIN := bin
   OPT := -O2 -g
 endif
 CFLAGS := $(CSTD) $(OPT) $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
-LDFLAGS := $(if $(filter 1,$(SAN)),-fsanitize=address,undefined)
+LDFLAGS := $(SANFLAGS)
 
 CORE_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/core/*.c))
 ANALYSIS_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/analysis/*.c))

@@ -167,7 +167,17 @@ mesh_t *voronoi_periodic(double Lx, double Ly, int n, const double *px, const do
         m->nv[c] = ringn[c];
         for (int j = 0; j < ringn[c]; j++) m->cv[(size_t)c * MESH_KMAX + j] = r[j].v;
     }
-    if (mesh_build_vertex_view(m, err, errlen) != 0) goto freeqh;
+    /* Geometry is computed from minimum-image edges: in a box of only a few
+     * cells some Voronoi edge can be longer than half the box, and then the
+     * tissue cannot be represented.  Say so instead of going on. */
+    char why[200];
+    if (mesh_build_vertex_view(m, why, sizeof why) != 0 ||
+        mesh_check(m, 1e-9, why, sizeof why) != 0) {
+        snprintf(err, (size_t)errlen,
+                 "the Voronoi tissue of %d cells is too small for minimum-image geometry "
+                 "(%s); use more cells (N >= 20 works for every seed tried)", n, why);
+        goto freeqh;
+    }
     ok = 1;
 
 freeqh:
