@@ -1,0 +1,66 @@
+/* frames.h - a vmsim trajectory opened for analysis.
+ *
+ * frames_open checks the /frames datasets one by one (presence, rank,
+ * shape) before handing the file to the core reader (trajio.h), so that a
+ * malformed file is reported by dataset name: "/frames/Q: missing".  It
+ * reads every frame time (and, when present, every T1 count) once.
+ * frames_load then reads one frame into the reusable mesh and Q buffers
+ * and computes the cell centroids (mesh_cell_centroid: area-weighted,
+ * wrapped into the box).
+ *
+ * Windows: frames_window selects the frames with from <= t <= to (a
+ * relative tolerance of 1e-9 absorbs the rounding of accumulated time
+ * steps).  A window must lie inside the run: from before the first frame
+ * time or to after the last is an error (AN_EINPUT naming the key), so a
+ * recipe never averages silently over less than it asked for.
+ *
+ * Everything here only reads what vmsim writes (DESIGN.md schema). */
+#ifndef VM_FRAMES_H
+#define VM_FRAMES_H
+
+#include "anerr.h"
+#include "mech.h"
+#include "trajio.h"
+
+/* What a command needs beyond the frames every command reads
+ * (time, box, vertices, cell_vertices, Q). */
+#define FRAMES_NEED_T1 1u   /* /frames/t1_count */
+
+typedef struct {
+    traj_reader_t *r;
+    int F, N, V;
+    double *time;        /* [F] frame times, strictly increasing */
+    long long *t1;       /* [F] T1 counts since t = 0, or NULL if absent */
+    /* the loaded frame (frames_load) */
+    int k;               /* its index, -1 before the first load */
+    double t;            /* its time */
+    mesh_t *m;
+    double *Qxx, *Qxy;   /* [N] */
+    double *cx, *cy;     /* [N] centroids, wrapped into the box */
+} frames_t;
+
+/* Open path.  Returns AN_OK with *out set, or AN_EINPUT (no such file, not
+ * HDF5, a dataset missing or malformed, times not increasing) or AN_EFAIL,
+ * with one line in err. */
+int frames_open(const char *path, unsigned need, frames_t **out, char *err, int errlen);
+void frames_close(frames_t *f);
+
+/* Load frame k (0 <= k < F).  AN_OK, or AN_EINPUT for a frame whose cell
+ * lists are not a tessellation, AN_EFAIL for a read error. */
+int frames_load(frames_t *f, int k, char *err, int errlen);
+
+/* Frames of the window [from, to]: *k0..*k1 inclusive.  has_from/has_to = 0
+ * means the run's first/last frame time.  AN_EINPUT naming "from" or "to"
+ * when the window is empty, reversed or outside the run. */
+int frames_window(const frames_t *f, int has_from, double from, int has_to, double to, int *k0,
+                  int *k1, char *err, int errlen);
+
+/* Frame index from a user's frame=K (negative counts from the end, -1 the
+ * last).  AN_EINPUT naming "frame" when out of range. */
+int frames_index(const frames_t *f, long K, int *k, char *err, int errlen);
+
+/* Model parameters from the root attributes (Ka, A0, Kp, P0, alpha).
+ * AN_EINPUT naming the missing attribute. */
+int frames_params(const frames_t *f, mech_params_t *p, double *alpha, char *err, int errlen);
+
+#endif

@@ -1,0 +1,41 @@
+/* nematic.h - the cell nematic field Q and its alignment to elastic stress.
+ *
+ *   tau_q dQ_J/dt = [m - 2 Tr Q_J^2] Q_J - beta < dev sigma_el >_{N_J}   (Eq. 5)
+ *
+ * Q_J = [[Qxx, Qxy], [Qxy, -Qxx]], so Tr Q^2 = 2 (Qxx^2 + Qxy^2).  The
+ * neighbourhood N_J is either J with the cells sharing an edge with it
+ * (each distinct cell once, equal weights), or every cell whose centroid
+ * lies within a radius of J's centroid (Appendix B; radius 0 is J alone).
+ * Neighbourhoods are stored as CSR lists (start[N+1], list[]) and always
+ * contain J itself. */
+#ifndef VM_NEMATIC_H
+#define VM_NEMATIC_H
+
+#include "mech.h"
+
+typedef struct {
+    int N;
+    int *start, *list;   /* CSR neighbourhoods */
+    int cap;             /* capacity of list */
+    double *cx, *cy;     /* centroids (radius mode) */
+    int *cell_head, *cell_next, ncx, ncy;  /* bins for the radius search */
+} nematic_ws_t;
+
+nematic_ws_t *nematic_ws_alloc(int N);
+void nematic_ws_free(nematic_ws_t *w);
+
+/* Edge neighbourhoods from the workspace's cells-across-edges (mech_ws_t.nb,
+ * see mech_update_topology).  Returns 0 or -1 when out of memory. */
+int nematic_neighbourhood_edges(nematic_ws_t *w, const mesh_t *m, const mech_ws_t *mw);
+
+/* Disk neighbourhoods of the given radius around the cell centroids;
+ * depends on positions, so it is recomputed every step.  0 or -1 (memory). */
+int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius);
+
+/* Right-hand side of Eq. 5 for every cell: given Q and the elastic stress
+ * (sxx, sxy, syy), dQxx, dQxy = dQ/dt. */
+void nematic_rhs(const nematic_ws_t *w, double m_coef, double beta, double tau_q,
+                 const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
+                 const double *syy, double *dQxx, double *dQxy);
+
+#endif

@@ -1,0 +1,272 @@
+#include "sim.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *const sim_series_names[SIM_NSERIES] = {
+    "time",          /* simulation time */
+    "q",             /* <q_J>, q_J = sqrt(Tr Q_J^2) */
+    "s",             /* <s_J>, s_J = sqrt(2 Tr S_J^2), S the shape tensor (Eq. 8) */
+    "energy",        /* E (Eq. 1) */
+    "tension",       /* <T_e> over edges (Eq. 7) */
+    "dev_sigma_el",  /* <|dev sigma_el_J|> over cells, |X| = sqrt(Tr X^2) */
+    "sigma_xy",      /* <sigma_el_xy + alpha Qxy> over cells (total shear stress) */
+    "shape_index",   /* <P_J> (A0 = 1) */
+    "gamma",         /* Lees-Edwards strain */
+    "t1_count",      /* T1 transitions since t = 0 */
+    "fmax",          /* largest vertex force */
+};
+
+sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double *Qxy, double t0,
+                  long long t1_base)
+{
+    sim_t *s = calloc(1, sizeof *s);
+    if (!s) return NULL;
+    int N = m->N, V = m->V;
+    s->p = *p;
+    s->mp.Ka = p->Ka;
+    s->mp.A0 = p->A0;
+    s->mp.Kp = p->Kp;
+    s->mp.P0 = p->P0;
+    s->m = m;
+    s->t0 = t0;
+    s->t1_base = t1_base;
+    s->mw = mech_ws_alloc(N, V);
+    s->nw = nematic_ws_alloc(N);
+    s->tw = t1_ws_alloc(V);
+    s->Qxx = calloc((size_t)N, sizeof(double));
+    s->Qxy = calloc((size_t)N, sizeof(double));
+    s->dQxx = calloc((size_t)N, sizeof(double));
+    s->dQxy = calloc((size_t)N, sizeof(double));
+    s->sxx = calloc((size_t)N, sizeof(double));
+    s->sxy = calloc((size_t)N, sizeof(double));
+    s->syy = calloc((size_t)N, sizeof(double));
+    s->fx = calloc((size_t)V, sizeof(double));
+    s->fy = calloc((size_t)V, sizeof(double));
+    if (!s->mw || !s->nw || !s->tw || !s->Qxx || !s->Qxy || !s->dQxx || !s->dQxy || !s->sxx ||
+        !s->sxy || !s->syy || !s->fx || !s->fy) {
+        s->m = NULL; /* the caller keeps its mesh on failure */
+        sim_free(s);
+        return NULL;
+    }
+    if (Qxx) memcpy(s->Qxx, Qxx, sizeof(double) * (size_t)N);
+    if (Qxy) memcpy(s->Qxy, Qxy, sizeof(double) * (size_t)N);
+    mech_update_topology(m, s->mw);
+    if (p->align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, m, s->mw) != 0) {
+        s->m = NULL;
+        sim_free(s);
+        return NULL;
+    }
+    return s;
+}
+
+void sim_free(sim_t *s)
+{
+    if (!s) return;
+    mesh_free(s->m);
+    mech_ws_free(s->mw);
+    nematic_ws_free(s->nw);
+    t1_ws_free(s->tw);
+    free(s->Qxx);
+    free(s->Qxy);
+    free(s->dQxx);
+    free(s->dQxy);
+    free(s->sxx);
+    free(s->sxy);
+    free(s->syy);
+    free(s->fx);
+    free(s->fy);
+    free(s);
+}
+
+double sim_time(const sim_t *s) { return s->t0 + (double)s->step * s->p.dt; }
+
+long long sim_t1_count(const sim_t *s) { return s->t1_base + s->tw->flips; }
+
+static int numeric_failure(const sim_t *s, int cell, const char *what, char *err, int errlen)
+{
+    snprintf(err, (size_t)errlen, "numerical failure at step %ld (t = %.6g): cell %d %s",
+             s->step, sim_time(s), cell, what);
+    return SIM_ENUMERIC;
+}
+
+static void compute_stress(sim_t *s)
+{
+    mech_elastic_stress(s->m, s->mw, &s->mp, s->sxx, s->sxy, s->syy);
+    s->stress_fresh = 1;
+}
+
+int sim_compute(sim_t *s, char *err, int errlen)
+{
+    int bad = mech_geometry(s->m, s->mw);
+    if (bad >= 0) {
+        char what[96];
+        snprintf(what, sizeof what, "has area %g", s->mw->area[bad]);
+        return numeric_failure(s, bad, what, err, errlen);
+    }
+    mech_forces(s->m, s->mw, &s->mp, s->p.alpha, s->Qxx, s->Qxy, s->fx, s->fy);
+    s->stress_fresh = 0;
+    if (s->p.beta != 0.0) {
+        compute_stress(s);
+        if (s->p.align == ALIGN_RADIUS &&
+            nematic_neighbourhood_radius(s->nw, s->m, s->p.align_n * R0_HEX) != 0) {
+            snprintf(err, (size_t)errlen, "out of memory");
+            return SIM_ENOMEM;
+        }
+    }
+    nematic_rhs(s->nw, s->p.m, s->p.beta, s->p.tau_q, s->Qxx, s->Qxy, s->sxx, s->sxy, s->syy,
+                s->dQxx, s->dQxy);
+    s->computed = 1;
+    return SIM_OK;
+}
+
+int sim_advance(sim_t *s, char *err, int errlen)
+{
+    mesh_t *m = s->m;
+    double h = s->p.dt / s->p.nu, dt = s->p.dt, f2max = 0.0;
+    for (int v = 0; v < m->V; v++) {
+        double fx = s->fx[v], fy = s->fy[v], f2 = fx * fx + fy * fy;
+        if (f2 > f2max) f2max = f2;
+        m->x[v] += h * fx;
+        m->y[v] += h * fy;
+        box_wrap(&m->box, &m->x[v], &m->y[v]);
+    }
+    s->fmax = sqrt(f2max);
+    double qsum = 0.0;
+    for (int c = 0; c < m->N; c++) {
+        s->Qxx[c] += dt * s->dQxx[c];
+        s->Qxy[c] += dt * s->dQxy[c];
+        qsum += s->Qxx[c] + s->Qxy[c];
+    }
+    if (!isfinite(qsum)) {
+        for (int c = 0; c < m->N; c++)
+            if (!isfinite(s->Qxx[c]) || !isfinite(s->Qxy[c]))
+                return numeric_failure(s, c, "has a non-finite Q", err, errlen);
+    }
+    s->step++;
+    if (s->p.inject_nan_step >= 0 && s->step == s->p.inject_nan_step) m->x[0] = NAN;
+    if (s->p.t1_threshold > 0.0 &&
+        t1_pass(s->tw, m, &s->mp, s->p.t1_threshold, s->p.t1_new_len) > 0) {
+        mech_update_topology(m, s->mw);
+        if (s->p.align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, m, s->mw) != 0) {
+            snprintf(err, (size_t)errlen, "out of memory");
+            return SIM_ENOMEM;
+        }
+    }
+    s->computed = 0;
+    return SIM_OK;
+}
+
+int sim_step(sim_t *s, char *err, int errlen)
+{
+    int rc = sim_compute(s, err, errlen);
+    return rc ? rc : sim_advance(s, err, errlen);
+}
+
+void sim_shear(sim_t *s, double dgamma)
+{
+    box_shear_affine(&s->m->box, dgamma, s->m->x, s->m->y, s->m->V);
+    s->computed = 0;
+}
+
+int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int errlen)
+{
+    /* Relax the passive tissue: no activity, no nematic dynamics.
+     * With dt = 0.02 and the strong tensions of P0 < 0, forward Euler does
+     * not resolve the rotation of edges a little longer than the T1
+     * threshold: they swing back and forth with period two, at constant
+     * force, around a fixed configuration.  The criterion is therefore the
+     * force averaged over two consecutive steps, (f_k + f_{k+1})/2, i.e.
+     * the mean vertex velocity over two steps times nu; it is the plain
+     * force wherever nothing oscillates. */
+    double alpha = s->p.alpha, beta = s->p.beta;
+    int V = s->m->V;
+    double *pfx = malloc(sizeof(double) * 2 * (size_t)V);
+    if (!pfx) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        return SIM_ENOMEM;
+    }
+    double *pfy = pfx + V;
+    s->p.alpha = 0.0;
+    s->p.beta = 0.0;
+    memset(s->Qxx, 0, sizeof(double) * (size_t)s->m->N);
+    memset(s->Qxy, 0, sizeof(double) * (size_t)s->m->N);
+    long nmax = (long)(tmax / s->p.dt), k = 0;
+    int rc = SIM_OK;
+    for (;;) {
+        rc = sim_compute(s, err, errlen);
+        if (rc) break;
+        if (k > 0) {
+            double f2max = 0.0;
+            for (int v = 0; v < V; v++) {
+                double ax = 0.5 * (s->fx[v] + pfx[v]), ay = 0.5 * (s->fy[v] + pfy[v]);
+                double f2 = ax * ax + ay * ay;
+                if (f2 > f2max) f2max = f2;
+            }
+            s->fmax = sqrt(f2max);
+            if (s->fmax < ftol) break;
+        }
+        if (k >= nmax) {
+            snprintf(err, (size_t)errlen,
+                     "relaxation did not reach max force %g within time %g (max force %g)", ftol,
+                     tmax, s->fmax);
+            rc = -1;
+            break;
+        }
+        memcpy(pfx, s->fx, sizeof(double) * (size_t)V);
+        memcpy(pfy, s->fy, sizeof(double) * (size_t)V);
+        rc = sim_advance(s, err, errlen);
+        if (rc) break;
+        k++;
+    }
+    free(pfx);
+    s->p.alpha = alpha;
+    s->p.beta = beta;
+    if (steps) *steps = k;
+    /* the relaxed tissue is t = 0 */
+    s->step = 0;
+    s->tw->flips = 0;
+    s->computed = 0;
+    return rc;
+}
+
+int sim_observe(sim_t *s, double *row, char *err, int errlen)
+{
+    if (!s->computed) {
+        int rc = sim_compute(s, err, errlen);
+        if (rc) return rc;
+    }
+    if (!s->stress_fresh) compute_stress(s);
+    const mesh_t *m = s->m;
+    int N = m->N;
+    double q = 0, sh = 0, dev = 0, sxy = 0, per = 0;
+    for (int c = 0; c < N; c++) {
+        q += sqrt(2.0 * (s->Qxx[c] * s->Qxx[c] + s->Qxy[c] * s->Qxy[c]));
+        double Sxx, Sxy;
+        mech_shape_tensor(s->mw, c, m->nv[c], &Sxx, &Sxy);
+        sh += 2.0 * sqrt(Sxx * Sxx + Sxy * Sxy);
+        double dxx = 0.5 * (s->sxx[c] - s->syy[c]);
+        dev += sqrt(2.0 * (dxx * dxx + s->sxy[c] * s->sxy[c]));
+        sxy += s->sxy[c] + s->p.alpha * s->Qxy[c];
+        per += s->mw->perim[c];
+    }
+    double f2max = 0.0;
+    for (int v = 0; v < m->V; v++) {
+        double f2 = s->fx[v] * s->fx[v] + s->fy[v] * s->fy[v];
+        if (f2 > f2max) f2max = f2;
+    }
+    row[0] = sim_time(s);
+    row[1] = q / N;
+    row[2] = sh / N;
+    row[3] = mech_energy(s->mw, &s->mp);
+    row[4] = mech_mean_tension(m, s->mw, &s->mp);
+    row[5] = dev / N;
+    row[6] = sxy / N;
+    row[7] = per / N;
+    row[8] = m->box.gamma;
+    row[9] = (double)sim_t1_count(s);
+    row[10] = sqrt(f2max);
+    return SIM_OK;
+}

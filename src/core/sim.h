@@ -1,0 +1,69 @@
+/* sim.h - the state of a run and one forward-Euler step of the model.
+ *
+ * One step from state k (positions r, nematic Q, both at time t_k):
+ *   1. sim_compute: geometry, forces f = -dE/dr + f_act, elastic stress,
+ *      dQ/dt (Eq. 5), all from state k;
+ *   2. sim_advance: r += dt f / nu and Q += dt dQ/dt together, vertices
+ *      wrapped into the box, then the T1 pass (t1.h); t = t0 + (k+1) dt.
+ * A numerical failure (a cell of non-positive or non-finite area, a
+ * non-finite Q) is returned as SIM_ENUMERIC with the step and the cell in
+ * the message.
+ *
+ * The initial tissue is relaxed by the same dynamics with Q = 0 and T1s
+ * on, until the largest vertex force is below relax_ftol (sim_relax). */
+#ifndef VM_SIM_H
+#define VM_SIM_H
+
+#include "nematic.h"
+#include "params.h"
+#include "t1.h"
+
+enum { SIM_OK = 0, SIM_ENUMERIC = 3, SIM_ENOMEM = 1 };
+
+/* Columns of /series, in order (sim_observe fills a row). */
+#define SIM_NSERIES 11
+extern const char *const sim_series_names[SIM_NSERIES];
+
+typedef struct {
+    params_t p;
+    mech_params_t mp;
+    mesh_t *m;
+    mech_ws_t *mw;
+    nematic_ws_t *nw;
+    t1_ws_t *tw;
+    double *Qxx, *Qxy, *dQxx, *dQxy;
+    double *fx, *fy, *sxx, *sxy, *syy;
+    double t0;          /* time of step 0 */
+    long step;          /* steps taken since t0 */
+    long long t1_base;  /* T1s before t0 (continued runs) */
+    int computed;       /* forces and stress are those of the current state */
+    int stress_fresh;   /* sxx.. hold the current elastic stress */
+    double fmax;        /* largest vertex force of the current state */
+} sim_t;
+
+/* Take ownership of mesh m; Q from Qxx, Qxy (NULL: zero), time t0 and
+ * t1_base T1s so far.  NULL when out of memory. */
+sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double *Qxy, double t0,
+                  long long t1_base);
+void sim_free(sim_t *s);
+
+double sim_time(const sim_t *s);
+long long sim_t1_count(const sim_t *s);
+
+int sim_compute(sim_t *s, char *err, int errlen);
+int sim_advance(sim_t *s, char *err, int errlen);
+/* sim_compute then sim_advance. */
+int sim_step(sim_t *s, char *err, int errlen);
+
+/* Simple shear of the box and the tissue by dgamma (Appendix C). */
+void sim_shear(sim_t *s, double dgamma);
+
+/* Relax with Q = 0 and no activity until max |f| < ftol, at most tmax in
+ * time; the relaxed state becomes t = 0 (step counter reset, T1 count
+ * kept at zero).  Returns SIM_OK, SIM_ENUMERIC, or -1 when tmax ran out. */
+int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int errlen);
+
+/* The series row of the current state (computes it if needed). */
+int sim_observe(sim_t *s, double *row, char *err, int errlen);
+
+#endif

@@ -1,0 +1,30 @@
+/* t1.h - the T1 pass: neighbour exchange on short edges.
+ *
+ * After each step every edge shorter than the threshold is a candidate.
+ * A candidate is flipped (mesh_t1_flip: rotated by 90 degrees about its
+ * midpoint, new length new_len) only if that lowers the energy (Eq. 1) and
+ * leaves every cell with at least three sides.  Edges are visited in
+ * vertex order, and a vertex takes part in at most one T1 per pass, so the
+ * pass is deterministic and never flips an edge it has just made. */
+#ifndef VM_T1_H
+#define VM_T1_H
+
+#include "mech.h"
+
+typedef struct {
+    int V;
+    unsigned *stamp;   /* pass number in which a vertex last flipped */
+    unsigned pass;
+    long long flips, refused_topology, refused_energy;
+} t1_ws_t;
+
+t1_ws_t *t1_ws_alloc(int V);
+void t1_ws_free(t1_ws_t *w);
+
+/* One pass over all edges; returns the number of flips. */
+int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, double new_len);
+
+/* Energy of cell c alone, 1/2 [Ka (A - A0)^2 + Kp (P - P0)^2], from the mesh. */
+double t1_cell_energy(const mesh_t *m, const mech_params_t *p, int c);
+
+#endif
