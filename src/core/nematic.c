@@ -143,14 +143,25 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
     return 0;
 }
 
-void nematic_rhs(const nematic_ws_t *w, double m_coef, double beta, double tau_q,
+void nematic_rhs(const nematic_ws_t *w, const double *area, double m_coef, double beta,
+                 double tau_q,
                  const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
                  const double *syy, double *dQxx, double *dQxy)
 {
     double inv_tau = 1.0 / tau_q;
     for (int c = 0; c < w->N; c++) {
         double axx = 0.0, axy = 0.0;
-        if (beta != 0.0) {
+        if (beta != 0.0 && area) {
+            double wsum = 0.0;
+            for (int q = w->start[c]; q < w->start[c + 1]; q++) {
+                int d = w->list[q];
+                axx += area[d] * 0.5 * (sxx[d] - syy[d]);
+                axy += area[d] * sxy[d];
+                wsum += area[d];
+            }
+            axx /= wsum;
+            axy /= wsum;
+        } else if (beta != 0.0) {
             for (int q = w->start[c]; q < w->start[c + 1]; q++) {
                 int d = w->list[q];
                 axx += 0.5 * (sxx[d] - syy[d]);

@@ -33,8 +33,13 @@ int nematic_neighbourhood_edges(nematic_ws_t *w, const mesh_t *m, const mech_ws_
 int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius);
 
 /* Right-hand side of Eq. 5 for every cell: given Q and the elastic stress
- * (sxx, sxy, syy), dQxx, dQxy = dQ/dt. */
-void nematic_rhs(const nematic_ws_t *w, double m_coef, double beta, double tau_q,
+ * (sxx, sxy, syy), dQxx, dQxy = dQ/dt.  The neighbourhood mean of the
+ * deviatoric stress is weighted by the cell areas `area` if not NULL
+ * (sum_K A_K sigma_K / sum_K A_K: the stress of the neighbourhood as one
+ * body, which a shrinking cell's 1/A-divergent stress cannot dominate),
+ * else equally. */
+void nematic_rhs(const nematic_ws_t *w, const double *area, double m_coef, double beta,
+                 double tau_q,
                  const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
                  const double *syy, double *dQxx, double *dQxy);
 

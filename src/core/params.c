@@ -19,6 +19,9 @@ const param_info_t params_table[] = {
     {"align", PT_ALIGN, "neighbours",
      "stress average for alignment: neighbours (J and edge neighbours) or radius:n "
      "(centroids within n*1.075, n = 0 is J alone)"},
+    {"align_weight", PT_WEIGHT, "area",
+     "weights of the neighbourhood stress mean: area (the neighbourhood's own stress, "
+     "sum A_K sigma_K / sum A_K) or equal (the plain mean over cells)"},
     {"dt", PT_DOUBLE, "0.02", "time step (forward Euler)"},
     {"t1_threshold", PT_DOUBLE, "0.01", "edges shorter than this are T1 candidates"},
     {"t1_new_len", PT_DOUBLE, "0.015", "length of the edge a T1 creates (> t1_threshold)"},
@@ -26,6 +29,8 @@ const param_info_t params_table[] = {
      "initial relaxation ends when the largest vertex force is below this"},
     {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},
     {"seed", PT_ULONG, "1", "random seed of the initial Voronoi points"},
+    {"init_lloyd", PT_INT, "0",
+     "Lloyd iterations applied to the random points before the initial relaxation"},
     {"shear_dgamma", PT_DOUBLE, "0", "Lees-Edwards strain added every shear_every (0: no shear)"},
     {"shear_every", PT_DOUBLE, "100", "time between strain increments"},
     {"t_end", PT_DOUBLE, "100", "absolute end time (0: write the relaxed tissue only)"},
@@ -54,9 +59,10 @@ static void *field(params_t *p, const char *key)
     F(N); F(Ka); F(A0); F(Kp); F(P0); F(alpha); F(beta); F(m); F(tau_q); F(nu);
     F(dt); F(t1_threshold); F(t1_new_len); F(relax_ftol); F(relax_tmax); F(seed);
     F(shear_dgamma); F(shear_every); F(t_end); F(frame_every); F(series_every);
-    F(out); F(init); F(quiet); F(inject_nan_step);
+    F(out); F(init); F(quiet); F(inject_nan_step); F(init_lloyd);
 #undef F
     if (strcmp(key, "align") == 0) return &p->align;
+    if (strcmp(key, "align_weight") == 0) return &p->align_area_weights;
     return NULL;
 }
 
@@ -148,6 +154,13 @@ int params_set(params_t *p, const char *key, const char *value, char *err, int e
         snprintf(err, (size_t)errlen, "%s: '%s' is not 'neighbours' or 'radius:n' (n = 0..10)",
                  key, value);
         return -1;
+    case PT_WEIGHT:
+        if (strcmp(value, "area") == 0 || strcmp(value, "equal") == 0) {
+            p->align_area_weights = value[0] == 'a';
+            return 0;
+        }
+        snprintf(err, (size_t)errlen, "%s: '%s' is not 'area' or 'equal'", key, value);
+        return -1;
     }
     return -1;
 }
@@ -194,6 +207,7 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (!(p->shear_every > 0)) BAD("shear_every", "must be positive");
     if (p->out[0] == '\0') BAD("out", "must name a file");
     if (p->quiet != 0 && p->quiet != 1) BAD("quiet", "must be 0 or 1");
+    if (p->init_lloyd < 0 || p->init_lloyd > 1000) BAD("init_lloyd", "must be 0..1000");
 #undef BAD
     return 0;
 }
@@ -216,6 +230,7 @@ void params_format(const params_t *p, const char *key, char *buf, int buflen)
         if (p->align == ALIGN_NEIGHBOURS) snprintf(buf, (size_t)buflen, "neighbours");
         else snprintf(buf, (size_t)buflen, "radius:%d", p->align_n);
         break;
+    case PT_WEIGHT: snprintf(buf, (size_t)buflen, p->align_area_weights ? "area" : "equal"); break;
     }
 }
 

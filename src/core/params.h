@@ -19,10 +19,12 @@ typedef struct {
     double alpha, beta, m, tau_q, nu;
     align_mode_t align;
     int align_n;               /* radius mode: disk of radius align_n * R0_HEX */
+    int align_area_weights;    /* 1: neighbourhood mean weighted by cell area */
     /* numerics */
     double dt, t1_threshold, t1_new_len;
     double relax_ftol, relax_tmax;
     unsigned long seed;
+    int init_lloyd;            /* Lloyd iterations of the initial Voronoi points */
     /* shear protocol (Appendix C) */
     double shear_dgamma, shear_every;
     /* run control and output */
@@ -32,7 +34,7 @@ typedef struct {
     long inject_nan_step;      /* testing: poison a vertex at this step (-1: never) */
 } params_t;
 
-typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN } param_type_t;
+typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN, PT_WEIGHT } param_type_t;
 
 typedef struct {
     const char *key;

@@ -116,7 +116,7 @@ int sim_compute(sim_t *s, char *err, int errlen)
             return SIM_ENOMEM;
         }
     }
-    nematic_rhs(s->nw, s->p.m, s->p.beta, s->p.tau_q, s->Qxx, s->Qxy, s->sxx, s->sxy, s->syy,
+    nematic_rhs(s->nw, s->p.align_area_weights ? s->mw->area : NULL, s->p.m, s->p.beta, s->p.tau_q, s->Qxx, s->Qxy, s->sxx, s->sxy, s->syy,
                 s->dQxx, s->dQxy);
     s->computed = 1;
     return SIM_OK;

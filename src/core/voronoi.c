@@ -202,6 +202,11 @@ done:
 
 mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen)
 {
+    return voronoi_random_lloyd(N, seed, 0, err, errlen);
+}
+
+mesh_t *voronoi_random_lloyd(int N, unsigned long seed, int lloyd, char *err, int errlen)
+{
     double L = sqrt((double)N);
     double *p = malloc(sizeof(double) * 2 * (size_t)N);
     gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
@@ -215,6 +220,12 @@ mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen)
             p[N + i] = L * gsl_rng_uniform(r);
         }
         m = voronoi_periodic(L, L, N, p, p + N, err, errlen);
+        /* Lloyd iterations: move each point to its cell's centroid */
+        for (int it = 0; it < lloyd && m; it++) {
+            for (int i = 0; i < N; i++) mesh_cell_centroid(m, i, &p[i], &p[N + i]);
+            mesh_free(m);
+            m = voronoi_periodic(L, L, N, p, p + N, err, errlen);
+        }
     }
     free(p);
     if (r) gsl_rng_free(r);

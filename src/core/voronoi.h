@@ -25,6 +25,9 @@ mesh_t *voronoi_periodic(double Lx, double Ly, int n, const double *px, const do
  * square box of side sqrt(N) (GSL mt19937 seeded with seed, x then y for
  * each point), tessellated. */
 mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen);
+/* The same followed by lloyd Lloyd iterations (each point moved to the
+ * centroid of its cell and the tissue rebuilt): fewer tiny cells. */
+mesh_t *voronoi_random_lloyd(int N, unsigned long seed, int lloyd, char *err, int errlen);
 
 /* A regular tissue of ncol x nrow hexagons of the given area, two edges of
  * each along x ("flat top"); ncol must be even.  Box: ncol * 3a/2 by

@@ -132,7 +132,7 @@ int main(int argc, char **argv)
             return fail(2, err);
         }
     } else {
-        m = voronoi_random(p.N, p.seed, err, sizeof err);
+        m = voronoi_random_lloyd(p.N, p.seed, p.init_lloyd, err, sizeof err);
         if (!m) {
             char msg[4096];
             snprintf(msg, sizeof msg, "N: %s", err);

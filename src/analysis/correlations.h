@@ -1,0 +1,57 @@
+/* correlations.h - spatial correlation functions of cell velocities and Q.
+ *
+ * Appendix D, with centroid-to-centroid minimum-image distances r_IJ:
+ *
+ *   C_v(R) = < v_I . v_J >_{R - dR < r_IJ <= R} / < v_J . v_J >_J
+ *   C_Q(R) = < Q_I : Q_J >_{R - dR < r_IJ <= R} / < Q_J : Q_J >_J
+ *
+ * Q_I : Q_J = Tr(Q_I Q_J) = 2 (Qxx_I Qxx_J + Qxy_I Qxy_J).  Bins k = 0 ..
+ * nbins-1 are (k dR, (k+1) dR] and are labelled by their upper edge
+ * R_k = (k+1) dR, as in the paper's formula; distinct pairs only (I != J,
+ * each unordered pair once, which leaves the ratios unchanged).
+ *
+ * One frame at a time (corr_frame); averaging over frames is the caller's
+ * (vmanalyze averages the per-frame C(R) over the window's frames).
+ *
+ * Speed: the cells are sorted into a grid of blocks; a pair of blocks is
+ * skipped when no image of one comes within rmax of the other (so the
+ * pairs beyond rmax in the corners of the box are never looked at), and
+ * every remaining pair uses its exact minimum image.  With rmax = L/2
+ * that is still ~ (pi/4) N^2/2 pairs, done in a flat branch-light loop.
+ *
+ * Summaries: corr_mean_range averages C over the bins whose label lies in
+ * [Rlo, Rhi] (paper: <C_v> over R in [2, 4], i.e. the bins labelled 2, 3, 4);
+ * corr_first_zero is the first zero crossing, linear interpolation between
+ * consecutive labelled points, starting from C(0) = 1. */
+#ifndef VM_CORRELATIONS_H
+#define VM_CORRELATIONS_H
+
+#include "box.h"
+
+typedef struct corr_ws corr_ws_t;
+
+/* Workspace for N cells, bins of width dr up to rmax (nbins = floor(rmax /
+ * dr + 1e-9)).  NULL when out of memory or nbins < 1. */
+corr_ws_t *corr_ws_alloc(int N, double dr, double rmax);
+void corr_ws_free(corr_ws_t *w);
+int corr_nbins(const corr_ws_t *w);
+
+/* Correlations of one frame: positions x, y [N] (wrapped into box b),
+ * velocities vx, vy and Q (Qxx, Qxy); either pair may be NULL, and then
+ * its output is not touched.  cv, cq [nbins] get C_v, C_Q (NaN for an
+ * empty bin or a vanishing normalisation); npairs [nbins] (may be NULL)
+ * the number of pairs in each bin.  rmax must not exceed half the
+ * shorter box side (returns -1 then, else 0). */
+int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,
+               const double *vx, const double *vy, const double *Qxx, const double *Qxy,
+               double *cv, double *cq, double *npairs);
+
+/* Mean of c over the bins labelled R in [Rlo, Rhi] that are not NaN (NaN
+ * when there are none). */
+double corr_mean_range(const double *c, int nbins, double dr, double Rlo, double Rhi);
+
+/* First zero crossing of C(R) (NaN bins skipped, C(0) = 1 prepended), or
+ * NaN when C stays positive. */
+double corr_first_zero(const double *c, int nbins, double dr);
+
+#endif

@@ -1,0 +1,77 @@
+/* velocity.h - cell velocities and the mean cell speed <v>.
+ *
+ * Positions are the cell centroids R_J (frames.h).  A displacement between
+ * two frames a (earlier) and b (later) is the minimum image, in the box of
+ * frame b, of R_J(b) - R_J(a) (geom.h).  This is the true displacement
+ * only if no cell moves half a box or more between the two frames:
+ * frames must be close enough in time for that (vmsim's default, a frame
+ * every 10 time units, moves cells far less than a cell diameter).
+ * Across a Lees-Edwards boundary the image carries the shift gamma Ly, so
+ * a cell leaving through the top and entering at the bottom moves
+ * continuously.  When the strain changes between the two frames (a shear
+ * step, Appendix C), the affine displacement dgamma * y it imposes is
+ * part of the measured displacement.
+ *
+ * Unwrapped trajectories (vel_unwrap) add up the displacements between
+ * consecutive frames, so they follow a cell across any number of boundary
+ * crossings.
+ *
+ * Mean speed (Appendix D):
+ *   <v> = < |R_J(t0 + tau) - R_J(t0)| / tau >  over cells J and origins t0,
+ * with R_J unwrapped.  tau is a whole number L of frame intervals; the
+ * n_t0 origins are the frames k0 + round(i (k1 - L - k0) / (n_t0 - 1)),
+ * i = 0 .. n_t0-1 (all of them when fewer are available).
+ *
+ * Instantaneous velocities (for C_v and the coarse-grained velocity field):
+ *   v_J(t_k) = [R_J(t_{k+1}) - R_J(t_k)] / (t_{k+1} - t_k),
+ * the forward difference to the next frame of the file, or the backward
+ * difference from the previous one for the file's last frame. */
+#ifndef VM_VELOCITY_H
+#define VM_VELOCITY_H
+
+#include "frames.h"
+
+/* Displacements (dx, dy)[N] of n centroids from (xa, ya) to (xb, yb), all
+ * wrapped into the box, minimum image in box b. */
+void vel_displacement(const box_t *b, int n, const double *xa, const double *ya,
+                      const double *xb, const double *yb, double *dx, double *dy);
+
+/* Unwrapped centroids of frames k0..k1: ux, uy [(k1 - k0 + 1) * N], frame
+ * k0 + i at offset i*N; frame k0 is the wrapped centroids themselves.
+ * Leaves frame k1 loaded.  AN_OK or an error with err. */
+int vel_unwrap(frames_t *f, int k0, int k1, double *ux, double *uy, char *err, int errlen);
+
+/* Mean speed over the n origins o[i] with lag L frames, from unwrapped
+ * centroids (as vel_unwrap, frame k0 at offset 0): v[i] is the mean over
+ * cells at origin i; *tau_mean the mean of t(o + L) - t(o). */
+void vel_mean_speed(const frames_t *f, int k0, const double *ux, const double *uy, int n,
+                    const int *o, int L, double *v, double *tau_mean);
+
+/* The n_t0 origins of the window k0..k1 for lag L (see above) into o
+ * [n_t0]; returns how many there are (0 when L > k1 - k0). */
+int vel_origins(int k0, int k1, int L, int n_t0, int *o);
+
+/* Instantaneous velocities, one frame at a time, loading each frame once
+ * when called for k, k+1, k+2, ... */
+typedef struct {
+    int N;
+    int ka, kb;              /* frames held: a (the one asked for), b (its neighbour) */
+    box_t boxa, boxb;
+    double ta, tb;
+    double *cxa, *cya, *Qxxa, *Qxya, *cxb, *cyb, *Qxxb, *Qxyb;
+    /* results of vel_frame for frame ka */
+    double *cx, *cy, *Qxx, *Qxy;   /* point into the a buffers */
+    double *vx, *vy;
+    box_t box;
+    double t;
+} vel_ws_t;
+
+vel_ws_t *vel_ws_alloc(int N);
+void vel_ws_free(vel_ws_t *w);
+
+/* Fill w->cx, cy, Qxx, Qxy, box, t with frame k and w->vx, vy with its
+ * velocities.  Needs at least two frames in the file (AN_EINPUT
+ * otherwise).  The frame left loaded in f is unspecified. */
+int vel_frame(vel_ws_t *w, frames_t *f, int k, char *err, int errlen);
+
+#endif
