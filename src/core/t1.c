@@ -47,8 +47,17 @@ int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, dou
     }
     for (int a = 0; a < m->V; a++) {
         if (w->stamp[a] == pass) continue;
+        /* neighbours in increasing index, so the order does not depend on
+         * where a's CCW list happens to start (it differs after a restart) */
+        int nb[3] = {m->vn[3 * a], m->vn[3 * a + 1], m->vn[3 * a + 2]};
+        for (int i = 1; i < 3; i++)
+            for (int j = i; j > 0 && nb[j] < nb[j - 1]; j--) {
+                int tmp = nb[j];
+                nb[j] = nb[j - 1];
+                nb[j - 1] = tmp;
+            }
         for (int k = 0; k < 3; k++) {
-            int b = m->vn[3 * a + k];
+            int b = nb[k];
             if (b < a || w->stamp[b] == pass) continue;
             double dx = m->x[b] - m->x[a], dy = m->y[b] - m->y[a];
             box_min_image(&m->box, &dx, &dy);

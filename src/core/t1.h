@@ -4,7 +4,7 @@
  * A candidate is flipped (mesh_t1_flip: rotated by 90 degrees about its
  * midpoint, new length new_len) only if that lowers the energy (Eq. 1) and
  * leaves every cell with at least three sides.  Edges are visited in
- * vertex order, and a vertex takes part in at most one T1 per pass, so the
+ * vertex order (a vertex's neighbours by increasing index), and a vertex takes part in at most one T1 per pass, so the
  * pass is deterministic and never flips an edge it has just made. */
 #ifndef VM_T1_H
 #define VM_T1_H

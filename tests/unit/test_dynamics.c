@@ -1,0 +1,229 @@
+/* The nematic equation, neighbourhoods, the T1 pass and the integrator. */
+#include "testlib.h"
+
+#include "sim.h"
+#include "voronoi.h"
+
+#include <stdlib.h>
+
+static char err[256];
+
+/* Eq. 5 under a uniform imposed stress: Q -> lambda D with
+ * 2 |D|^2 lambda^3 - m lambda + beta = 0 ... solved here by bisection. */
+static double fixed_point_lambda(double m, double beta, double D2)
+{
+    /* g(l) = (m - 2 l^2 D2) l - beta, decreasing for m < 0 */
+    double lo = -100, hi = 100;
+    for (int i = 0; i < 200; i++) {
+        double mid = 0.5 * (lo + hi);
+        double g = (m - 2 * mid * mid * D2) * mid - beta;
+        if (g > 0) lo = mid;
+        else hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+static void q_equation_fixed_point_under_uniform_stress(void)
+{
+    int N = 5;
+    nematic_ws_t *w = nematic_ws_alloc(N);
+    /* neighbourhoods: every cell sees all cells (uniform stress anyway) */
+    for (int c = 0; c <= N; c++) w->start[c] = c * N;
+    for (int c = 0; c < N * N; c++) w->list[c] = c % N;
+    double sxx[5], sxy[5], syy[5], qx[5] = {0}, qy[5] = {0}, dx[5], dy[5], area[5];
+    for (int c = 0; c < N; c++) {
+        sxx[c] = 1.7;
+        syy[c] = 0.9;
+        sxy[c] = -0.25;
+        area[c] = 1.0 + c; /* weights must not matter for a uniform stress */
+        qx[c] = 0.01 * c;
+    }
+    double m = -1.0, beta = -1.5, tau = 2.0;
+    double Dxx = 0.5 * (1.7 - 0.9), Dxy = -0.25, D2 = 2 * (Dxx * Dxx + Dxy * Dxy);
+    double lam = fixed_point_lambda(m, beta, D2);
+    for (int pass = 0; pass < 2; pass++) {
+        for (int c = 0; c < N; c++) qx[c] = qy[c] = 0.01 * c;
+        for (int k = 0; k < 40000; k++) {
+            nematic_rhs(w, pass ? area : NULL, m, beta, tau, qx, qy, sxx, sxy, syy, dx, dy);
+            for (int c = 0; c < N; c++) {
+                qx[c] += 0.01 * dx[c];
+                qy[c] += 0.01 * dy[c];
+            }
+        }
+        for (int c = 0; c < N; c++) {
+            CHECK_CLOSE(qx[c], lam * Dxx, 1e-10);
+            CHECK_CLOSE(qy[c], lam * Dxy, 1e-10);
+        }
+        /* the residual of Eq. 5 itself */
+        nematic_rhs(w, pass ? area : NULL, m, beta, tau, qx, qy, sxx, sxy, syy, dx, dy);
+        CHECK(fabs(dx[0]) < 1e-12 && fabs(dy[0]) < 1e-12, "dQ/dt = (%g, %g)", dx[0], dy[0]);
+    }
+    CHECK(lam > 0, "beta < 0 must align Q with the stress, lambda = %g", lam);
+    /* m = +1 without stress: 2 Tr Q^2 = m, so q = sqrt(1/2) */
+    for (int c = 0; c < N; c++) {
+        sxx[c] = syy[c] = sxy[c] = 0;
+        qx[c] = 0.1;
+        qy[c] = 0.05;
+    }
+    for (int k = 0; k < 20000; k++) {
+        nematic_rhs(w, NULL, 1.0, -1.0, 1.0, qx, qy, sxx, sxy, syy, dx, dy);
+        for (int c = 0; c < N; c++) {
+            qx[c] += 0.01 * dx[c];
+            qy[c] += 0.01 * dy[c];
+        }
+    }
+    CHECK_CLOSE(sqrt(2 * (qx[0] * qx[0] + qy[0] * qy[0])), sqrt(0.5), 1e-10);
+    nematic_ws_free(w);
+}
+
+static void neighbourhoods_of_a_hexagonal_tissue(void)
+{
+    mesh_t *m = voronoi_hexagonal(8, 8, 1.0, err, sizeof err);
+    if (!m) return;
+    mech_ws_t *mw = mech_ws_alloc(m->N, m->V);
+    nematic_ws_t *w = nematic_ws_alloc(m->N);
+    mech_update_topology(m, mw);
+    CHECK(nematic_neighbourhood_edges(w, m, mw) == 0, "edges");
+    for (int c = 0; c < m->N; c++) {
+        CHECK(w->start[c + 1] - w->start[c] == 7, "cell %d: %d in its edge neighbourhood", c,
+              w->start[c + 1] - w->start[c]);
+        CHECK(w->list[w->start[c]] == c, "neighbourhood does not start with the cell");
+    }
+    int expect[4] = {1, 7, 19, 37};
+    for (int n = 0; n <= 3; n++) {
+        CHECK(nematic_neighbourhood_radius(w, m, n * R0_HEX) == 0, "radius");
+        for (int c = 0; c < m->N; c++)
+            CHECK(w->start[c + 1] - w->start[c] == expect[n], "n=%d cell %d: %d cells", n, c,
+                  w->start[c + 1] - w->start[c]);
+    }
+    /* under Lees-Edwards strain the disk neighbourhoods are still the same
+     * cells: the shear moves whole rows of the lattice */
+    box_shear_affine(&m->box, 0.37, m->x, m->y, m->V);
+    nematic_neighbourhood_radius(w, m, 1.0);
+    for (int c = 0; c < m->N; c++) {
+        double cnt = w->start[c + 1] - w->start[c];
+        CHECK(cnt >= 3 && cnt <= 7, "sheared, cell %d: %g cells within 1.0", c, cnt);
+    }
+    nematic_ws_free(w);
+    mech_ws_free(mw);
+    mesh_free(m);
+}
+
+static double total_energy(mesh_t *m, const mech_params_t *p)
+{
+    double e = 0;
+    for (int c = 0; c < m->N; c++) e += t1_cell_energy(m, p, c);
+    return e;
+}
+
+static void t1_pass_lowers_energy_and_keeps_invariants(void)
+{
+    /* the raw Voronoi tissue has many short edges; a generous threshold
+     * makes many candidates */
+    mesh_t *m = voronoi_random(400, 21, err, sizeof err);
+    if (!m) return;
+    t1_ws_t *w = t1_ws_alloc(m->V);
+    mech_params_t p = {1.0, 1.0, 0.1, -0.5};
+    double e0 = total_energy(m, &p);
+    int flips = t1_pass(w, m, &p, 0.08, 0.09);
+    double e1 = total_energy(m, &p);
+    CHECK(flips > 0, "no flips");
+    CHECK(w->refused_energy > 0, "no candidate was refused: the energy test is not exercised");
+    CHECK(e1 < e0, "energy went from %.12g to %.12g", e0, e1);
+    CHECK(mesh_check(m, 1e-9, err, sizeof err) == 0, "%s", err);
+    /* a second pass with the same threshold only lowers it further */
+    t1_pass(w, m, &p, 0.08, 0.09);
+    CHECK(total_energy(m, &p) <= e1, "second pass raised the energy");
+    CHECK(mesh_check(m, 1e-9, err, sizeof err) == 0, "%s", err);
+    for (int c = 0; c < m->N; c++) CHECK(m->nv[c] >= 3, "cell %d has %d sides", c, m->nv[c]);
+    t1_ws_free(w);
+    mesh_free(m);
+}
+
+static void each_accepted_flip_lowers_energy(void)
+{
+    mesh_t *m = voronoi_random(200, 5, err, sizeof err);
+    if (!m) return;
+    mech_params_t p = {1.0, 1.0, 0.1, -0.5};
+    int accepted = 0, refused = 0;
+    /* flip edge by edge with a threshold of 0.1, comparing energies here */
+    for (int a = 0; a < m->V; a++)
+        for (int k = 0; k < 3; k++) {
+            int b = m->vn[3 * a + k];
+            double dx = m->x[b] - m->x[a], dy = m->y[b] - m->y[a];
+            box_min_image(&m->box, &dx, &dy);
+            if (b < a || hypot(dx, dy) > 0.1) continue;
+            t1_ws_t *w = t1_ws_alloc(m->V);
+            mesh_t *copy = mesh_alloc(m->N, m->V);
+            mesh_copy(copy, m);
+            double e0 = total_energy(m, &p);
+            int f = t1_pass(w, copy, &p, 0.1, 0.11);
+            if (f >= 1) {
+                CHECK(total_energy(copy, &p) < e0, "a pass of %d flips raised the energy", f);
+                accepted++;
+            } else {
+                refused++;
+            }
+            mesh_free(copy);
+            t1_ws_free(w);
+        }
+    CHECK(accepted > 0, "no accepted flip");
+    mesh_free(m);
+    (void)refused;
+}
+
+static void long_active_run_keeps_invariants(void)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = 150;
+    p.alpha = p.beta = -sqrt(2.6);
+    p.init_lloyd = 2;
+    mesh_t *m = voronoi_random_lloyd(p.N, 3, 2, err, sizeof err);
+    if (!m) return;
+    sim_t *s = sim_create(&p, m, NULL, NULL, 0.0, 0);
+    long rs;
+    CHECK(sim_relax(s, 1e-6, 5000, &rs, err, sizeof err) == 0, "relax: %s", err);
+    int rc = 0;
+    for (int k = 0; k < 6000 && rc == 0; k++) {
+        rc = sim_step(s, err, sizeof err);
+        if (k % 1000 == 999) {
+            int ok = mesh_check(s->m, 1e-9, err, sizeof err);
+            CHECK(ok == 0, "step %d: %s", k, err);
+            if (ok) break;
+        }
+    }
+    CHECK(rc == 0, "%s", err);
+    CHECK(sim_t1_count(s) > 0, "no T1 in 6000 active steps at alpha beta = 2.6");
+    double row[SIM_NSERIES];
+    sim_observe(s, row, err, sizeof err);
+    CHECK(row[1] > 0.3, "no nematic order after t = 120 at alpha beta = 2.6: q = %g", row[1]);
+    sim_free(s);
+}
+
+static void nan_is_reported_with_step_and_cell(void)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = 50;
+    p.inject_nan_step = 3;
+    mesh_t *m = voronoi_random(50, 1, err, sizeof err);
+    if (!m) return;
+    sim_t *s = sim_create(&p, m, NULL, NULL, 0.0, 0);
+    int rc = 0, k;
+    for (k = 0; k < 10 && rc == 0; k++) rc = sim_step(s, err, sizeof err);
+    CHECK(rc == SIM_ENUMERIC, "rc = %d", rc);
+    CHECK(strstr(err, "step 3") && strstr(err, "cell"), "message: %s", err);
+    sim_free(s);
+}
+
+int main(void)
+{
+    RUN(q_equation_fixed_point_under_uniform_stress);
+    RUN(neighbourhoods_of_a_hexagonal_tissue);
+    RUN(t1_pass_lowers_energy_and_keeps_invariants);
+    RUN(each_accepted_flip_lowers_energy);
+    RUN(long_active_run_keeps_invariants);
+    RUN(nan_is_reported_with_step_and_cell);
+    TESTS_DONE();
+}

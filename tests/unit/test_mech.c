@@ -1,0 +1,208 @@
+/* Mechanics against independent routes: finite differences of the energy,
+ * Eq. 3's edge form of the active force, the closed-form stress of a
+ * stretched hexagonal tissue (Appendix A). */
+#include "testlib.h"
+
+#include "mech.h"
+#include "voronoi.h"
+
+#include <stdlib.h>
+
+static char err[256];
+
+static double energy_of(mesh_t *m, mech_ws_t *w, const mech_params_t *p)
+{
+    mech_geometry(m, w);
+    return mech_energy(w, p);
+}
+
+static void passive_forces_match_finite_differences(void)
+{
+    mesh_t *m = voronoi_random(60, 9, err, sizeof err);
+    CHECK(m != NULL, "%s", err);
+    if (!m) return;
+    mech_ws_t *w = mech_ws_alloc(m->N, m->V);
+    double *fx = malloc(sizeof(double) * m->V), *fy = malloc(sizeof(double) * m->V);
+    mech_params_t p = {1.0, 1.0, 0.1, -0.5};
+    /* also a floppy-regime parameter set, where tensions change sign */
+    mech_params_t p2 = {1.3, 0.9, 0.7, 4.1};
+    const mech_params_t *ps[2] = {&p, &p2};
+    for (int s = 0; s < 2; s++) {
+        mech_geometry(m, w);
+        mech_forces(m, w, ps[s], 0.0, NULL, NULL, fx, fy);
+        double h = 1e-6, worst = 0.0, fscale = 0.0;
+        for (int v = 0; v < m->V; v++) {
+            double f = hypot(fx[v], fy[v]);
+            if (f > fscale) fscale = f;
+        }
+        for (int v = 0; v < m->V; v++) {
+            double x0 = m->x[v], y0 = m->y[v];
+            m->x[v] = x0 + h;
+            double ep = energy_of(m, w, ps[s]);
+            m->x[v] = x0 - h;
+            double em = energy_of(m, w, ps[s]);
+            m->x[v] = x0;
+            m->y[v] = y0 + h;
+            double eq = energy_of(m, w, ps[s]);
+            m->y[v] = y0 - h;
+            double en = energy_of(m, w, ps[s]);
+            m->y[v] = y0;
+            double gx = -(ep - em) / (2 * h), gy = -(eq - en) / (2 * h);
+            double d = hypot(gx - fx[v], gy - fy[v]);
+            if (d > worst) worst = d;
+        }
+        CHECK(fscale > 0.1, "forces too small for a meaningful test: %g", fscale);
+        CHECK(worst / fscale < 1e-6, "parameter set %d: force vs -dE/dr relative error %g", s,
+              worst / fscale);
+    }
+    free(fx);
+    free(fy);
+    mech_ws_free(w);
+    mesh_free(m);
+}
+
+static void uniform_active_stress_exerts_no_force(void)
+{
+    mesh_t *m = voronoi_random(80, 2, err, sizeof err);
+    if (!m) return;
+    mech_ws_t *w = mech_ws_alloc(m->N, m->V);
+    double *fx = malloc(sizeof(double) * m->V), *fy = malloc(sizeof(double) * m->V);
+    double *qx = malloc(sizeof(double) * m->N), *qy = malloc(sizeof(double) * m->N);
+    for (int c = 0; c < m->N; c++) {
+        qx[c] = 0.31;
+        qy[c] = -0.17;
+    }
+    mech_params_t p = {0.0, 1.0, 0.0, 0.0}; /* no passive forces */
+    mech_geometry(m, w);
+    mech_forces(m, w, &p, -1.7, qx, qy, fx, fy);
+    double worst = 0;
+    for (int v = 0; v < m->V; v++)
+        if (hypot(fx[v], fy[v]) > worst) worst = hypot(fx[v], fy[v]);
+    CHECK(worst < 1e-13, "uniform active stress gives force %g", worst);
+    free(fx);
+    free(fy);
+    free(qx);
+    free(qy);
+    mech_ws_free(w);
+    mesh_free(m);
+}
+
+/* Eq. 3: f_i = -1/2 sum_e l_e (sigma_J - sigma_I) . n_e, n_e from J to I */
+static void active_force_equals_edge_form(void)
+{
+    mesh_t *m = voronoi_random(80, 3, err, sizeof err);
+    if (!m) return;
+    mech_ws_t *w = mech_ws_alloc(m->N, m->V);
+    double *fx = malloc(sizeof(double) * m->V), *fy = malloc(sizeof(double) * m->V);
+    double *qx = malloc(sizeof(double) * m->N), *qy = malloc(sizeof(double) * m->N);
+    for (int c = 0; c < m->N; c++) {
+        qx[c] = sin(1.3 * c + 0.2);
+        qy[c] = cos(0.7 * c * c + 1.0);
+    }
+    double alpha = -1.3;
+    mech_params_t p = {0.0, 1.0, 0.0, 0.0};
+    mech_geometry(m, w);
+    mech_forces(m, w, &p, alpha, qx, qy, fx, fy);
+    double worst = 0, scale = 0;
+    for (int i = 0; i < m->V; i++) {
+        double gx = 0, gy = 0;
+        for (int k = 0; k < 3; k++) {
+            int j = m->vn[3 * i + k];
+            int J = m->vc[3 * i + k];           /* left of i -> j */
+            int I = m->vc[3 * i + (k + 2) % 3]; /* right of i -> j */
+            double dx = m->x[j] - m->x[i], dy = m->y[j] - m->y[i];
+            box_min_image(&m->box, &dx, &dy);
+            /* l_e n_e = (dy, -dx): the right-hand normal, from J to I */
+            double sxx = alpha * (qx[J] - qx[I]), sxy = alpha * (qy[J] - qy[I]);
+            double syy = -sxx;
+            gx += -0.5 * (sxx * dy + sxy * (-dx));
+            gy += -0.5 * (sxy * dy + syy * (-dx));
+        }
+        double d = hypot(gx - fx[i], gy - fy[i]);
+        if (d > worst) worst = d;
+        if (hypot(gx, gy) > scale) scale = hypot(gx, gy);
+    }
+    CHECK(scale > 0.1, "active forces too small to test: %g", scale);
+    CHECK(worst < 1e-12 * (1 + scale), "edge form and cell form differ by %g", worst);
+    free(fx);
+    free(fy);
+    free(qx);
+    free(qy);
+    mech_ws_free(w);
+    mesh_free(m);
+}
+
+static void stretch(mesh_t *m, double lx, double ly)
+{
+    m->box = box_make(m->box.Lx * lx, m->box.Ly * ly, 0.0);
+    for (int v = 0; v < m->V; v++) {
+        m->x[v] *= lx;
+        m->y[v] *= ly;
+    }
+}
+
+static void hexagon_stress_matches_closed_form(void)
+{
+    double lams[3] = {1.0, 1.1, 0.87};
+    for (int t = 0; t < 3; t++) {
+        mesh_t *m = voronoi_hexagonal(6, 4, 1.0, err, sizeof err);
+        CHECK(m != NULL, "%s", err);
+        if (!m) return;
+        double lx = lams[t], ly = 1.0 / lams[t];
+        stretch(m, lx, ly);
+        mech_ws_t *w = mech_ws_alloc(m->N, m->V);
+        double *sxx = malloc(sizeof(double) * m->N), *sxy = malloc(sizeof(double) * m->N),
+               *syy = malloc(sizeof(double) * m->N);
+        mech_params_t p = {1.0, 0.9, 0.1, -0.5}; /* A0 != A: a pressure term too */
+        mech_update_topology(m, w);
+        mech_geometry(m, w);
+        mech_elastic_stress(m, w, &p, sxx, sxy, syy);
+        double a = sqrt(2.0 / (3.0 * sqrt(3.0))); /* side of the unit hexagon */
+        double R = sqrt(lx * lx + 3 * ly * ly);
+        double P = a * (2 * lx + 2 * R), A = 1.0;
+        double Sxx = lx / R - 0.5;
+        double iso = p.Ka * (A - p.A0) + p.Kp * P * (P - p.P0) / (2 * A);
+        double aniso = p.Kp * P * (P - p.P0) / A;
+        for (int c = 0; c < m->N; c++) {
+            CHECK_CLOSE(w->perim[c], P, 1e-12);
+            CHECK_CLOSE(sxx[c], iso + aniso * Sxx, 1e-12);
+            CHECK_CLOSE(syy[c], iso - aniso * Sxx, 1e-12);
+            CHECK(fabs(sxy[c]) < 1e-12, "sxy = %g", sxy[c]);
+            double Sx, Sy;
+            mech_shape_tensor(w, c, m->nv[c], &Sx, &Sy);
+            CHECK_CLOSE(Sx, Sxx, 1e-12);
+            CHECK(fabs(Sy) < 1e-12, "Sxy = %g", Sy);
+        }
+        /* every edge carries T = 2 Kp (P - P0) */
+        CHECK_CLOSE(mech_mean_tension(m, w, &p), 2 * p.Kp * (P - p.P0), 1e-12);
+        free(sxx);
+        free(sxy);
+        free(syy);
+        mech_ws_free(w);
+        mesh_free(m);
+    }
+}
+
+static void energy_is_sum_over_cells(void)
+{
+    mesh_t *m = voronoi_hexagonal(4, 4, 1.2, err, sizeof err);
+    if (!m) return;
+    mech_ws_t *w = mech_ws_alloc(m->N, m->V);
+    mech_params_t p = {2.0, 1.0, 0.3, 1.0};
+    mech_geometry(m, w);
+    double P = sqrt(8 * sqrt(3.0) * 1.2);
+    double e1 = 0.5 * (2.0 * 0.2 * 0.2 + 0.3 * (P - 1.0) * (P - 1.0));
+    CHECK_CLOSE(mech_energy(w, &p), 16 * e1, 1e-12);
+    mech_ws_free(w);
+    mesh_free(m);
+}
+
+int main(void)
+{
+    RUN(passive_forces_match_finite_differences);
+    RUN(uniform_active_stress_exerts_no_force);
+    RUN(active_force_equals_edge_form);
+    RUN(hexagon_stress_matches_closed_form);
+    RUN(energy_is_sum_over_cells);
+    TESTS_DONE();
+}
