@@ -31,8 +31,10 @@
 #   $(FIG_DIR)/fig2.pdf, fig2.png
 #
 # Regression tolerance: none (exact).  The solver uses only +, -, *, / and
-# sqrt, all correctly rounded in IEEE arithmetic, and GSL's Brent iteration
-# is deterministic, so the printed digits are the same on every machine.
+# sqrt, all correctly rounded in IEEE arithmetic (and -ffp-contract=off), and
+# GSL's Brent iteration is deterministic, so the printed digits do not depend
+# on the machine or the optimisation level (the SAN=1 build, at -O1, matches
+# the -O2 reference exactly).
 
 include recipes/common.mk
 
