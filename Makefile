@@ -70,3 +70,4 @@ clean:
 	rm -rf build bin
 
 -include $(wildcard recipes/*.mk)
+.SECONDARY:

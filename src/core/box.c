@@ -26,7 +26,7 @@ void box_min_image_far(const box_t *b, double *dx, double *dy)
     *dx -= b->Lx * floor(*dx / b->Lx + 0.5);
 }
 
-void box_wrap(const box_t *b, double *x, double *y)
+void box_wrap_far(const box_t *b, double *x, double *y)
 {
     double ny = floor(*y / b->Ly);
     *y -= ny * b->Ly;

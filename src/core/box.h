@@ -38,7 +38,13 @@ void box_min_image_far(const box_t *b, double *dx, double *dy);
 
 /* Map a point into [0,Lx) x [0,Ly), crossing the y boundary with the
  * Lees-Edwards shift.  Works for any distance outside the box. */
-void box_wrap(const box_t *b, double *x, double *y);
+void box_wrap_far(const box_t *b, double *x, double *y);
+static inline void box_wrap(const box_t *b, double *x, double *y)
+{
+    /* nearly every vertex stays inside during a step */
+    if (*x >= 0.0 && *x < b->Lx && *y >= 0.0 && *y < b->Ly) return;
+    box_wrap_far(b, x, y);
+}
 
 /* Affine simple shear by dgamma of a set of wrapped points: x += dgamma*y,
  * gamma += dgamma, then re-wrap.  Preserves every minimum-image edge
