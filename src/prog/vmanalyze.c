@@ -1,0 +1,1102 @@
+/* vmanalyze - measurements on vmsim trajectories, as gnuplot-ready TSV.
+ *
+ *   bin/vmanalyze COMMAND FILE.h5 [key=value ...]
+ *   bin/vmanalyze --help | COMMAND --help
+ *
+ * Commands: obs, velocity, t1rate, corr, defects, field, snapshot (and
+ * synth, which writes a synthetic trajectory with known answers).  Each
+ * writes TSV to stdout: '#' comment lines (the command, units), one header
+ * line naming every column, then rows.  The whole output is produced
+ * before any of it is written, so a failing command writes nothing.
+ * Exit status: 0 ok, 2 bad input (one line on stderr naming the key or
+ * dataset), 1 any other failure.
+ *
+ * The measurements themselves are the analysis library (src/analysis/);
+ * this file parses keys, runs the library over the frames and prints. */
+#include "coarse.h"
+#include "correlations.h"
+#include "defects.h"
+#include "frames.h"
+#include "observables.h"
+#include "snapshot.h"
+#include "stats.h"
+#include "synth.h"
+#include "t1rate.h"
+#include "velocity.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define ERRLEN 512
+#define MAXKV 64
+
+typedef struct {
+    const char *key, *def, *help;
+} key_t_;
+
+typedef struct {
+    const char *file;
+    int n;
+    const char *key[MAXKV], *val[MAXKV];
+    int argc;
+    char **argv;
+} args_t;
+
+typedef struct cmd cmd_t;
+struct cmd {
+    const char *name, *summary;
+    const key_t_ *keys;
+    const char *columns;   /* for --help */
+    int (*run)(const args_t *a, FILE *out, char *err, int errlen);
+};
+
+/* ---- key access ---------------------------------------------------- */
+
+static const char *raw(const args_t *a, const char *key)
+{
+    for (int i = 0; i < a->n; i++)
+        if (strcmp(a->key[i], key) == 0) return a->val[i];
+    return NULL;
+}
+
+/* A number: *has = 0 when the key is absent (v keeps the default). */
+static int get_double(const args_t *a, const char *key, double def, int *has, double *v, char *err,
+                      int errlen)
+{
+    const char *s = raw(a, key);
+    if (has) *has = s != NULL;
+    *v = def;
+    if (!s) return AN_OK;
+    char *end;
+    errno = 0;
+    double d = strtod(s, &end);
+    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(d)) {
+        snprintf(err, (size_t)errlen, "%s: '%s' is not a finite number", key, s);
+        return AN_EINPUT;
+    }
+    *v = d;
+    return AN_OK;
+}
+
+static int get_long(const args_t *a, const char *key, long def, long lo, long hi, long *v,
+                    char *err, int errlen)
+{
+    const char *s = raw(a, key);
+    *v = def;
+    if (!s) return AN_OK;
+    char *end;
+    errno = 0;
+    long d = strtol(s, &end, 10);
+    if (end == s || *end != '\0' || errno == ERANGE) {
+        snprintf(err, (size_t)errlen, "%s: '%s' is not an integer", key, s);
+        return AN_EINPUT;
+    }
+    if (d < lo || d > hi) {
+        snprintf(err, (size_t)errlen, "%s: %ld is out of range [%ld, %ld]", key, d, lo, hi);
+        return AN_EINPUT;
+    }
+    *v = d;
+    return AN_OK;
+}
+
+static int get_int(const args_t *a, const char *key, int def, int lo, int hi, int *v, char *err,
+                   int errlen)
+{
+    long l;
+    int rc = get_long(a, key, def, lo, hi, &l, err, errlen);
+    *v = (int)l;
+    return rc;
+}
+
+static int get_positive(const args_t *a, const char *key, double def, double *v, char *err,
+                        int errlen)
+{
+    int rc = get_double(a, key, def, NULL, v, err, errlen);
+    if (!rc && !(*v > 0)) {
+        snprintf(err, (size_t)errlen, "%s: must be positive", key);
+        return AN_EINPUT;
+    }
+    return rc;
+}
+
+/* ---- output helpers ------------------------------------------------ */
+
+static void print_command(const args_t *a, FILE *out)
+{
+    fprintf(out, "# vmanalyze");
+    for (int i = 1; i < a->argc; i++) fprintf(out, " %s", a->argv[i]);
+    fprintf(out, "\n");
+}
+
+static void pr(FILE *out, double v, int last)
+{
+    fprintf(out, "%.10g%c", v, last ? '\n' : '\t');
+}
+
+/* Open the file and find the window's frames. */
+static int open_window(const args_t *a, unsigned need, frames_t **f, int *k0, int *k1, char *err,
+                       int errlen)
+{
+    double from, to;
+    int hf, ht, rc;
+    if ((rc = get_double(a, "from", 0, &hf, &from, err, errlen)) ||
+        (rc = get_double(a, "to", 0, &ht, &to, err, errlen)))
+        return rc;
+    if ((rc = frames_open(a->file, need, f, err, errlen))) return rc;
+    if ((rc = frames_window(*f, hf, from, ht, to, k0, k1, err, errlen))) {
+        frames_close(*f);
+        *f = NULL;
+    }
+    return rc;
+}
+
+/* ---- obs ----------------------------------------------------------- */
+
+static const key_t_ obs_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"mean", "0", "1: one row of window means with block standard errors"},
+    {"blocks", "10", "number of contiguous blocks for the standard errors (mean=1)"},
+    {NULL, NULL, NULL},
+};
+
+#define NOBS 7
+static const char *const obs_names[NOBS] = {"q",            "s",        "shape_index", "tension",
+                                            "dev_sigma_el", "sigma_xy", "energy"};
+
+static void obs_values(const obs_t *o, double *v)
+{
+    v[0] = o->q;
+    v[1] = o->s;
+    v[2] = o->shape_index;
+    v[3] = o->tension;
+    v[4] = o->dev_sigma_el;
+    v[5] = o->sigma_xy;
+    v[6] = o->energy;
+}
+
+static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int mean, blocks, k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = get_int(a, "mean", 0, 0, 1, &mean, err, errlen)) ||
+        (rc = get_int(a, "blocks", 10, 1, 1000000, &blocks, err, errlen)))
+        return rc;
+    if ((rc = open_window(a, FRAMES_NEED_T1, &f, &k0, &k1, err, errlen))) return rc;
+    mech_params_t mp;
+    double alpha;
+    obs_ws_t *w = NULL;
+    double *series = NULL;
+    int nf = k1 - k0 + 1;
+    if ((rc = frames_params(f, &mp, &alpha, err, errlen))) goto done;
+    w = obs_ws_alloc(f->N, f->V);
+    series = malloc(sizeof(double) * NOBS * (size_t)nf);
+    if (!w || !series) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    print_command(a, out);
+    fprintf(out, "# lengths in sqrt(A0), stresses in Ka A0, energy in Ka A0^2 (sum over cells), "
+                 "time in nu/(Ka A0)\n");
+    if (!mean)
+        fprintf(out, "time\tgamma\tq\ts\tshape_index\ttension\tdev_sigma_el\tsigma_xy\tenergy\t"
+                     "t1_count\n");
+    for (int k = k0; k <= k1; k++) {
+        obs_t o;
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        char e2[256];
+        if ((rc = obs_compute(w, f->m, f->Qxx, f->Qxy, &mp, alpha, &o, e2, sizeof e2))) {
+            snprintf(err, (size_t)errlen, "frame %d: %s", k, e2);
+            goto done;
+        }
+        double *v = series + (size_t)NOBS * (k - k0);
+        obs_values(&o, v);
+        if (!mean) {
+            pr(out, f->t, 0);
+            pr(out, o.gamma, 0);
+            for (int i = 0; i < NOBS; i++) pr(out, v[i], 0);
+            fprintf(out, "%lld\n", f->t1[k]);
+        }
+    }
+    if (mean) {
+        double *x = malloc(sizeof(double) * (size_t)nf);
+        if (!x) {
+            snprintf(err, (size_t)errlen, "out of memory");
+            rc = AN_EFAIL;
+            goto done;
+        }
+        int used = 0;
+        double m[NOBS], se[NOBS];
+        for (int i = 0; i < NOBS; i++) {
+            for (int k = 0; k < nf; k++) x[k] = series[(size_t)NOBS * k + i];
+            stats_block_mean(x, nf, blocks, &m[i], &se[i], &used);
+        }
+        free(x);
+        fprintf(out, "# means over the window; *_se: standard error from the scatter of %d "
+                     "contiguous block means (NaN for one block)\n",
+                used);
+        fprintf(out, "from\tto\tframes\tblocks");
+        for (int i = 0; i < NOBS; i++) fprintf(out, "\t%s\t%s_se", obs_names[i], obs_names[i]);
+        fprintf(out, "\n");
+        fprintf(out, "%.10g\t%.10g\t%d\t%d", f->time[k0], f->time[k1], nf, used);
+        for (int i = 0; i < NOBS; i++) fprintf(out, "\t%.10g\t%.10g", m[i], se[i]);
+        fprintf(out, "\n");
+    }
+    rc = AN_OK;
+done:
+    free(series);
+    obs_ws_free(w);
+    frames_close(f);
+    return rc;
+}
+
+/* ---- velocity ------------------------------------------------------ */
+
+static const key_t_ velocity_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"tau", "one frame interval", "lag tau; must be a whole number of frame intervals"},
+    {"n_t0", "10", "number of evenly spaced origins t0 in [from, to - tau]"},
+    {"series", "0", "1: <v> over cells for every origin frame instead of the window mean"},
+    {NULL, NULL, NULL},
+};
+
+/* Lag in frames for tau over the window's mean frame interval. */
+static int lag_frames(const frames_t *f, int k0, int k1, int has_tau, double tau, int *L,
+                      char *err, int errlen)
+{
+    if (k1 <= k0) {
+        snprintf(err, (size_t)errlen, "from: the window holds one frame; a lag needs two");
+        return AN_EINPUT;
+    }
+    double step = (f->time[k1] - f->time[k0]) / (k1 - k0);
+    if (!has_tau) {
+        *L = 1;
+        return AN_OK;
+    }
+    double l = tau / step;
+    long Ll = (long)floor(l + 0.5);
+    if (Ll < 1 || fabs(l - (double)Ll) > 0.01) {
+        snprintf(err, (size_t)errlen, "tau: %g is not a whole number of frame intervals (%g)",
+                 tau, step);
+        return AN_EINPUT;
+    }
+    if (Ll > k1 - k0) {
+        snprintf(err, (size_t)errlen, "tau: %g is longer than the window (%g)", tau,
+                 f->time[k1] - f->time[k0]);
+        return AN_EINPUT;
+    }
+    *L = (int)Ll;
+    return AN_OK;
+}
+
+static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int n_t0, series, k0, k1, L, rc, htau;
+    double tau;
+    frames_t *f = NULL;
+    if ((rc = get_int(a, "n_t0", 10, 1, 1000000, &n_t0, err, errlen)) ||
+        (rc = get_int(a, "series", 0, 0, 1, &series, err, errlen)) ||
+        (rc = get_double(a, "tau", 0, &htau, &tau, err, errlen)))
+        return rc;
+    if (htau && !(tau > 0)) {
+        snprintf(err, (size_t)errlen, "tau: must be positive");
+        return AN_EINPUT;
+    }
+    if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    double *ux = NULL, *uy = NULL, *v = NULL;
+    int *o = NULL;
+    if ((rc = lag_frames(f, k0, k1, htau, tau, &L, err, errlen))) goto done;
+    size_t nf = (size_t)(k1 - k0 + 1);
+    ux = malloc(sizeof(double) * nf * (size_t)f->N);
+    uy = malloc(sizeof(double) * nf * (size_t)f->N);
+    int nmax = series ? (int)nf : n_t0;
+    o = malloc(sizeof(int) * (size_t)nmax);
+    v = malloc(sizeof(double) * (size_t)nmax);
+    if (!ux || !uy || !o || !v) {
+        snprintf(err, (size_t)errlen, "out of memory (unwrapped trajectories of %zu frames)", nf);
+        rc = AN_EFAIL;
+        goto done;
+    }
+    if ((rc = vel_unwrap(f, k0, k1, ux, uy, err, errlen))) goto done;
+    int n = vel_origins(k0, k1, L, nmax, o);
+    double taum;
+    vel_mean_speed(f, k0, ux, uy, n, o, L, v, &taum);
+    print_command(a, out);
+    fprintf(out, "# <v> = <|R_J(t0 + tau) - R_J(t0)| / tau> over cells J (and origins t0), R_J "
+                 "the unwrapped centroid; lengths in sqrt(A0), time in nu/(Ka A0)\n");
+    if (series) {
+        fprintf(out, "t0\ttau\tv\n");
+        for (int i = 0; i < n; i++) {
+            pr(out, f->time[o[i]], 0);
+            pr(out, f->time[o[i] + L] - f->time[o[i]], 0);
+            pr(out, v[i], 1);
+        }
+    } else {
+        double m, se;
+        stats_mean_se(v, n, &m, &se);
+        fprintf(out, "# v_se: standard error over the origins (NaN for one origin)\n");
+        fprintf(out, "from\tto\ttau\tn_t0\tN\tv\tv_se\n");
+        fprintf(out, "%.10g\t%.10g\t%.10g\t%d\t%d\t%.10g\t%.10g\n", f->time[k0], f->time[k1], taum,
+                n, f->N, m, se);
+    }
+    rc = AN_OK;
+done:
+    free(ux);
+    free(uy);
+    free(o);
+    free(v);
+    frames_close(f);
+    return rc;
+}
+
+/* ---- t1rate -------------------------------------------------------- */
+
+static const key_t_ t1rate_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"series", "0", "1: one row per pair of consecutive frames"},
+    {NULL, NULL, NULL},
+};
+
+static int run_t1rate(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int series, k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = get_int(a, "series", 0, 0, 1, &series, err, errlen))) return rc;
+    if ((rc = open_window(a, FRAMES_NEED_T1, &f, &k0, &k1, err, errlen))) return rc;
+    mech_ws_t *mw = NULL;
+    t1rate_contacts_t *ca = NULL, *cb = NULL;
+    long *fresh = NULL;
+    if (k1 <= k0) {
+        snprintf(err, (size_t)errlen, "from: the window holds one frame; a rate needs two");
+        rc = AN_EINPUT;
+        goto done;
+    }
+    mw = mech_ws_alloc(f->N, f->V);
+    ca = t1rate_contacts_alloc(f->N);
+    cb = t1rate_contacts_alloc(f->N);
+    fresh = calloc((size_t)(k1 - k0 + 1), sizeof(long));
+    if (!mw || !ca || !cb || !fresh) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    long total = 0;
+    for (int k = k0; k <= k1; k++) {
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        t1rate_contacts(cb, f->m, mw);
+        if (k > k0) {
+            fresh[k - k0] = t1rate_new_contacts(ca, cb);
+            total += fresh[k - k0];
+        }
+        t1rate_contacts_t *t = ca;
+        ca = cb;
+        cb = t;
+    }
+    for (int k = k0 + 1; k <= k1; k++)
+        if (f->t1[k] < f->t1[k - 1]) {
+            snprintf(err, (size_t)errlen, "/frames/t1_count: decreases at frame %d", k);
+            rc = AN_EINPUT;
+            goto done;
+        }
+    print_command(a, out);
+    fprintf(out, "# k_T1 = N_T1 / (tau N), N_T1 from /frames/t1_count; new_contacts: cell pairs "
+                 "sharing an edge at the end of an interval but not at its start (one per T1); "
+                 "time in nu/(Ka A0)\n");
+    if (series) {
+        fprintf(out, "t_start\tt_end\tN_T1\tk_T1\tnew_contacts\n");
+        for (int k = k0 + 1; k <= k1; k++) {
+            long long n = f->t1[k] - f->t1[k - 1];
+            double tau = f->time[k] - f->time[k - 1];
+            fprintf(out, "%.10g\t%.10g\t%lld\t%.10g\t%ld\n", f->time[k - 1], f->time[k], n,
+                    t1rate_rate(n, tau, f->N), fresh[k - k0]);
+        }
+    } else {
+        long long n = f->t1[k1] - f->t1[k0];
+        double tau = f->time[k1] - f->time[k0];
+        fprintf(out, "from\tto\ttau\tN\tN_T1\tk_T1\tnew_contacts\n");
+        fprintf(out, "%.10g\t%.10g\t%.10g\t%d\t%lld\t%.10g\t%ld\n", f->time[k0], f->time[k1], tau,
+                f->N, n, t1rate_rate(n, tau, f->N), total);
+    }
+    rc = AN_OK;
+done:
+    free(fresh);
+    t1rate_contacts_free(ca);
+    t1rate_contacts_free(cb);
+    mech_ws_free(mw);
+    frames_close(f);
+    return rc;
+}
+
+/* ---- corr ---------------------------------------------------------- */
+
+static const key_t_ corr_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"every", "1", "use every n-th frame of the window"},
+    {"dr", "1", "bin width dR"},
+    {"rmax", "half the shorter box side", "largest distance (rounded down to whole bins)"},
+    {"Rlo", "2", "<C_v> averages the bins labelled R in [Rlo, Rhi]"},
+    {"Rhi", "4", ""},
+    {"vmin", "5e-4", "<C_v> is set to 0 when <v> is below this"},
+    {"summary", "0", "1: one row (<v>, <C_v>, l_v, l_Q) instead of the table C(R)"},
+    {NULL, NULL, NULL},
+};
+
+static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int every, summary, k0, k1, rc, hrmax;
+    double dr, rmax, Rlo, Rhi, vmin;
+    frames_t *f = NULL;
+    if ((rc = get_int(a, "every", 1, 1, 1000000000, &every, err, errlen)) ||
+        (rc = get_int(a, "summary", 0, 0, 1, &summary, err, errlen)) ||
+        (rc = get_positive(a, "dr", 1.0, &dr, err, errlen)) ||
+        (rc = get_double(a, "rmax", 0, &hrmax, &rmax, err, errlen)) ||
+        (rc = get_double(a, "Rlo", 2.0, NULL, &Rlo, err, errlen)) ||
+        (rc = get_double(a, "Rhi", 4.0, NULL, &Rhi, err, errlen)) ||
+        (rc = get_double(a, "vmin", 5e-4, NULL, &vmin, err, errlen)))
+        return rc;
+    if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    vel_ws_t *vw = NULL;
+    corr_ws_t *cw = NULL;
+    double *cv = NULL, *cq = NULL, *np = NULL, *sv = NULL, *sq = NULL, *sp = NULL;
+    int *nv = NULL, *nq = NULL;
+    if ((rc = frames_load(f, k0, err, errlen))) goto done;
+    double half = 0.5 * fmin(f->m->box.Lx, f->m->box.Ly);
+    if (!hrmax) rmax = floor(half / dr + 1e-9) * dr;
+    if (!(rmax >= dr) || rmax > half * (1 + 1e-12)) {
+        snprintf(err, (size_t)errlen, "rmax: %g must lie between dr = %g and half the box (%g)",
+                 rmax, dr, half);
+        rc = AN_EINPUT;
+        goto done;
+    }
+    vw = vel_ws_alloc(f->N);
+    cw = corr_ws_alloc(f->N, dr, rmax);
+    if (!vw || !cw) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    int nb = corr_nbins(cw);
+    cv = malloc(sizeof(double) * (size_t)nb);
+    cq = malloc(sizeof(double) * (size_t)nb);
+    np = malloc(sizeof(double) * (size_t)nb);
+    sv = calloc((size_t)nb, sizeof(double));
+    sq = calloc((size_t)nb, sizeof(double));
+    sp = calloc((size_t)nb, sizeof(double));
+    nv = calloc((size_t)nb, sizeof(int));
+    nq = calloc((size_t)nb, sizeof(int));
+    if (!cv || !cq || !np || !sv || !sq || !sp || !nv || !nq) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    int nframes = 0;
+    double vsum = 0.0;
+    for (int k = k0; k <= k1; k += every) {
+        if ((rc = vel_frame(vw, f, k, err, errlen))) goto done;
+        if (corr_frame(cw, &vw->box, vw->cx, vw->cy, vw->vx, vw->vy, vw->Qxx, vw->Qxy, cv, cq, np)) {
+            snprintf(err, (size_t)errlen, "rmax: %g exceeds half the box at frame %d", rmax, k);
+            rc = AN_EINPUT;
+            goto done;
+        }
+        for (int b = 0; b < nb; b++) {
+            if (!isnan(cv[b])) sv[b] += cv[b], nv[b]++;
+            if (!isnan(cq[b])) sq[b] += cq[b], nq[b]++;
+            sp[b] += np[b];
+        }
+        double s = 0.0;
+        for (int c = 0; c < f->N; c++) s += sqrt(vw->vx[c] * vw->vx[c] + vw->vy[c] * vw->vy[c]);
+        vsum += s / f->N;
+        nframes++;
+    }
+    for (int b = 0; b < nb; b++) {
+        cv[b] = nv[b] ? sv[b] / nv[b] : NAN;
+        cq[b] = nq[b] ? sq[b] / nq[b] : NAN;
+        np[b] = sp[b] / nframes;
+    }
+    double vmean = vsum / nframes;
+    double cmean = vmean < vmin ? 0.0 : corr_mean_range(cv, nb, dr, Rlo, Rhi);
+    double lv = corr_first_zero(cv, nb, dr), lq = corr_first_zero(cq, nb, dr);
+    print_command(a, out);
+    fprintf(out, "# C(R) over pairs with R - dR < r <= R (minimum-image centroid distance), the "
+                 "per-frame C averaged over %d frames; v_J from consecutive frames; lengths in "
+                 "sqrt(A0)\n",
+            nframes);
+    if (summary) {
+        fprintf(out, "# v: <|v_J|> over cells and frames; Cv_mean: <C_v> over R in [%g, %g] (0 "
+                     "when v < %g); l_v, l_Q: first zero crossings (NaN: none up to rmax)\n",
+                Rlo, Rhi, vmin);
+        fprintf(out, "from\tto\tframes\tv\tCv_mean\tl_v\tl_Q\n");
+        fprintf(out, "%.10g\t%.10g\t%d\t%.10g\t%.10g\t%.10g\t%.10g\n", f->time[k0], f->time[k1],
+                nframes, vmean, cmean, lv, lq);
+    } else {
+        fprintf(out, "R\tC_v\tC_Q\tpairs\n");
+        for (int b = 0; b < nb; b++) {
+            pr(out, (b + 1) * dr, 0);
+            pr(out, cv[b], 0);
+            pr(out, cq[b], 0);
+            pr(out, np[b], 1);
+        }
+        fprintf(out, "# v = %.10g; Cv_mean [%g, %g] = %.10g; l_v = %.10g; l_Q = %.10g\n", vmean,
+                Rlo, Rhi, cmean, lv, lq);
+    }
+    rc = AN_OK;
+done:
+    free(cv);
+    free(cq);
+    free(np);
+    free(sv);
+    free(sq);
+    free(sp);
+    free(nv);
+    free(nq);
+    corr_ws_free(cw);
+    vel_ws_free(vw);
+    frames_close(f);
+    return rc;
+}
+
+/* ---- defects and field --------------------------------------------- */
+
+static const key_t_ defects_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"frame", "(window)", "one frame K instead of a window (negative: from the end)"},
+    {"nx", "25", "grid points along x"},
+    {"ny", "25", "grid points along y"},
+    {"lw", "0.8", "Gaussian kernel width"},
+    {"rcut", "3 lw", "kernel cutoff radius"},
+    {"qth", "0.2", "cells with q_J below this mark candidate grid elements"},
+    {"ktol", "0.05", "|k -+ 1/2| below this is a +-1/2 defect"},
+    {"dmin", "1.5", "same-sign defects closer than this many grid spacings are one"},
+    {"list", "0", "1: every defect (time, x, y, charge) instead of counts per frame"},
+    {NULL, NULL, NULL},
+};
+
+static int grid_keys(const args_t *a, defects_params_t *p, char *err, int errlen)
+{
+    int rc, hrc;
+    defects_params_default(p);
+    if ((rc = get_int(a, "nx", 25, 3, 100000, &p->nx, err, errlen)) ||
+        (rc = get_int(a, "ny", 25, 3, 100000, &p->ny, err, errlen)) ||
+        (rc = get_positive(a, "lw", 0.8, &p->kernel.lw, err, errlen)) ||
+        (rc = get_double(a, "rcut", 0, &hrc, &p->kernel.rcut, err, errlen)))
+        return rc;
+    if (!hrc) p->kernel.rcut = 3.0 * p->kernel.lw;
+    if (!(p->kernel.rcut > 0)) {
+        snprintf(err, (size_t)errlen, "rcut: must be positive");
+        return AN_EINPUT;
+    }
+    return AN_OK;
+}
+
+/* frame=K if given, else the window. */
+static int frames_or_window(const args_t *a, unsigned need, frames_t **f, int *k0, int *k1,
+                            char *err, int errlen)
+{
+    if (!raw(a, "frame")) return open_window(a, need, f, k0, k1, err, errlen);
+    long K;
+    int rc;
+    if ((rc = get_long(a, "frame", -1, -2147483647L, 2147483647L, &K, err, errlen))) return rc;
+    if (raw(a, "from") || raw(a, "to")) {
+        snprintf(err, (size_t)errlen, "frame: give either frame or from/to, not both");
+        return AN_EINPUT;
+    }
+    if ((rc = frames_open(a->file, need, f, err, errlen))) return rc;
+    if ((rc = frames_index(*f, K, k0, err, errlen))) {
+        frames_close(*f);
+        *f = NULL;
+        return rc;
+    }
+    *k1 = *k0;
+    return AN_OK;
+}
+
+static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
+{
+    defects_params_t p;
+    int list, k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = grid_keys(a, &p, err, errlen)) ||
+        (rc = get_double(a, "qth", 0.2, NULL, &p.qth, err, errlen)) ||
+        (rc = get_positive(a, "ktol", 0.05, &p.ktol, err, errlen)) ||
+        (rc = get_double(a, "dmin", 1.5, NULL, &p.dmin, err, errlen)) ||
+        (rc = get_int(a, "list", 0, 0, 1, &list, err, errlen)))
+        return rc;
+    if ((rc = frames_or_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    defects_ws_t *w = defects_ws_alloc(p.nx, p.ny);
+    if (!w) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    print_command(a, out);
+    fprintf(out, "# grid %d x %d, lw %g, rcut %g, qth %g; N_dp = min(N_plus, N_minus); lengths "
+                 "in sqrt(A0)\n",
+            p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
+    fprintf(out, list ? "time\tx\ty\tcharge\n" : "time\tN_plus\tN_minus\tN_dp\n");
+    for (int k = k0; k <= k1; k++) {
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        const defect_t *d;
+        int np, nm;
+        int n = defects_find(w, &p, &f->m->box, f->N, f->cx, f->cy, f->Qxx, f->Qxy, &d, &np, &nm);
+        if (n < 0) {
+            snprintf(err, (size_t)errlen, "out of memory");
+            rc = AN_EFAIL;
+            goto done;
+        }
+        if (list)
+            for (int i = 0; i < n; i++) {
+                pr(out, f->t, 0);
+                pr(out, d[i].x, 0);
+                pr(out, d[i].y, 0);
+                pr(out, d[i].k, 1);
+            }
+        else
+            fprintf(out, "%.10g\t%d\t%d\t%d\n", f->t, np, nm, np < nm ? np : nm);
+    }
+    rc = AN_OK;
+done:
+    defects_ws_free(w);
+    frames_close(f);
+    return rc;
+}
+
+static const key_t_ field_keys[] = {
+    {"frame", "-1", "frame K (negative: from the end)"},
+    {"nx", "25", "grid points along x"},
+    {"ny", "25", "grid points along y"},
+    {"lw", "0.8", "Gaussian kernel width"},
+    {"rcut", "3 lw", "kernel cutoff radius"},
+    {NULL, NULL, NULL},
+};
+
+static int run_field(const args_t *a, FILE *out, char *err, int errlen)
+{
+    defects_params_t p;
+    long K;
+    int k, rc;
+    frames_t *f = NULL;
+    if ((rc = grid_keys(a, &p, err, errlen)) ||
+        (rc = get_long(a, "frame", -1, -2147483647L, 2147483647L, &K, err, errlen)))
+        return rc;
+    if ((rc = frames_open(a->file, 0, &f, err, errlen))) return rc;
+    vel_ws_t *vw = NULL;
+    size_t ng = (size_t)p.nx * p.ny;
+    double *gq = malloc(sizeof(double) * 4 * ng);
+    if ((rc = frames_index(f, K, &k, err, errlen))) goto done;
+    vw = vel_ws_alloc(f->N);
+    if (!vw || !gq) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    const double *cx, *cy, *Qxx, *Qxy;
+    box_t box;
+    double t;
+    int have_v = f->F >= 2;
+    if (have_v) {
+        if ((rc = vel_frame(vw, f, k, err, errlen))) goto done;
+        cx = vw->cx, cy = vw->cy, Qxx = vw->Qxx, Qxy = vw->Qxy, box = vw->box, t = vw->t;
+    } else {
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        cx = f->cx, cy = f->cy, Qxx = f->Qxx, Qxy = f->Qxy, box = f->m->box, t = f->t;
+    }
+    double *gx = gq, *gy = gq + ng, *gvx = gq + 2 * ng, *gvy = gq + 3 * ng;
+    cg_grid(&p.kernel, &box, f->N, cx, cy, Qxx, Qxy, p.nx, p.ny, gx, gy);
+    if (have_v) cg_grid(&p.kernel, &box, f->N, cx, cy, vw->vx, vw->vy, p.nx, p.ny, gvx, gvy);
+    print_command(a, out);
+    fprintf(out, "# frame %d, t = %.10g; Gaussian coarse-graining (lw %g, rcut %g) on a %d x %d "
+                 "grid; q = sqrt(Tr Q^2), theta = director angle (rad); v from consecutive "
+                 "frames (NaN with one frame); a blank line ends each grid row\n",
+            k, t, p.kernel.lw, p.kernel.rcut, p.nx, p.ny);
+    fprintf(out, "x\ty\tQxx\tQxy\tq\ttheta\tvx\tvy\n");
+    for (int j = 0; j < p.ny; j++) {
+        for (int i = 0; i < p.nx; i++) {
+            size_t g = (size_t)j * p.nx + i;
+            pr(out, (i + 0.5) * box.Lx / p.nx, 0);
+            pr(out, (j + 0.5) * box.Ly / p.ny, 0);
+            pr(out, gx[g], 0);
+            pr(out, gy[g], 0);
+            pr(out, sqrt(2.0 * (gx[g] * gx[g] + gy[g] * gy[g])), 0);
+            pr(out, obs_angle(gx[g], gy[g]), 0);
+            pr(out, have_v ? gvx[g] : NAN, 0);
+            pr(out, have_v ? gvy[g] : NAN, 1);
+        }
+        if (j + 1 < p.ny) fprintf(out, "\n");
+    }
+    rc = AN_OK;
+done:
+    free(gq);
+    vel_ws_free(vw);
+    frames_close(f);
+    return rc;
+}
+
+/* ---- snapshot ------------------------------------------------------ */
+
+static const key_t_ snapshot_keys[] = {
+    {"frame", "-1", "frame K (negative: from the end)"},
+    {"cols", "", "extra per-cell columns, comma-separated (see below)"},
+    {"centroids", "0", "1: one row per cell at its centroid instead of polygons"},
+    {NULL, NULL, NULL},
+};
+
+#define MAXCOLS 32
+enum { COL_VX = 1000, COL_VY, COL_SPEED };
+
+static int parse_cols(const char *s, int *idx, const char **names, int *n, int *need_v,
+                      int *need_p, char *err, int errlen)
+{
+    *n = 0;
+    *need_v = *need_p = 0;
+    static char buf[1024];
+    snprintf(buf, sizeof buf, "%s", s);
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        if (*n >= MAXCOLS) {
+            snprintf(err, (size_t)errlen, "cols: more than %d columns", MAXCOLS);
+            return AN_EINPUT;
+        }
+        int q = obs_cell_index(tok);
+        if (q < 0) {
+            if (strcmp(tok, "vx") == 0) q = COL_VX;
+            else if (strcmp(tok, "vy") == 0) q = COL_VY;
+            else if (strcmp(tok, "speed") == 0) q = COL_SPEED;
+            else {
+                snprintf(err, (size_t)errlen, "cols: unknown quantity '%s' (see vmanalyze snapshot "
+                                              "--help)",
+                         tok);
+                return AN_EINPUT;
+            }
+            *need_v = 1;
+        }
+        const char *stress[] = {"sxx", "sxy", "syy", "dev_sxx", "dev_sigma", "pressure",
+                                "sigma_xy"};
+        for (int i = 0; i < 7; i++)
+            if (strcmp(tok, stress[i]) == 0) *need_p = 1;
+        idx[*n] = q;
+        names[*n] = tok;
+        (*n)++;
+    }
+    return AN_OK;
+}
+
+static int run_snapshot(const args_t *a, FILE *out, char *err, int errlen)
+{
+    long K;
+    int k, rc, centroids, idx[MAXCOLS], ncol, need_v, need_p;
+    const char *names[MAXCOLS];
+    const char *cols = raw(a, "cols") ? raw(a, "cols") : "";
+    frames_t *f = NULL;
+    if ((rc = get_long(a, "frame", -1, -2147483647L, 2147483647L, &K, err, errlen)) ||
+        (rc = get_int(a, "centroids", 0, 0, 1, &centroids, err, errlen)) ||
+        (rc = parse_cols(cols, idx, names, &ncol, &need_v, &need_p, err, errlen)))
+        return rc;
+    if ((rc = frames_open(a->file, 0, &f, err, errlen))) return rc;
+    vel_ws_t *vw = NULL;
+    obs_ws_t *ow = NULL;
+    mech_params_t mp = {1.0, 1.0, 0.1, 0.0};
+    double alpha = 0.0;
+    if ((rc = frames_index(f, K, &k, err, errlen))) goto done;
+    if (frames_params(f, &mp, &alpha, err, errlen) != AN_OK) {
+        if (need_p) {
+            rc = AN_EINPUT;
+            goto done;
+        }
+        mp = (mech_params_t){1.0, 1.0, 0.1, 0.0};
+        alpha = 0.0;
+    }
+    ow = obs_ws_alloc(f->N, f->V);
+    vw = vel_ws_alloc(f->N);
+    if (!ow || !vw) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    if (need_v && (rc = vel_frame(vw, f, k, err, errlen))) goto done;
+    /* the frame itself last, so that f holds it */
+    if ((rc = frames_load(f, k, err, errlen))) goto done;
+    obs_t o;
+    char e2[256];
+    if ((rc = obs_compute(ow, f->m, f->Qxx, f->Qxy, &mp, alpha, &o, e2, sizeof e2))) {
+        snprintf(err, (size_t)errlen, "frame %d: %s", k, e2);
+        goto done;
+    }
+    print_command(a, out);
+    fprintf(out, "# frame %d, t = %.10g, box %.10g x %.10g, gamma %.10g; theta: director angle "
+                 "(rad); lengths in sqrt(A0)\n",
+            k, f->t, f->m->box.Lx, f->m->box.Ly, f->m->box.gamma);
+    if (!centroids)
+        fprintf(out, "# each cell a closed polygon (first vertex repeated), blank line between "
+                     "cells, drawn whole around its centroid (which is in the box): gnuplot "
+                     "'with filledcurves closed fillcolor palette'\n");
+    fprintf(out, "cell\tx\ty\tq\ttheta");
+    for (int i = 0; i < ncol; i++) fprintf(out, "\t%s", names[i]);
+    fprintf(out, "\n");
+    int iq = obs_cell_index("q"), ith = obs_cell_index("theta");
+    double px[MESH_KMAX + 1], py[MESH_KMAX + 1], val[MAXCOLS + 2];
+    for (int c = 0; c < f->N; c++) {
+        val[0] = obs_cell_value(ow, f->m, f->Qxx, f->Qxy, alpha, iq, c);
+        val[1] = obs_cell_value(ow, f->m, f->Qxx, f->Qxy, alpha, ith, c);
+        for (int i = 0; i < ncol; i++) {
+            double vx = need_v ? vw->vx[c] : 0, vy = need_v ? vw->vy[c] : 0;
+            val[2 + i] = idx[i] == COL_VX      ? vx
+                         : idx[i] == COL_VY    ? vy
+                         : idx[i] == COL_SPEED ? sqrt(vx * vx + vy * vy)
+                                               : obs_cell_value(ow, f->m, f->Qxx, f->Qxy, alpha,
+                                                                idx[i], c);
+        }
+        int n;
+        if (centroids) {
+            px[0] = f->cx[c];
+            py[0] = f->cy[c];
+            n = 1;
+        } else {
+            n = snap_polygon(f->m, c, f->cx[c], f->cy[c], px, py);
+            px[n] = px[0];
+            py[n] = py[0];
+            n++;
+            if (c > 0) fprintf(out, "\n");
+        }
+        for (int j = 0; j < n; j++) {
+            fprintf(out, "%d\t%.10g\t%.10g", c, px[j], py[j]);
+            for (int i = 0; i < ncol + 2; i++) fprintf(out, "\t%.10g", val[i]);
+            fprintf(out, "\n");
+        }
+    }
+    rc = AN_OK;
+done:
+    obs_ws_free(ow);
+    vel_ws_free(vw);
+    frames_close(f);
+    return rc;
+}
+
+/* ---- synth --------------------------------------------------------- */
+
+static const key_t_ synth_keys[] = {
+    {"N", "100", "cells of the random Voronoi tissue (box side sqrt(N))"},
+    {"seed", "1", "seed of the tissue, of random Q and of the flips"},
+    {"hex_cols", "0", "> 0: a regular tissue of hex_cols x hex_rows unit hexagons (even cols)"},
+    {"hex_rows", "0", ""},
+    {"gamma", "0", "affine shear of the tissue, and Lees-Edwards strain of the box"},
+    {"frames", "3", "number of frames"},
+    {"t0", "0", "time of the first frame"},
+    {"dt", "1", "time between frames"},
+    {"vx", "0", "rigid translation velocity"},
+    {"vy", "0", ""},
+    {"q", "uniform", "Q field: uniform, random (angles), defects (+1/2 at p1, -1/2 at p2)"},
+    {"q0", "0.5", "magnitude q_J = sqrt(Tr Q^2)"},
+    {"theta0", "0", "director angle (uniform), global rotation (defects)"},
+    {"p1x", "0.3 Lx", "position of the +1/2 defect at t0"},
+    {"p1y", "0.5 Ly", ""},
+    {"p2x", "0.7 Lx", "position of the -1/2 defect at t0"},
+    {"p2y", "0.5 Ly", ""},
+    {"core", "1", "q = q0 d / core within core of a defect"},
+    {"t1_per_frame", "0", "T1 flips between consecutive frames"},
+    {"drop", "", "delete /frames/NAME (or the root attribute NAME) after writing"},
+    {"(model)", "", "any vmsim parameter (alpha, Ka, A0, Kp, P0, ...) for the root attributes"},
+    {NULL, NULL, NULL},
+};
+
+static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
+{
+    synth_t s;
+    int rc;
+    long seed;
+    synth_defaults(&s);
+    const char *own[] = {"N",   "seed", "hex_cols", "hex_rows", "gamma", "frames", "t0",
+                         "dt",  "vx",   "vy",       "q",        "q0",    "theta0", "p1x",
+                         "p1y", "p2x",  "p2y",      "core",     "t1_per_frame", "drop"};
+    for (int i = 0; i < a->n; i++) {
+        int mine = 0;
+        for (size_t j = 0; j < sizeof own / sizeof own[0]; j++) mine |= !strcmp(own[j], a->key[i]);
+        if (!mine && params_set(&s.params, a->key[i], a->val[i], err, errlen) != 0)
+            return AN_EINPUT;
+    }
+    if ((rc = get_int(a, "N", 100, 3, 100000000, &s.N, err, errlen)) ||
+        (rc = get_long(a, "seed", 1, 0, 2147483647L, &seed, err, errlen)) ||
+        (rc = get_int(a, "hex_cols", 0, 0, 100000, &s.hex_cols, err, errlen)) ||
+        (rc = get_int(a, "hex_rows", 0, 0, 100000, &s.hex_rows, err, errlen)) ||
+        (rc = get_double(a, "gamma", 0, NULL, &s.gamma, err, errlen)) ||
+        (rc = get_int(a, "frames", 3, 1, 100000000, &s.frames, err, errlen)) ||
+        (rc = get_double(a, "t0", 0, NULL, &s.t0, err, errlen)) ||
+        (rc = get_positive(a, "dt", 1, &s.dt, err, errlen)) ||
+        (rc = get_double(a, "vx", 0, NULL, &s.vx, err, errlen)) ||
+        (rc = get_double(a, "vy", 0, NULL, &s.vy, err, errlen)) ||
+        (rc = get_double(a, "q0", 0.5, NULL, &s.q0, err, errlen)) ||
+        (rc = get_double(a, "theta0", 0, NULL, &s.theta0, err, errlen)) ||
+        (rc = get_double(a, "p1x", -1, NULL, &s.p1x, err, errlen)) ||
+        (rc = get_double(a, "p1y", -1, NULL, &s.p1y, err, errlen)) ||
+        (rc = get_double(a, "p2x", -1, NULL, &s.p2x, err, errlen)) ||
+        (rc = get_double(a, "p2y", -1, NULL, &s.p2y, err, errlen)) ||
+        (rc = get_positive(a, "core", 1, &s.core, err, errlen)) ||
+        (rc = get_int(a, "t1_per_frame", 0, 0, 1000000, &s.t1_per_frame, err, errlen)))
+        return rc;
+    s.seed = (unsigned long)seed;
+    const char *q = raw(a, "q");
+    if (q) {
+        if (!strcmp(q, "uniform")) s.qmode = SYNTH_Q_UNIFORM;
+        else if (!strcmp(q, "random")) s.qmode = SYNTH_Q_RANDOM;
+        else if (!strcmp(q, "defects")) s.qmode = SYNTH_Q_DEFECTS;
+        else {
+            snprintf(err, (size_t)errlen, "q: '%s' is not uniform, random or defects", q);
+            return AN_EINPUT;
+        }
+    }
+    if (s.hex_cols > 0 && (s.hex_cols % 2 || s.hex_rows < 2)) {
+        snprintf(err, (size_t)errlen, "hex_cols: needs an even number and hex_rows >= 2");
+        return AN_EINPUT;
+    }
+    if (raw(a, "drop")) snprintf(s.drop, sizeof s.drop, "%s", raw(a, "drop"));
+    if ((rc = synth_write(a->file, &s, err, errlen))) return rc;
+    (void)out;
+    return AN_OK;
+}
+
+/* ---- table of commands, help, main ---------------------------------- */
+
+static const cmd_t commands[] = {
+    {"obs", "per-frame observables (q, s, <P>, <T>, stresses, energy, T1 count), or window "
+            "means",
+     obs_keys,
+     "time gamma q s shape_index tension dev_sigma_el sigma_xy energy t1_count\n"
+     "  q = <sqrt(Tr Q^2)>, s = <sqrt(2 Tr S^2)> (Eq. 8), shape_index = <P_J>/sqrt(A0),\n"
+     "  tension = <T_e> over edges (Eq. 7), dev_sigma_el = <|dev sigma_el|>, sigma_xy =\n"
+     "  <sigma_el_xy + alpha Qxy>, energy = E (Eq. 1); mean=1: from to frames blocks and\n"
+     "  NAME NAME_se for each of q .. energy (block standard errors)",
+     run_obs},
+    {"velocity", "mean cell speed <v> over cells and origins t0 (unwrapped centroids)",
+     velocity_keys, "from to tau n_t0 N v v_se   (series=1: t0 tau v)", run_velocity},
+    {"t1rate", "T1 rate k_T1 = N_T1 / (tau N) over the window", t1rate_keys,
+     "from to tau N N_T1 k_T1 new_contacts   (series=1: t_start t_end N_T1 k_T1 new_contacts)",
+     run_t1rate},
+    {"corr", "velocity and nematic correlation functions C_v(R), C_Q(R)", corr_keys,
+     "R C_v C_Q pairs   (then '# v = ..; Cv_mean ..; l_v ..; l_Q ..')\n"
+     "  summary=1: from to frames v Cv_mean l_v l_Q",
+     run_corr},
+    {"defects", "+-1/2 topological defects of the coarse-grained Q field (Appendix D)",
+     defects_keys, "time N_plus N_minus N_dp   (list=1: time x y charge)", run_defects},
+    {"field", "coarse-grained Q and velocity on the grid (for sticks and arrows)", field_keys,
+     "x y Qxx Qxy q theta vx vy   (a blank line after each grid row)", run_field},
+    {"snapshot", "one frame's cells as whole closed polygons with per-cell values",
+     snapshot_keys,
+     "cell x y q theta [cols...]\n"
+     "  cols: q theta Qxx Qxy area perimeter shape_index sides s s_theta sxx sxy syy\n"
+     "        dev_sxx dev_sigma pressure sigma_xy vx vy speed",
+     run_snapshot},
+    {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
+     "(writes FILE, prints nothing)", run_synth},
+    {NULL, NULL, NULL, NULL, NULL},
+};
+
+static void help_all(FILE *o)
+{
+    fprintf(o, "usage: vmanalyze COMMAND FILE.h5 [key=value ...]\n"
+               "       vmanalyze COMMAND --help\n\n"
+               "Measurements on a vmsim trajectory, as TSV on stdout ('#' comment lines, one\n"
+               "header line, rows).  Time windows: from=T to=T (inside the run); one frame:\n"
+               "frame=K (negative counts from the end).  Exit 0 ok, 2 bad input, 1 other\n"
+               "failure; on failure nothing is written to stdout.\n\ncommands:\n");
+    for (const cmd_t *c = commands; c->name; c++) fprintf(o, "  %-9s %s\n", c->name, c->summary);
+}
+
+static void help_cmd(FILE *o, const cmd_t *c)
+{
+    fprintf(o, "usage: vmanalyze %s FILE.h5 [key=value ...]\n\n%s\n\nkeys (default):\n", c->name,
+            c->summary);
+    for (const key_t_ *k = c->keys; k->key; k++)
+        fprintf(o, "  %-13s %-26s %s\n", k->key, k->def[0] ? k->def : "-", k->help);
+    fprintf(o, "\ncolumns:\n  %s\n", c->columns);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        help_all(argc < 2 ? stderr : stdout);
+        return argc < 2 ? AN_EINPUT : AN_OK;
+    }
+    const cmd_t *cmd = NULL;
+    for (const cmd_t *c = commands; c->name; c++)
+        if (!strcmp(c->name, argv[1])) cmd = c;
+    if (!cmd) {
+        fprintf(stderr, "vmanalyze: %s: unknown command (see vmanalyze --help)\n", argv[1]);
+        return AN_EINPUT;
+    }
+    for (int i = 2; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            help_cmd(stdout, cmd);
+            return AN_OK;
+        }
+    if (argc < 3 || strchr(argv[2], '=')) {
+        fprintf(stderr, "vmanalyze %s: FILE: missing (usage: vmanalyze %s FILE.h5 [key=value ...])\n",
+                cmd->name, cmd->name);
+        return AN_EINPUT;
+    }
+    args_t a = {argv[2], 0, {0}, {0}, argc, argv};
+    static char kbuf[MAXKV][128];
+    for (int i = 3; i < argc; i++) {
+        const char *eq = strchr(argv[i], '=');
+        if (!eq || eq == argv[i]) {
+            fprintf(stderr, "vmanalyze %s: '%s' is not key=value\n", cmd->name, argv[i]);
+            return AN_EINPUT;
+        }
+        size_t kl = (size_t)(eq - argv[i]);
+        if (a.n >= MAXKV || kl >= sizeof kbuf[0]) {
+            fprintf(stderr, "vmanalyze %s: too many or too long keys\n", cmd->name);
+            return AN_EINPUT;
+        }
+        memcpy(kbuf[a.n], argv[i], kl);
+        kbuf[a.n][kl] = '\0';
+        int known = 0;
+        for (const key_t_ *k = cmd->keys; k->key; k++) known |= !strcmp(k->key, kbuf[a.n]);
+        if (cmd->run == run_synth) known = 1; /* model keys are checked by params_set */
+        if (!known) {
+            fprintf(stderr, "vmanalyze %s: %s: unknown key (see vmanalyze %s --help)\n",
+                    cmd->name, kbuf[a.n], cmd->name);
+            return AN_EINPUT;
+        }
+        for (int j = 0; j < a.n; j++)
+            if (!strcmp(a.key[j], kbuf[a.n])) {
+                fprintf(stderr, "vmanalyze %s: %s: given twice\n", cmd->name, kbuf[a.n]);
+                return AN_EINPUT;
+            }
+        a.key[a.n] = kbuf[a.n];
+        a.val[a.n] = eq + 1;
+        a.n++;
+    }
+    FILE *tmp = tmpfile();
+    if (!tmp) {
+        fprintf(stderr, "vmanalyze %s: cannot create a temporary file for the output\n",
+                cmd->name);
+        return AN_EFAIL;
+    }
+    char err[ERRLEN] = "";
+    int rc = cmd->run(&a, tmp, err, sizeof err);
+    if (rc == AN_OK && ferror(tmp)) {
+        snprintf(err, sizeof err, "cannot write the output (disk full?)");
+        rc = AN_EFAIL;
+    }
+    if (rc != AN_OK) {
+        fclose(tmp);
+        fprintf(stderr, "vmanalyze %s: %s\n", cmd->name, err[0] ? err : "failed");
+        return rc == AN_EINPUT ? AN_EINPUT : AN_EFAIL;
+    }
+    rewind(tmp);
+    char buf[65536];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, tmp)) > 0)
+        if (fwrite(buf, 1, n, stdout) != n) break;
+    fclose(tmp);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "vmanalyze %s: cannot write to stdout\n", cmd->name);
+        return AN_EFAIL;
+    }
+    return AN_OK;
+}
