@@ -32,9 +32,11 @@
 # re-plots from the committed TSVs and simulates nothing; deleting a TSV, or
 # FORCE=1, regenerates it.  A change to the code does not silently leave
 # committed data stale: the regression gate (`make check`) recomputes every
-# figure's data at SCALE=quick and compares it with data/reference/quick/.
-# Raw runs under data/runs/ are never committed and use ordinary prerequisites
-# (plus $(VM_FORCE)), so a rebuilt simulator re-runs them.
+# figure's data at SCALE=quick, from fresh runs in a scratch directory, and
+# compares it with data/reference/quick/.
+# Raw runs under data/runs/ are never committed.  They depend on the simulator
+# order-only (recipes/runs.mk): a rebuilt bin/vmsim does not throw away hours
+# of paper-scale runs; delete them, or FORCE=1 (via $(VM_FORCE)), to re-run.
 #
 # Writing outputs: write to $@.tmp and rename, so an interrupted recipe never
 # leaves a file that looks finished (*.tmp is ignored by git).
@@ -104,13 +106,13 @@ vm_plot = @echo "gnuplot $(1) -> $(2).$(3)" && mkdir -p $(dir $(2)) \
 #       ('=' dropped, ':' -> '-', spaces -> '_'; no '/' in values; the name is for
 #       people and make, nothing parses it back)
 #   $(eval $(call vm_run_rule,PARAMS[,EXTRA-PREREQUISITES]))   its rule: bin/vmsim PARAMS
-#       out=FILE quiet=1 (vmsim writes FILE.tmp and renames it when complete).  A run
-#       depends on the simulator, so a rebuilt vmsim re-runs it; EXTRA-PREREQUISITES
-#       is for an init= file (a run continued from another).
+#       out=FILE quiet=1 (vmsim writes FILE.tmp and renames it when complete).  The
+#       simulator and EXTRA-PREREQUISITES (e.g. an init= file) are order-only, as
+#       in recipes/runs.mk; FORCE=1 re-runs.
 vm_space := $(subst ,, )
 vm_run_file = $(RUN_DIR)/$(subst $(vm_space),_,$(subst :,-,$(subst =,,$(strip $(1))))).h5
 define vm_run_rule
-$(call vm_run_file,$(1)): $(BIN)/vmsim $(2) $(VM_FORCE)
+$(call vm_run_file,$(1)): $(VM_FORCE) | $(BIN)/vmsim $(2)
 	@mkdir -p $$(@D)
 	$(BIN)/vmsim $(1) out=$$@ quiet=1
 endef
@@ -132,15 +134,18 @@ paper/report.md: $$(PAPER_SECTIONS) $$(PAPER_VALUES) recipes/fill.awk \
 	mv $@.tmp $@
 
 # `make update-reference [FIGS="fig2 fig3"]`: recompute the SCALE=quick data
-# of every figure (or of FIGS) and make it the new reference of the
+# of every figure (or of FIGS), from fresh runs as the gate does (or from
+# REF_RUN_DIR=data/runs/quick, cached), and make it the new reference of the
 # regression gate, data/reference/quick/figN/.  Review `git diff data/reference`
 # before committing it.
 FIGS ?= $(FIGURES)
+REF_RUN_DIR ?=
 update-reference:
 	@set -e; tmp=$(REF_DIR).new; rm -rf $$tmp; \
+	runs=$(if $(REF_RUN_DIR),$(REF_RUN_DIR),$$tmp/runs); \
 	for f in $(FIGS); do \
-	  echo "update-reference: $$f (SCALE=quick)"; \
-	  $(MAKE) --no-print-directory $$f-data SCALE=quick DATA_DIR=$$tmp; \
+	  echo "update-reference: $$f (SCALE=quick, runs in $$runs)"; \
+	  $(MAKE) --no-print-directory $$f-data SCALE=quick DATA_DIR=$$tmp RUN_DIR=$$runs; \
 	  mkdir -p $(REF_DIR); rm -rf $(REF_DIR)/$$f; mv $$tmp/$$f $(REF_DIR)/$$f; \
 	done; rm -rf $$tmp
 

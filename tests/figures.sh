@@ -2,9 +2,12 @@
 # The figure regression gate (run by tests/run.sh, i.e. `make check`).
 #
 # For every figure a recipe registers (FIGURES += figN in recipes/figN.mk):
-#   1. `make figN-data SCALE=quick DATA_DIR=<scratch>`: the figure's data,
-#      computed afresh into a scratch directory (committed data/ is untouched;
-#      raw quick runs are cached in data/runs/quick/ as usual);
+#   1. `make figN-data SCALE=quick DATA_DIR=<scratch>/data RUN_DIR=<scratch>/runs`:
+#      the figure's data computed afresh, simulations included, in a scratch
+#      directory (committed data/ is untouched).  Fresh runs are the point:
+#      runs depend on bin/vmsim order-only, so cached ones would hide a change
+#      in the simulator.  GATE_RUN_DIR=data/runs/quick reuses cached runs
+#      instead (faster while working on analysis or plots; not a real check);
 #   2. each reference file data/reference/quick/figN/*.tsv is compared with
 #      its new counterpart by bin/vmtsvcmp, with the tolerances the recipe
 #      declares in figN_TOL (unlisted columns exact); '#' provenance lines are
@@ -16,7 +19,8 @@
 # A figure without a reference directory fails (make update-reference).
 #
 # Environment: BIN, SAN (from tests/run.sh), GATE_JOBS (make -j, default 2),
-# GATE_FIGS (only these figures), GATE_KEEP=1 (keep the scratch directory).
+# GATE_FIGS (only these figures), GATE_RUN_DIR (see 1), GATE_KEEP=1 (keep the
+# scratch directory).
 set -u
 cd "$(dirname "$0")/.."
 BIN=${BIN:-bin}
@@ -58,7 +62,7 @@ for f in $figs; do
     fi
     t0=$(date +%s)
     if ! mk -j"${GATE_JOBS:-2}" "$f-data" SCALE=quick DATA_DIR="$scratch/data" \
-            >"$scratch/$f.log" 2>&1; then
+            RUN_DIR="${GATE_RUN_DIR:-$scratch/runs}" >"$scratch/$f.log" 2>&1; then
         echo "FAIL: figures:$f: make $f-data SCALE=quick failed"
         sed 's/^/  /' "$scratch/$f.log" | tail -20
         continue
@@ -86,6 +90,7 @@ for f in $figs; do
             echo "FAIL: figures:$f/$(basename "$n"): no reference (run: make update-reference FIGS=$f)"
     done
     if mk "$f" SCALE=quick DATA_DIR="$scratch/data" FIG_DIR="$scratch/figures" \
+            RUN_DIR="${GATE_RUN_DIR:-$scratch/runs}" \
             >"$scratch/$f.plot.log" 2>&1 &&
        [ -s "$scratch/figures/$f.pdf" ] && [ -s "$scratch/figures/$f.png" ]; then
         echo "PASS: figures:$f plots (data $((t1 - t0)) s)"
