@@ -51,10 +51,25 @@ static void progress(long k, long n, double t_start, int final)
     if (final) fputc('\n', stderr);
 }
 
-static int fail(int code, const char *msg)
+/* Resources of a run, released in one place whatever happens. */
+typedef struct {
+    char *cmdline;
+    mesh_t *m;         /* until the simulation owns it */
+    double *Q0;
+    traj_writer_t *w;
+    sim_t *s;
+} run_t;
+
+static int finish(run_t *r, int code, const char *msg)
 {
-    fprintf(stderr, "vmsim: %s\n", msg);
-    if (tmp_path[0]) unlink(tmp_path);
+    char err[64];
+    if (r->w) traj_close(r->w, err, 0);
+    if (code != 0 && tmp_path[0]) unlink(tmp_path);
+    if (r->s) sim_free(r->s);
+    else mesh_free(r->m);
+    free(r->Q0);
+    free(r->cmdline);
+    if (msg) fprintf(stderr, "vmsim: %s\n", msg);
     return code;
 }
 
@@ -62,6 +77,7 @@ int main(int argc, char **argv)
 {
     params_t p;
     char err[2048];
+    run_t r = {NULL, NULL, NULL, NULL, NULL};
     params_defaults(&p);
     for (int i = 1; i < argc; i++)
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
@@ -79,64 +95,67 @@ int main(int argc, char **argv)
         if (strncmp(argv[i], "N=", 2) == 0) n_given = 1;
     if (params_parse(&p, argc - 1, argv + 1, err, sizeof err) != 0 ||
         params_validate(&p, err, sizeof err) != 0)
-        return fail(2, err);
+        return finish(&r, 2, err);
 
     /* the command line, for provenance */
     size_t cl = 1;
     for (int i = 0; i < argc; i++) cl += strlen(argv[i]) + 1;
-    char *cmdline = calloc(cl, 1);
+    char *cmdline = r.cmdline = calloc(cl, 1);
+    if (!cmdline) return finish(&r, 1, "out of memory");
     for (int i = 0; i < argc; i++) {
         if (i) strcat(cmdline, " ");
         strcat(cmdline, argv[i]);
     }
 
     /* the initial state */
-    mesh_t *m = NULL;
-    double *Q0 = NULL, t0 = 0.0;
+    double t0 = 0.0;
     long long t1_0 = 0;
     int relax = 0;
     if (p.init[0]) {
-        traj_reader_t *r = traj_open(p.init, err, sizeof err);
+        traj_reader_t *tr = traj_open(p.init, err, sizeof err);
         char prog[64] = "";
-        if (!r) {
+        if (!tr) {
             char msg[4096];
             snprintf(msg, sizeof msg, "init: %s", err);
-            return fail(2, msg);
+            return finish(&r, 2, msg);
         }
-        if (traj_attr_string(r, "program", prog, sizeof prog) != 0 || strcmp(prog, "vmsim") != 0 ||
-            traj_nframes(r) < 1) {
-            traj_reader_close(r);
+        if (traj_attr_string(tr, "program", prog, sizeof prog) != 0 || strcmp(prog, "vmsim") != 0 ||
+            traj_nframes(tr) < 1) {
+            traj_reader_close(tr);
             snprintf(err, sizeof err, "init: %s is not a vmsim trajectory with frames", p.init);
-            return fail(2, err);
+            return finish(&r, 2, err);
         }
-        if (n_given && p.N != traj_ncells(r)) {
+        if (n_given && p.N != traj_ncells(tr)) {
             snprintf(err, sizeof err, "N: %d given but init file has %d cells", p.N,
-                     traj_ncells(r));
-            traj_reader_close(r);
-            return fail(2, err);
+                     traj_ncells(tr));
+            traj_reader_close(tr);
+            return finish(&r, 2, err);
         }
-        p.N = traj_ncells(r);
-        m = mesh_alloc(p.N, traj_nvertices(r));
-        Q0 = malloc(sizeof(double) * 2 * (size_t)p.N);
-        if (!m || !Q0) return fail(1, "out of memory");
-        if (traj_read_frame(r, -1, m, Q0, Q0 + p.N, &t0, &t1_0, err, sizeof err) != 0) {
+        p.N = traj_ncells(tr);
+        r.m = mesh_alloc(p.N, traj_nvertices(tr));
+        r.Q0 = malloc(sizeof(double) * 2 * (size_t)p.N);
+        if (!r.m || !r.Q0) {
+            traj_reader_close(tr);
+            return finish(&r, 1, "out of memory");
+        }
+        if (traj_read_frame(tr, -1, r.m, r.Q0, r.Q0 + p.N, &t0, &t1_0, err, sizeof err) != 0) {
             char msg[4096];
             snprintf(msg, sizeof msg, "init: %s: %s", p.init, err);
-            traj_reader_close(r);
-            return fail(2, msg);
+            traj_reader_close(tr);
+            return finish(&r, 2, msg);
         }
-        traj_reader_close(r);
+        traj_reader_close(tr);
         if (p.t_end < t0 - 0.5 * p.dt) {
             snprintf(err, sizeof err, "t_end: %g is before the time %g of the init file", p.t_end,
                      t0);
-            return fail(2, err);
+            return finish(&r, 2, err);
         }
     } else {
-        m = voronoi_random_lloyd(p.N, p.seed, p.init_lloyd, err, sizeof err);
-        if (!m) {
+        r.m = voronoi_random_lloyd(p.N, p.seed, p.init_lloyd, err, sizeof err);
+        if (!r.m) {
             char msg[4096];
             snprintf(msg, sizeof msg, "N: %s", err);
-            return fail(2, msg);
+            return finish(&r, 2, msg);
         }
         relax = 1;
     }
@@ -146,17 +165,16 @@ int main(int argc, char **argv)
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
     traj_provenance_t prov = {"vmsim", VM_VERSION, VM_GIT_COMMIT, cmdline};
-    traj_writer_t *w = traj_create(tmp_path, &p, &prov, m->N, m->V, SIM_NSERIES,
-                                   sim_series_names, err, sizeof err);
+    traj_writer_t *w = r.w = traj_create(tmp_path, &p, &prov, r.m->N, r.m->V, SIM_NSERIES,
+                                         sim_series_names, err, sizeof err);
     if (!w) {
         tmp_path[0] = '\0';
         snprintf(err, sizeof err, "out: cannot create %s.tmp", p.out);
-        return fail(2, err);
+        return finish(&r, 2, err);
     }
 
-    sim_t *s = sim_create(&p, m, Q0, Q0 ? Q0 + p.N : NULL, t0, t1_0);
-    free(Q0);
-    if (!s) return fail(1, "out of memory");
+    sim_t *s = r.s = sim_create(&p, r.m, r.Q0, r.Q0 ? r.Q0 + p.N : NULL, t0, t1_0);
+    if (!s) return finish(&r, 1, "out of memory");
     int tty = isatty(2) && !p.quiet;
     double wall0 = now_s();
     int rc = 0;
@@ -164,11 +182,7 @@ int main(int argc, char **argv)
         long rsteps;
         if (tty) fprintf(stderr, "vmsim: relaxing the initial tissue...\r");
         rc = sim_relax(s, p.relax_ftol, p.relax_tmax, &rsteps, err, sizeof err);
-        if (rc) {
-            traj_close(w, err, 0);
-            sim_free(s);
-            return fail(3, err);
-        }
+        if (rc) return finish(&r, 3, err);
         if (!p.quiet)
             fprintf(stderr, "vmsim: initial tissue relaxed in %ld steps (max force %.2g)\n",
                     rsteps, s->fmax);
@@ -216,24 +230,17 @@ int main(int argc, char **argv)
     }
     double wall = now_s() - wall_loop;
     if (tty) progress(rc ? 0 : nsteps, nsteps, wall_loop, 1);
-    if (rc) {
-        traj_close(w, err + 256, 0);
-        sim_free(s);
-        free(cmdline);
-        return fail(rc == SIM_ENUMERIC ? 3 : 1, err);
-    }
+    if (rc) return finish(&r, rc == SIM_ENUMERIC ? 3 : 1, err);
     long long t1 = sim_t1_count(s) - t1_0;
-    sim_free(s);
+    r.w = NULL;
     if (traj_close(w, err, sizeof err) != 0 || rename(tmp_path, p.out) != 0) {
-        free(cmdline);
         snprintf(err, sizeof err, "out: cannot finish %s", p.out);
-        return fail(1, err);
+        return finish(&r, 1, err);
     }
     tmp_path[0] = '\0';
     if (!p.quiet)
         fprintf(stderr, "vmsim: %ld steps in %.2f s (%.2f us/step, total %.2f s), %lld T1s, wrote %s\n",
                 nsteps, wall, nsteps ? 1e6 * wall / (double)nsteps : 0.0, now_s() - wall0, t1,
                 p.out);
-    free(cmdline);
-    return 0;
+    return finish(&r, 0, NULL);
 }
