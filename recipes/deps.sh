@@ -2,7 +2,7 @@
 # Install the Debian 12 packages this project needs, if any is missing.
 # Run as root on a fresh machine; a no-op (one dpkg query) when all are there.
 set -e
-PKGS="make gcc libc6-dev pkg-config libgsl-dev libhdf5-dev hdf5-tools libqhull-dev gnuplot-nox"
+PKGS="make gcc libc6-dev pkg-config libgsl-dev libhdf5-dev hdf5-tools libqhull-dev gnuplot-nox valgrind"
 missing=""
 for p in $PKGS; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
