@@ -29,6 +29,11 @@ endif
 CFLAGS := $(CSTD) $(OPT) $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
 LDFLAGS := $(SANFLAGS)
 
+# provenance stamped into the programs (the commit they were built from)
+GIT_COMMIT := $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell \
+    git diff --quiet HEAD -- src 2>/dev/null || echo -dirty)
+$(BUILD)/prog/%.o: CFLAGS += -DVM_GIT_COMMIT='"$(GIT_COMMIT)"'
+
 CORE_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/core/*.c))
 ANALYSIS_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/analysis/*.c))
 MEANFIELD_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/meanfield/*.c))
@@ -67,7 +72,7 @@ bench: $(PROGS)
 	@tests/bench.sh $(BIN)
 
 clean:
-	rm -rf build bin
+	rm -rf build bin data/quick figures/quick
 
 -include $(wildcard recipes/*.mk)
 .SECONDARY:

@@ -147,8 +147,11 @@ int sim_advance(sim_t *s, char *err, int errlen)
     }
     s->step++;
     if (s->p.inject_nan_step >= 0 && s->step == s->p.inject_nan_step) m->x[0] = NAN;
+    /* only edges that were within reach of the threshold before the move:
+     * no edge changed by more than twice the largest displacement */
+    double slack = 2.0 * h * s->fmax * (1.0 + 1e-9) + 1e-12;
     if (s->p.t1_threshold > 0.0 &&
-        t1_pass(s->tw, m, &s->mp, s->p.t1_threshold, s->p.t1_new_len) > 0) {
+        t1_pass_near(s->tw, m, s->mw, &s->mp, s->p.t1_threshold, slack, s->p.t1_new_len) > 0) {
         mech_update_topology(m, s->mw);
         if (s->p.align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, m, s->mw) != 0) {
             snprintf(err, (size_t)errlen, "out of memory");

@@ -19,6 +19,7 @@ void t1_ws_free(t1_ws_t *w)
 {
     if (!w) return;
     free(w->stamp);
+    free(w->cand);
     free(w);
 }
 
@@ -36,15 +37,92 @@ static double four_cell_energy(const mesh_t *m, const mech_params_t *p, const me
            t1_cell_energy(m, p, t->c_gain_a) + t1_cell_energy(m, p, t->c_gain_b);
 }
 
+/* Try the T1 on edge a-b if it is shorter than the threshold; 1 if flipped. */
+static int try_edge(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, int b, double th2,
+                    double new_len)
+{
+    double dx = m->x[b] - m->x[a], dy = m->y[b] - m->y[a];
+    box_min_image(&m->box, &dx, &dy);
+    if (!(dx * dx + dy * dy < th2)) return 0;
+    mesh_t1_cells_t t;
+    if (mesh_t1_cells(m, a, b, &t) != 0) {
+        w->refused_topology++;
+        return 0;
+    }
+    double e0 = four_cell_energy(m, p, &t);
+    mesh_t1_undo_t u;
+    mesh_t1_flip(m, a, b, new_len, &u);
+    double e1 = four_cell_energy(m, p, &t);
+    if (e1 < e0) {
+        w->stamp[a] = w->stamp[b] = w->pass;
+        return 1;
+    }
+    mesh_t1_undo(m, &u);
+    w->refused_energy++;
+    return 0;
+}
+
+static unsigned next_pass(t1_ws_t *w)
+{
+    if (++w->pass == 0) {  /* wrapped around: forget old stamps */
+        for (int v = 0; v < w->V; v++) w->stamp[v] = 0;
+        w->pass = 1;
+    }
+    return w->pass;
+}
+
+static int cmp_long(const void *x, const void *y)
+{
+    long a = *(const long *)x, b = *(const long *)y;
+    return (a > b) - (a < b);
+}
+
+int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
+                 double threshold, double slack, double new_len)
+{
+    double bound = threshold + slack;
+    int n = 0;
+    for (int c = 0; c < m->N; c++) {
+        const double *el = mw->el + (size_t)c * MESH_KMAX;
+        const int *l = m->cv + (size_t)c * MESH_KMAX;
+        int nv = m->nv[c];
+        for (int j = 0; j < nv; j++) {
+            if (!(el[j] >= bound)) {   /* also catches NaN */
+                int a = l[j], b = l[j + 1 < nv ? j + 1 : 0];
+                if (a > b) continue;  /* each edge once: from the cell that has a < b */
+                if (n == w->ncap) {
+                    int cap = w->ncap ? 2 * w->ncap : 64;
+                    long *nc = realloc(w->cand, sizeof(long) * (size_t)cap);
+                    if (!nc) return t1_pass(w, m, p, threshold, new_len);
+                    w->cand = nc;
+                    w->ncap = cap;
+                }
+                w->cand[n++] = (long)a * m->V + b;
+            }
+        }
+    }
+    if (n == 0) return 0;
+    /* the order of the full scan: by a, then by b */
+    qsort(w->cand, (size_t)n, sizeof(long), cmp_long);
+    unsigned pass = next_pass(w);
+    double th2 = threshold * threshold;
+    int flips = 0;
+    for (int i = 0; i < n; i++) {
+        int a = (int)(w->cand[i] / m->V), b = (int)(w->cand[i] % m->V);
+        /* edges next to a flip are all incident to a flipped (stamped)
+         * vertex, so every candidate reached here is still an edge */
+        if (w->stamp[a] == pass || w->stamp[b] == pass) continue;
+        flips += try_edge(w, m, p, a, b, th2, new_len);
+    }
+    w->flips += flips;
+    return flips;
+}
+
 int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, double new_len)
 {
     double th2 = threshold * threshold;
     int flips = 0;
-    unsigned pass = ++w->pass;
-    if (pass == 0) {  /* wrapped around: forget old stamps */
-        for (int v = 0; v < w->V; v++) w->stamp[v] = 0;
-        pass = w->pass = 1;
-    }
+    unsigned pass = next_pass(w);
     for (int a = 0; a < m->V; a++) {
         if (w->stamp[a] == pass) continue;
         /* neighbours in increasing index, so the order does not depend on
@@ -59,25 +137,10 @@ int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, dou
         for (int k = 0; k < 3; k++) {
             int b = nb[k];
             if (b < a || w->stamp[b] == pass) continue;
-            double dx = m->x[b] - m->x[a], dy = m->y[b] - m->y[a];
-            box_min_image(&m->box, &dx, &dy);
-            if (dx * dx + dy * dy >= th2) continue;
-            mesh_t1_cells_t t;
-            if (mesh_t1_cells(m, a, b, &t) != 0) {
-                w->refused_topology++;
-                continue;
-            }
-            double e0 = four_cell_energy(m, p, &t);
-            mesh_t1_undo_t u;
-            mesh_t1_flip(m, a, b, new_len, &u);
-            double e1 = four_cell_energy(m, p, &t);
-            if (e1 < e0) {
-                w->stamp[a] = w->stamp[b] = pass;
+            if (try_edge(w, m, p, a, b, th2, new_len)) {
                 flips++;
                 break;  /* a's neighbour list has changed */
             }
-            mesh_t1_undo(m, &u);
-            w->refused_energy++;
         }
     }
     w->flips += flips;

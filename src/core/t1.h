@@ -16,6 +16,8 @@ typedef struct {
     unsigned *stamp;   /* pass number in which a vertex last flipped */
     unsigned pass;
     long long flips, refused_topology, refused_energy;
+    long *cand;        /* candidate edges a * V + b of t1_pass_near */
+    int ncap;
 } t1_ws_t;
 
 t1_ws_t *t1_ws_alloc(int V);
@@ -23,6 +25,14 @@ void t1_ws_free(t1_ws_t *w);
 
 /* One pass over all edges; returns the number of flips. */
 int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, double new_len);
+
+/* The same pass, visiting only edges that can be short: those whose length
+ * in the workspace geometry mw (the state before the vertices last moved)
+ * is below threshold + slack, where slack bounds how much any edge can
+ * have grown or shrunk since (twice the largest vertex displacement).
+ * Gives exactly the flips of t1_pass, at a fraction of the cost. */
+int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
+                 double threshold, double slack, double new_len);
 
 /* Energy of cell c alone, 1/2 [Ka (A - A0)^2 + Kp (P - P0)^2], from the mesh. */
 double t1_cell_energy(const mesh_t *m, const mech_params_t *p, int c);

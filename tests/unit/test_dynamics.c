@@ -201,6 +201,46 @@ static void long_active_run_keeps_invariants(void)
     sim_free(s);
 }
 
+/* the filtered T1 pass of the step loop makes exactly the full scan's flips */
+static void filtered_t1_pass_equals_full_scan(void)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = 200;
+    p.alpha = p.beta = -sqrt(2.8);
+    mesh_t *m1 = voronoi_random(p.N, 8, err, sizeof err);
+    mesh_t *m2 = voronoi_random(p.N, 8, err, sizeof err);
+    if (!m1 || !m2) return;
+    /* from the raw Voronoi tissue: its relaxation makes many T1s */
+    sim_t *s = sim_create(&p, m1, NULL, NULL, 0.0, 0);
+    mesh_copy(m2, s->m);
+    /* m2 follows the same dynamics with the full scan after every step */
+    t1_ws_t *tw = t1_ws_alloc(m2->V);
+    long long flips_full = 0;
+    int same = 1;
+    for (int k = 0; k < 3000 && same; k++) {
+        if (sim_compute(s, err, sizeof err) != 0) break;
+        /* advance m2 by the same forces, then the full scan */
+        double h = p.dt / p.nu;
+        for (int v = 0; v < m2->V; v++) {
+            m2->x[v] += h * s->fx[v];
+            m2->y[v] += h * s->fy[v];
+            box_wrap(&m2->box, &m2->x[v], &m2->y[v]);
+        }
+        flips_full += t1_pass(tw, m2, &s->mp, p.t1_threshold, p.t1_new_len);
+        if (sim_advance(s, err, sizeof err) != 0) break;
+        same = memcmp(m2->x, s->m->x, sizeof(double) * m2->V) == 0 &&
+               memcmp(m2->cv, s->m->cv, sizeof(int) * MESH_KMAX * m2->N) == 0;
+    }
+    CHECK(same, "filtered and full T1 passes diverged");
+    CHECK(flips_full > 10, "only %lld flips: the comparison is weak", flips_full);
+    CHECK(flips_full == s->tw->flips, "full scan %lld flips, filtered %lld", flips_full,
+          s->tw->flips);
+    t1_ws_free(tw);
+    mesh_free(m2);
+    sim_free(s);
+}
+
 static void nan_is_reported_with_step_and_cell(void)
 {
     params_t p;
@@ -224,6 +264,7 @@ int main(void)
     RUN(t1_pass_lowers_energy_and_keeps_invariants);
     RUN(each_accepted_flip_lowers_energy);
     RUN(long_active_run_keeps_invariants);
+    RUN(filtered_t1_pass_equals_full_scan);
     RUN(nan_is_reported_with_step_and_cell);
     TESTS_DONE();
 }
