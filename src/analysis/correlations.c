@@ -11,8 +11,10 @@
 struct corr_ws {
     int N, nbins;
     double dr, rmax;
-    double *acc;    /* [NACC][3][nbins]: sum v.v, sum Q:Q/2, count */
-    double *d;      /* [N][6] x, y, vx, vy, Qxx, Qxy in block order */
+    double *acc;    /* [NACC][nbins + 1][2]: sum v.v, sum (Q:Q)/2; bin nbins collects
+                       the pairs beyond rmax (so that the loop needs no branch) */
+    long long *cnt; /* [NACC][nbins + 1]: pairs */
+    double *X, *Y, *VX, *VY, *QX, *QY;   /* [N] in block order */
     int *blk;       /* [N] block of each cell */
     int *start;     /* [nblk + 1] */
     int nblk_cap;
@@ -27,10 +29,13 @@ corr_ws_t *corr_ws_alloc(int N, double dr, double rmax)
     w->dr = dr;
     w->nbins = (int)floor(rmax / dr + 1e-9);
     w->rmax = w->nbins * dr;
-    w->acc = malloc(sizeof(double) * NACC * 3 * (size_t)w->nbins);
-    w->d = malloc(sizeof(double) * 6 * (size_t)N);
+    w->acc = malloc(sizeof(double) * NACC * 2 * (size_t)(w->nbins + 1));
+    w->cnt = malloc(sizeof(long long) * NACC * (size_t)(w->nbins + 1));
+    double **arr[6] = {&w->X, &w->Y, &w->VX, &w->VY, &w->QX, &w->QY};
+    int ok = w->acc != NULL && w->cnt != NULL;
+    for (int i = 0; i < 6; i++) ok &= (*arr[i] = malloc(sizeof(double) * (size_t)N)) != NULL;
     w->blk = malloc(sizeof(int) * (size_t)N);
-    if (!w->acc || !w->d || !w->blk) {
+    if (!ok || !w->blk) {
         corr_ws_free(w);
         return NULL;
     }
@@ -41,7 +46,13 @@ void corr_ws_free(corr_ws_t *w)
 {
     if (!w) return;
     free(w->acc);
-    free(w->d);
+    free(w->cnt);
+    free(w->X);
+    free(w->Y);
+    free(w->VX);
+    free(w->VY);
+    free(w->QX);
+    free(w->QY);
     free(w->blk);
     free(w->start);
     free(w);
@@ -49,49 +60,76 @@ void corr_ws_free(corr_ws_t *w)
 
 int corr_nbins(const corr_ws_t *w) { return w->nbins; }
 
-/* Smallest squared distance between rectangles a and b over the nine
- * Lees-Edwards images of b that a minimum image can use. */
-static double rect_gap2(const box_t *b, double ax0, double ay0, double ax1, double ay1,
-                        double bx0, double by0, double bx1, double by1)
+/* The images of rectangle b (offsets ox, oy: b's points are used as
+ * p + (ox, oy)) that come within sqrt(r2max) of rectangle a, among the
+ * nine a minimum image can use.  Returns their number (0..9). */
+static int near_images(const box_t *b, double ax0, double ay0, double ax1, double ay1,
+                       double bx0, double by0, double bx1, double by1, double r2max, double *ox,
+                       double *oy)
 {
-    double best = INFINITY;
+    int n = 0;
     for (int ny = -1; ny <= 1; ny++)
         for (int nx = -1; nx <= 1; nx++) {
-            double ox = ny * b->shift + nx * b->Lx, oy = ny * b->Ly;
-            double gx = fmax(0.0, fmax(bx0 + ox - ax1, ax0 - (bx1 + ox)));
-            double gy = fmax(0.0, fmax(by0 + oy - ay1, ay0 - (by1 + oy)));
-            double g2 = gx * gx + gy * gy;
-            if (g2 < best) best = g2;
+            double sx = ny * b->shift + nx * b->Lx, sy = ny * b->Ly;
+            double gx = fmax(0.0, fmax(bx0 + sx - ax1, ax0 - (bx1 + sx)));
+            double gy = fmax(0.0, fmax(by0 + sy - ay1, ay0 - (by1 + sy)));
+            if (gx * gx + gy * gy <= r2max) {
+                ox[n] = sx;
+                oy[n] = sy;
+                n++;
+            }
         }
-    return best;
+    return n;
 }
 
-/* All pairs (i in [i0, i1), j in [j0, j1), j > i when same) into acc. */
-static void pairs(const corr_ws_t *w, const box_t *b, int i0, int i1, int j0, int j1, int same,
-                  double *acc)
+/* Bin of a pair at distance r, as t = r/dr: bin k holds (k dr, (k+1) dr],
+ * i.e. k = ceil(t) - 1; everything outside [0, nb) (r > rmax, and r = 0,
+ * which gives -1) goes to the overflow bin nb.  Branch-free: an
+ * unpredictable branch would cost more than the rest of the pair. */
+static inline int bin_of(double t, int nb)
 {
-    const double *d = w->d;
-    const double r2max = w->rmax * w->rmax, inv = 1.0 / w->dr;
-    const int nb = w->nbins;
+    int k = (int)t;      /* t >= 0: truncation is floor, and (double)k <= t */
+    k -= t <= (double)k; /* t an integer: the bin below */
+    return (unsigned)k < (unsigned)nb ? k : nb;
+}
+
+/* Pairs (i in [i0, i1), j in [j0, j1), j > i when same) into the
+ * histograms.  With fixed = 1 every pair uses the offset (ox, oy), valid
+ * when that is the only image of block B within rmax of block A (a pair
+ * within rmax is then within it only through that image, which is
+ * therefore its minimum image); else each pair takes its own minimum
+ * image.  NACC interleaved histograms (pair j goes to copy j mod NACC),
+ * so that consecutive pairs in one bin do not wait on each other. */
+static void pairs(corr_ws_t *w, const box_t *b, int i0, int i1, int j0, int j1, int same,
+                  int fixed, double ox, double oy)
+{
+    const double *X = w->X, *Y = w->Y, *VX = w->VX, *VY = w->VY, *QX = w->QX, *QY = w->QY;
+    const double inv = 1.0 / w->dr;
+    const int nb = w->nbins, stride = 2 * (nb + 1);
+    double *acc = w->acc;
+    long long *cnt = w->cnt;
     for (int i = i0; i < i1; i++) {
-        const double *p = d + 6 * (size_t)i;
-        double xi = p[0], yi = p[1], vxi = p[2], vyi = p[3], qxi = p[4], qyi = p[5];
-        for (int j = same ? i + 1 : j0; j < j1; j++) {
-            const double *q = d + 6 * (size_t)j;
-            double dx = q[0] - xi, dy = q[1] - yi;
-            geom_min_image_wrapped(b, &dx, &dy);
-            double r2 = dx * dx + dy * dy;
-            if (r2 > r2max || r2 == 0.0) continue;
-            /* bin (k dr, (k+1) dr]: k = ceil(r/dr) - 1 */
-            double t = sqrt(r2) * inv;
-            int k = (int)t;
-            k -= ((double)k == t);
-            if (k >= nb) k = nb - 1;
-            double *a = acc + (size_t)(j & (NACC - 1)) * 3 * nb;
-            a[k] += vxi * q[2] + vyi * q[3];
-            a[nb + k] += qxi * q[4] + qyi * q[5];
-            a[2 * nb + k] += 1.0;
-        }
+        double xi = X[i] - ox, yi = Y[i] - oy, vxi = VX[i], vyi = VY[i], qxi = QX[i], qyi = QY[i];
+        int j = same ? i + 1 : j0;
+        /* the same body twice, so that the test of fixed stays out of the loop */
+#define PAIR_BODY                                                              \
+    int k = bin_of(sqrt(dx * dx + dy * dy) * inv, nb);                         \
+    double *a = acc + (size_t)(j & (NACC - 1)) * stride + 2 * k;               \
+    a[0] += vxi * VX[j] + vyi * VY[j];                                         \
+    a[1] += qxi * QX[j] + qyi * QY[j];                                         \
+    cnt[(size_t)(j & (NACC - 1)) * (nb + 1) + k]++;
+        if (fixed)
+            for (; j < j1; j++) {
+                double dx = X[j] - xi, dy = Y[j] - yi;
+                PAIR_BODY
+            }
+        else
+            for (; j < j1; j++) {
+                double dx = X[j] - X[i], dy = Y[j] - Y[i];
+                geom_min_image_wrapped(b, &dx, &dy);
+                PAIR_BODY
+            }
+#undef PAIR_BODY
     }
 }
 
@@ -128,50 +166,50 @@ int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,
     /* counting sort, stable in cell order (deterministic) */
     for (int c = 0; c < N; c++) {
         int slot = w->start[w->blk[c]]++;
-        double *p = w->d + 6 * (size_t)slot;
-        p[0] = x[c];
-        p[1] = y[c];
-        p[2] = vx ? vx[c] : 0.0;
-        p[3] = vy ? vy[c] : 0.0;
-        p[4] = Qxx ? Qxx[c] : 0.0;
-        p[5] = Qxy ? Qxy[c] : 0.0;
+        w->X[slot] = x[c];
+        w->Y[slot] = y[c];
+        w->VX[slot] = vx ? vx[c] : 0.0;
+        w->VY[slot] = vy ? vy[c] : 0.0;
+        w->QX[slot] = Qxx ? Qxx[c] : 0.0;
+        w->QY[slot] = Qxy ? Qxy[c] : 0.0;
     }
     for (int k = nblk; k > 0; k--) w->start[k] = w->start[k - 1];
     w->start[0] = 0;
 
-    memset(w->acc, 0, sizeof(double) * NACC * 3 * (size_t)nb);
+    memset(w->acc, 0, sizeof(double) * NACC * 2 * (size_t)(nb + 1));
+    memset(w->cnt, 0, sizeof(long long) * NACC * (size_t)(nb + 1));
     double r2max = w->rmax * w->rmax;
     for (int A = 0; A < nblk; A++) {
         double ax0 = (A % nbx) * wx, ay0 = (A / nbx) * wy;
+        if (w->start[A] == w->start[A + 1]) continue;
         for (int B = A; B < nblk; B++) {
-            if (w->start[A] == w->start[A + 1] || w->start[B] == w->start[B + 1]) continue;
-            if (B != A) {
-                double bx0 = (B % nbx) * wx, by0 = (B / nbx) * wy;
-                if (rect_gap2(b, ax0, ay0, ax0 + wx, ay0 + wy, bx0, by0, bx0 + wx, by0 + wy) >
-                    r2max)
-                    continue;
-            }
+            if (w->start[B] == w->start[B + 1]) continue;
+            double bx0 = (B % nbx) * wx, by0 = (B / nbx) * wy, ox[9], oy[9];
+            int ni = near_images(b, ax0, ay0, ax0 + wx, ay0 + wy, bx0, by0, bx0 + wx, by0 + wy,
+                                 r2max, ox, oy);
+            if (ni == 0) continue;
             pairs(w, b, w->start[A], w->start[A + 1], w->start[B], w->start[B + 1], A == B,
-                  w->acc);
+                  ni == 1, ni == 1 ? ox[0] : 0.0, ni == 1 ? oy[0] : 0.0);
         }
     }
-    /* normalisations */
+    /* normalisations, in cell order */
     double nv = 0.0, nq = 0.0;
     for (int c = 0; c < N; c++) {
-        const double *p = w->d + 6 * (size_t)c;
-        nv += p[2] * p[2] + p[3] * p[3];
-        nq += p[4] * p[4] + p[5] * p[5];
+        if (vx && vy) nv += vx[c] * vx[c] + vy[c] * vy[c];
+        if (Qxx && Qxy) nq += Qxx[c] * Qxx[c] + Qxy[c] * Qxy[c];
     }
     nv /= N;
     nq /= N;
     for (int k = 0; k < nb; k++) {
-        double sv = 0.0, sq = 0.0, n = 0.0;
+        double sv = 0.0, sq = 0.0;
+        long long nn = 0;
         for (int a = 0; a < NACC; a++) {
-            const double *h = w->acc + (size_t)a * 3 * nb;
-            sv += h[k];
-            sq += h[nb + k];
-            n += h[2 * nb + k];
+            const double *h = w->acc + (size_t)a * 2 * (nb + 1);
+            sv += h[2 * k];
+            sq += h[2 * k + 1];
+            nn += w->cnt[(size_t)a * (nb + 1) + k];
         }
+        double n = (double)nn;
         if (npairs) npairs[k] = n;
         if (cv && vx && vy) cv[k] = n > 0 && nv > 0 ? sv / n / nv : NAN;
         if (cq && Qxx && Qxy) cq[k] = n > 0 && nq > 0 ? sq / n / nq : NAN;

@@ -13,11 +13,15 @@
  * One frame at a time (corr_frame); averaging over frames is the caller's
  * (vmanalyze averages the per-frame C(R) over the window's frames).
  *
- * Speed: the cells are sorted into a grid of blocks; a pair of blocks is
- * skipped when no image of one comes within rmax of the other (so the
- * pairs beyond rmax in the corners of the box are never looked at), and
- * every remaining pair uses its exact minimum image.  With rmax = L/2
- * that is still ~ (pi/4) N^2/2 pairs, done in a flat branch-light loop.
+ * Speed: the cells are sorted into a grid of blocks.  A pair of blocks is
+ * skipped when no image of one comes within rmax of the other (the pairs
+ * beyond rmax in the corners of the box are never looked at); when exactly
+ * one image does, all its pairs use that one offset (it is their minimum
+ * image whenever they are within rmax); otherwise every pair takes its own
+ * minimum image.  The pair loop has no branch: a pair beyond rmax falls into
+ * an overflow bin.  With rmax = L/2 that is still ~ (pi/4) N^2/2 pairs
+ * (N = 10^4: about 0.25 s a frame on one core).  A pair belongs to bin k
+ * when ceil(r/dr) - 1 = k, r/dr computed as r * (1/dr), exact for dr = 1.
  *
  * Summaries: corr_mean_range averages C over the bins whose label lies in
  * [Rlo, Rhi] (paper: <C_v> over R in [2, 4], i.e. the bins labelled 2, 3, 4);
