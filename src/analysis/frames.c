@@ -318,3 +318,12 @@ int frames_params(const frames_t *f, mech_params_t *p, double *alpha, char *err,
     }
     return AN_OK;
 }
+
+void frames_provenance(const frames_t *f, char *buf, int buflen)
+{
+    const char *names[3] = {"program", "git_commit", "created_utc"};
+    char v[3][128];
+    for (int i = 0; i < 3; i++)
+        if (traj_attr_string(f->r, names[i], v[i], sizeof v[i]) != 0) snprintf(v[i], sizeof v[i], "?");
+    snprintf(buf, (size_t)buflen, "program %s, git_commit %s, created_utc %s", v[0], v[1], v[2]);
+}

@@ -59,6 +59,11 @@ int frames_window(const frames_t *f, int has_from, double from, int has_to, doub
  * last).  AN_EINPUT naming "frame" when out of range. */
 int frames_index(const frames_t *f, long K, int *k, char *err, int errlen);
 
+/* Where the file came from, for the provenance comment of an output:
+ * "program P, git_commit G, created_utc T" from the root attributes
+ * ("?" for any that is missing). */
+void frames_provenance(const frames_t *f, char *buf, int buflen);
+
 /* Model parameters from the root attributes (Ka, A0, Kp, P0, alpha).
  * AN_EINPUT naming the missing attribute. */
 int frames_params(const frames_t *f, mech_params_t *p, double *alpha, char *err, int errlen);

@@ -147,7 +147,8 @@ int synth_write(const char *path, const synth_t *s, char *err, int errlen)
     make_q(s, base, Qxx, Qxy);
     params_t p = s->params;
     p.N = N;
-    traj_provenance_t prov = {"vmanalyze synth", "1", "unknown", "vmanalyze synth"};
+    traj_provenance_t prov = {"vmanalyze synth", "1", s->git_commit ? s->git_commit : "unknown",
+                              s->command_line ? s->command_line : "vmanalyze synth"};
     w = traj_create(path, &p, &prov, N, V, 0, NULL, e2, sizeof e2);
     if (!w) {
         snprintf(err, (size_t)errlen, "%s", e2);

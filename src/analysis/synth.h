@@ -48,6 +48,8 @@ typedef struct {
     int t1_per_frame;
     char drop[128];
     params_t params;          /* written as the root attributes (N is set here) */
+    const char *git_commit;   /* provenance attributes (NULL: "unknown") */
+    const char *command_line;
 } synth_t;
 
 /* N 100, seed 1, 3 frames at t = 0, 1, 2, no motion, uniform Q with

@@ -30,6 +30,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifndef VM_GIT_COMMIT
+#define VM_GIT_COMMIT "unknown"
+#endif
+
 #define ERRLEN 512
 #define MAXKV 64
 
@@ -124,11 +128,15 @@ static int get_positive(const args_t *a, const char *key, double def, double *v,
 
 /* ---- output helpers ------------------------------------------------ */
 
-static void print_command(const args_t *a, FILE *out)
+/* Provenance: the command, this program's commit, and the input's origin. */
+static void print_command(const args_t *a, const frames_t *f, FILE *out)
 {
     fprintf(out, "# vmanalyze");
     for (int i = 1; i < a->argc; i++) fprintf(out, " %s", a->argv[i]);
-    fprintf(out, "\n");
+    fprintf(out, "  (git_commit %s)\n", VM_GIT_COMMIT);
+    char buf[512];
+    frames_provenance(f, buf, sizeof buf);
+    fprintf(out, "# input: %s\n", buf);
 }
 
 static void pr(FILE *out, double v, int last)
@@ -199,7 +207,7 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
         rc = AN_EFAIL;
         goto done;
     }
-    print_command(a, out);
+    print_command(a, f, out);
     fprintf(out, "# lengths in sqrt(A0), stresses in Ka A0, energy in Ka A0^2 (sum over cells), "
                  "time in nu/(Ka A0)\n");
     if (!mean)
@@ -326,7 +334,7 @@ static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
     int n = vel_origins(k0, k1, L, nmax, o);
     double taum;
     vel_mean_speed(f, k0, ux, uy, n, o, L, v, &taum);
-    print_command(a, out);
+    print_command(a, f, out);
     fprintf(out, "# <v> = <|R_J(t0 + tau) - R_J(t0)| / tau> over cells J (and origins t0), R_J "
                  "the unwrapped centroid; lengths in sqrt(A0), time in nu/(Ka A0)\n");
     if (series) {
@@ -404,7 +412,7 @@ static int run_t1rate(const args_t *a, FILE *out, char *err, int errlen)
             rc = AN_EINPUT;
             goto done;
         }
-    print_command(a, out);
+    print_command(a, f, out);
     fprintf(out, "# k_T1 = N_T1 / (tau N), N_T1 from /frames/t1_count; new_contacts: cell pairs "
                  "sharing an edge at the end of an interval but not at its start (one per T1); "
                  "time in nu/(Ka A0)\n");
@@ -523,7 +531,7 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
     double vmean = vsum / nframes;
     double cmean = vmean < vmin ? 0.0 : corr_mean_range(cv, nb, dr, Rlo, Rhi);
     double lv = corr_first_zero(cv, nb, dr), lq = corr_first_zero(cq, nb, dr);
-    print_command(a, out);
+    print_command(a, f, out);
     fprintf(out, "# C(R) over pairs with R - dR < r <= R (minimum-image centroid distance), the "
                  "per-frame C averaged over %d frames; v_J from consecutive frames; lengths in "
                  "sqrt(A0)\n",
@@ -636,7 +644,7 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
         rc = AN_EFAIL;
         goto done;
     }
-    print_command(a, out);
+    print_command(a, f, out);
     fprintf(out, "# grid %d x %d, lw %g, rcut %g, qth %g; N_dp = min(N_plus, N_minus); lengths "
                  "in sqrt(A0)\n",
             p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
@@ -711,7 +719,7 @@ static int run_field(const args_t *a, FILE *out, char *err, int errlen)
     double *gx = gq, *gy = gq + ng, *gvx = gq + 2 * ng, *gvy = gq + 3 * ng;
     cg_grid(&p.kernel, &box, f->N, cx, cy, Qxx, Qxy, p.nx, p.ny, gx, gy);
     if (have_v) cg_grid(&p.kernel, &box, f->N, cx, cy, vw->vx, vw->vy, p.nx, p.ny, gvx, gvy);
-    print_command(a, out);
+    print_command(a, f, out);
     fprintf(out, "# frame %d, t = %.10g; Gaussian coarse-graining (lw %g, rcut %g) on a %d x %d "
                  "grid; q = sqrt(Tr Q^2), theta = director angle (rad); v from consecutive "
                  "frames (NaN with one frame); a blank line ends each grid row\n",
@@ -828,7 +836,7 @@ static int run_snapshot(const args_t *a, FILE *out, char *err, int errlen)
         snprintf(err, (size_t)errlen, "frame %d: %s", k, e2);
         goto done;
     }
-    print_command(a, out);
+    print_command(a, f, out);
     fprintf(out, "# frame %d, t = %.10g, box %.10g x %.10g, gamma %.10g; theta: director angle "
                  "(rad); lengths in sqrt(A0)\n",
             k, f->t, f->m->box.Lx, f->m->box.Ly, f->m->box.gamma);
@@ -955,6 +963,12 @@ static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
         return AN_EINPUT;
     }
     if (raw(a, "drop")) snprintf(s.drop, sizeof s.drop, "%s", raw(a, "drop"));
+    static char cl[4096];
+    int o = 0;
+    for (int i = 0; i < a->argc && o < (int)sizeof cl; i++)
+        o += snprintf(cl + o, sizeof cl - (size_t)o, "%s%s", i ? " " : "", a->argv[i]);
+    s.git_commit = VM_GIT_COMMIT;
+    s.command_line = cl;
     if ((rc = synth_write(a->file, &s, err, errlen))) return rc;
     (void)out;
     return AN_OK;

@@ -67,7 +67,7 @@ close "$(col "$T/o" dev_sigma_el)" 0 1e-12 && pass obs_hex_dev || fail obs_hex_d
 # sigma_xy = alpha Qxy = -1.5 * 0.3/sqrt2 sin 0.8
 close "$(col "$T/o" sigma_xy)" -0.228268 1e-5 && pass obs_hex_sigma_xy || fail obs_hex_sigma_xy
 [ "$(grep -vc '^#' "$T/o")" -eq 4 ] && pass obs_rows || fail obs_rows
-head -3 "$T/o" | grep -q '^time	gamma	q	s	shape_index	tension	dev_sigma_el	sigma_xy	energy	t1_count$' \
+grep -v '^#' "$T/o" | head -1 | grep -q '^time	gamma	q	s	shape_index	tension	dev_sigma_el	sigma_xy	energy	t1_count$' \
     && pass obs_header || fail obs_header
 "$A" obs "$T/hex.h5" mean=1 >"$T/om" || fail obs_mean_runs
 close "$(col "$T/om" q)" 0.3 1e-12 && [ "$(col "$T/om" frames)" = 3 ] && [ "$(col "$T/om" q_se)" = 0 ] \
