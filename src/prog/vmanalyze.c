@@ -13,16 +13,7 @@
  *
  * The measurements themselves are the analysis library (src/analysis/);
  * this file parses keys, runs the library over the frames and prints. */
-#include "coarse.h"
-#include "correlations.h"
-#include "defects.h"
-#include "frames.h"
-#include "observables.h"
-#include "snapshot.h"
-#include "stats.h"
-#include "synth.h"
-#include "t1rate.h"
-#include "velocity.h"
+#include "analysis.h"
 
 #include <errno.h>
 #include <math.h>
@@ -54,6 +45,7 @@ struct cmd {
     const char *name, *summary;
     const key_t_ *keys;
     const char *columns;   /* for --help */
+    const char *notes;     /* for --help */
     int (*run)(const args_t *a, FILE *out, char *err, int errlen);
 };
 
@@ -450,7 +442,7 @@ static const key_t_ corr_keys[] = {
     {"dr", "1", "bin width dR"},
     {"rmax", "half the shorter box side", "largest distance (rounded down to whole bins)"},
     {"Rlo", "2", "<C_v> averages the bins labelled R in [Rlo, Rhi]"},
-    {"Rhi", "4", ""},
+    {"Rhi", "4", "upper end of that range"},
     {"vmin", "5e-4", "<C_v> is set to 0 when <v> is below this"},
     {"summary", "0", "1: one row (<v>, <C_v>, l_v, l_Q) instead of the table C(R)"},
     {NULL, NULL, NULL},
@@ -892,20 +884,20 @@ static const key_t_ synth_keys[] = {
     {"N", "100", "cells of the random Voronoi tissue (box side sqrt(N))"},
     {"seed", "1", "seed of the tissue, of random Q and of the flips"},
     {"hex_cols", "0", "> 0: a regular tissue of hex_cols x hex_rows unit hexagons (even cols)"},
-    {"hex_rows", "0", ""},
+    {"hex_rows", "0", "rows of hexagons (>= 2)"},
     {"gamma", "0", "affine shear of the tissue, and Lees-Edwards strain of the box"},
     {"frames", "3", "number of frames"},
     {"t0", "0", "time of the first frame"},
     {"dt", "1", "time between frames"},
     {"vx", "0", "rigid translation velocity"},
-    {"vy", "0", ""},
+    {"vy", "0", "(y component)"},
     {"q", "uniform", "Q field: uniform, random (angles), defects (+1/2 at p1, -1/2 at p2)"},
     {"q0", "0.5", "magnitude q_J = sqrt(Tr Q^2)"},
     {"theta0", "0", "director angle (uniform), global rotation (defects)"},
     {"p1x", "0.3 Lx", "position of the +1/2 defect at t0"},
-    {"p1y", "0.5 Ly", ""},
+    {"p1y", "0.5 Ly", "(y)"},
     {"p2x", "0.7 Lx", "position of the -1/2 defect at t0"},
-    {"p2y", "0.5 Ly", ""},
+    {"p2y", "0.5 Ly", "(y)"},
     {"core", "1", "q = q0 d / core within core of a defect"},
     {"t1_per_frame", "0", "T1 flips between consecutive frames"},
     {"drop", "", "delete /frames/NAME (or the root attribute NAME) after writing"},
@@ -985,29 +977,75 @@ static const cmd_t commands[] = {
      "  tension = <T_e> over edges (Eq. 7), dev_sigma_el = <|dev sigma_el|>, sigma_xy =\n"
      "  <sigma_el_xy + alpha Qxy>, energy = E (Eq. 1); mean=1: from to frames blocks and\n"
      "  NAME NAME_se for each of q .. energy (block standard errors)",
+     "Everything is recomputed from the frames (vertices, cell lists, Q) and the model\n"
+     "parameters stored as root attributes; /series is not used.  Standard errors:\n"
+     "the window's frames are cut into `blocks` contiguous blocks and se is the\n"
+     "scatter of the block means / sqrt(blocks), honest when a block is longer than\n"
+     "the correlation time.",
      run_obs},
     {"velocity", "mean cell speed <v> over cells and origins t0 (unwrapped centroids)",
-     velocity_keys, "from to tau n_t0 N v v_se   (series=1: t0 tau v)", run_velocity},
+     velocity_keys, "from to tau n_t0 N v v_se   (series=1: t0 tau v)",
+     "R_J are cell centroids unwrapped by adding the minimum-image displacements\n"
+     "between consecutive frames (the Lees-Edwards shift included), which is right\n"
+     "only if no cell moves half a box between two frames.  A change of strain\n"
+     "between frames (shear steps) counts as displacement.  v_se is the scatter\n"
+     "over the origins / sqrt(n_t0).",
+     run_velocity},
     {"t1rate", "T1 rate k_T1 = N_T1 / (tau N) over the window", t1rate_keys,
      "from to tau N N_T1 k_T1 new_contacts   (series=1: t_start t_end N_T1 k_T1 new_contacts)",
+     "N_T1 = t1_count(to) - t1_count(from) from /frames/t1_count.  new_contacts counts,\n"
+     "from the cell lists alone, the cell pairs sharing an edge at the end of each\n"
+     "frame interval but not at its start: one per T1 unless a T1 is undone before\n"
+     "the next frame.",
      run_t1rate},
     {"corr", "velocity and nematic correlation functions C_v(R), C_Q(R)", corr_keys,
      "R C_v C_Q pairs   (then '# v = ..; Cv_mean ..; l_v ..; l_Q ..')\n"
      "  summary=1: from to frames v Cv_mean l_v l_Q",
+     "Bins (R - dR, R], labelled R, of minimum-image centroid distances, distinct\n"
+     "pairs.  v_J(t_k) = [R_J(t_k+1) - R_J(t_k)] / (t_k+1 - t_k), minimum image, from\n"
+     "the next frame of the file (the previous one for its last frame): frames must\n"
+     "be close enough that no cell moves half a box between them.  Each frame's C(R)\n"
+     "is normalised by that frame's <v.v> (<Q:Q>), then averaged over the frames.\n"
+     "Cv_mean is the mean of C_v over the bins labelled Rlo..Rhi (2, 3, 4), 0 when\n"
+     "v < vmin; l_v is the first zero crossing of C_v, linear interpolation from\n"
+     "C(0) = 1 (NaN if C_v stays positive up to rmax).",
      run_corr},
     {"defects", "+-1/2 topological defects of the coarse-grained Q field (Appendix D)",
-     defects_keys, "time N_plus N_minus N_dp   (list=1: time x y charge)", run_defects},
+     defects_keys, "time N_plus N_minus N_dp   (list=1: time x y charge)",
+     "1. Q coarse-grained on the nx x ny grid points (element centres) with a\n"
+     "   Gaussian of width lw cut at rcut, minimum-image distances;\n"
+     "2. candidate elements: those holding the centroid of a cell with q_J < qth;\n"
+     "3. winding number k around each candidate from its 8 neighbours (CCW), the\n"
+     "   director angle theta = atan2(Qxy, Qxx)/2, steps corrected by -+pi when\n"
+     "   larger than pi/2;\n"
+     "4. |k -+ 1/2| < ktol: a +-1/2 defect at the grid point;\n"
+     "5. same-sign defects closer than dmin grid spacings are one: the k closest\n"
+     "   to +-1/2 is kept (ties, the rule as k is a half-integer: smaller |Q^|).\n"
+     "N_dp = min(N_plus, N_minus).",
+     run_defects},
     {"field", "coarse-grained Q and velocity on the grid (for sticks and arrows)", field_keys,
-     "x y Qxx Qxy q theta vx vy   (a blank line after each grid row)", run_field},
+     "x y Qxx Qxy q theta vx vy   (a blank line after each grid row)",
+     "Grid and kernel as for defects; velocities as for corr (NaN with one frame).\n"
+     "Sticks: plot with vectors from (x, y) -+ l (cos theta, sin theta)/2.",
+     run_field},
     {"snapshot", "one frame's cells as whole closed polygons with per-cell values",
      snapshot_keys,
      "cell x y q theta [cols...]\n"
      "  cols: q theta Qxx Qxy area perimeter shape_index sides s s_theta sxx sxy syy\n"
      "        dev_sxx dev_sigma pressure sigma_xy vx vy speed",
+     "Each vertex is placed at the minimum image from the cell's centroid, so a cell\n"
+     "cut by the box edge is drawn whole on the side of its centroid.  One block per\n"
+     "cell, first vertex repeated, blocks separated by a blank line:\n"
+     "  plot 'snap.tsv' using 2:3:4 with filledcurves closed fillcolor palette",
      run_snapshot},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
-     "(writes FILE, prints nothing)", run_synth},
-    {NULL, NULL, NULL, NULL, NULL},
+     "(writes FILE, prints nothing)",
+     "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"
+     "Answers known in closed form: <v> = |(vx, vy)|, C_v = 1, C_Q = 1 for uniform Q,\n"
+     "the planted defects, k_T1 = t1_per_frame / (dt N), and for hexagons s = 0,\n"
+     "<P> = sqrt(8 sqrt 3), <T> = Kp (2 <P> - 2 P0).",
+     run_synth},
+    {NULL, NULL, NULL, NULL, NULL, NULL},
 };
 
 static void help_all(FILE *o)
@@ -1027,7 +1065,7 @@ static void help_cmd(FILE *o, const cmd_t *c)
             c->summary);
     for (const key_t_ *k = c->keys; k->key; k++)
         fprintf(o, "  %-13s %-26s %s\n", k->key, k->def[0] ? k->def : "-", k->help);
-    fprintf(o, "\ncolumns:\n  %s\n", c->columns);
+    fprintf(o, "\ncolumns:\n  %s\n\n%s\n", c->columns, c->notes);
 }
 
 int main(int argc, char **argv)
