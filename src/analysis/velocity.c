@@ -70,23 +70,70 @@ int vel_origins(int k0, int k1, int L, int n_t0, int *o)
     return n_t0;
 }
 
-void vel_mean_speed(const frames_t *f, int k0, const double *ux, const double *uy, int n,
-                    const int *o, int L, double *v, double *tau_mean)
+int vel_mean_speed(frames_t *f, int n, const int *o, int L, double *v, double *tau_mean,
+                   char *err, int errlen)
 {
-    int N = f->N;
-    double ts = 0.0;
-    for (int i = 0; i < n; i++) {
-        const double *x0 = ux + (size_t)(o[i] - k0) * N, *y0 = uy + (size_t)(o[i] - k0) * N;
-        const double *x1 = ux + (size_t)(o[i] + L - k0) * N, *y1 = uy + (size_t)(o[i] + L - k0) * N;
-        double tau = f->time[o[i] + L] - f->time[o[i]], s = 0.0;
-        for (int c = 0; c < N; c++) {
-            double dx = x1[c] - x0[c], dy = y1[c] - y0[c];
-            s += sqrt(dx * dx + dy * dy);
-        }
-        v[i] = s / N / tau;
-        ts += tau;
+    int N = f->N, rc = AN_OK;
+    *tau_mean = NAN;
+    if (n < 1) return AN_OK;
+    int slots = n < L + 1 ? n : L + 1;
+    /* unwrapped positions now (ux, uy), the previous wrapped centroids, and
+     * one snapshot of (ux, uy) per active origin: origin i in slot i % slots
+     * (origin i + slots starts after origin i has ended) */
+    size_t nb = sizeof(double) * (size_t)N;
+    double *ux = malloc(nb), *uy = malloc(nb), *px = malloc(nb), *py = malloc(nb);
+    double *dx = malloc(nb), *dy = malloc(nb);
+    double *sx = malloc(nb * (size_t)slots), *sy = malloc(nb * (size_t)slots);
+    if (!ux || !uy || !px || !py || !dx || !dy || !sx || !sy) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
     }
-    *tau_mean = n ? ts / n : NAN;
+    int next = 0, first_open = 0;   /* next origin to open, oldest still open */
+    double ts = 0.0;
+    for (int k = o[0]; k <= o[n - 1] + L; k++) {
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        if (k == o[0]) {
+            memcpy(ux, f->cx, nb);
+            memcpy(uy, f->cy, nb);
+        } else {
+            vel_displacement(&f->m->box, N, px, py, f->cx, f->cy, dx, dy);
+            for (int c = 0; c < N; c++) {
+                ux[c] += dx[c];
+                uy[c] += dy[c];
+            }
+        }
+        memcpy(px, f->cx, nb);
+        memcpy(py, f->cy, nb);
+        if (next < n && o[next] == k) {
+            memcpy(sx + (size_t)(next % slots) * N, ux, nb);
+            memcpy(sy + (size_t)(next % slots) * N, uy, nb);
+            next++;
+        }
+        while (first_open < next && o[first_open] + L == k) {
+            const double *x0 = sx + (size_t)(first_open % slots) * N;
+            const double *y0 = sy + (size_t)(first_open % slots) * N;
+            double tau = f->time[k] - f->time[o[first_open]], sum = 0.0;
+            for (int c = 0; c < N; c++) {
+                double ex = ux[c] - x0[c], ey = uy[c] - y0[c];
+                sum += sqrt(ex * ex + ey * ey);
+            }
+            v[first_open] = sum / N / tau;
+            ts += tau;
+            first_open++;
+        }
+    }
+    *tau_mean = ts / n;
+done:
+    free(ux);
+    free(uy);
+    free(px);
+    free(py);
+    free(dx);
+    free(dy);
+    free(sx);
+    free(sy);
+    return rc;
 }
 
 vel_ws_t *vel_ws_alloc(int N)

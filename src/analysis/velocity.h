@@ -41,11 +41,13 @@ void vel_displacement(const box_t *b, int n, const double *xa, const double *ya,
  * Leaves frame k1 loaded.  AN_OK or an error with err. */
 int vel_unwrap(frames_t *f, int k0, int k1, double *ux, double *uy, char *err, int errlen);
 
-/* Mean speed over the n origins o[i] with lag L frames, from unwrapped
- * centroids (as vel_unwrap, frame k0 at offset 0): v[i] is the mean over
- * cells at origin i; *tau_mean the mean of t(o + L) - t(o). */
-void vel_mean_speed(const frames_t *f, int k0, const double *ux, const double *uy, int n,
-                    const int *o, int L, double *v, double *tau_mean);
+/* Mean speed over the n origins o[i] (increasing) with a lag of L frames:
+ * v[i] = < |R_J(o_i + L) - R_J(o_i)| > / (t(o_i + L) - t(o_i)) over cells J,
+ * R_J unwrapped; *tau_mean is the mean of the t(o_i + L) - t(o_i).  Reads
+ * frames o[0] .. o[n-1] + L once, keeping min(n, L + 1) snapshots of the
+ * unwrapped centroids, so memory does not grow with the run. */
+int vel_mean_speed(frames_t *f, int n, const int *o, int L, double *v, double *tau_mean,
+                   char *err, int errlen);
 
 /* The n_t0 origins of the window k0..k1 for lag L (see above) into o
  * [n_t0]; returns how many there are (0 when L > k1 - k0). */

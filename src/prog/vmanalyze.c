@@ -308,24 +308,20 @@ static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
         return AN_EINPUT;
     }
     if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
-    double *ux = NULL, *uy = NULL, *v = NULL;
+    double *v = NULL;
     int *o = NULL;
     if ((rc = lag_frames(f, k0, k1, htau, tau, &L, err, errlen))) goto done;
-    size_t nf = (size_t)(k1 - k0 + 1);
-    ux = malloc(sizeof(double) * nf * (size_t)f->N);
-    uy = malloc(sizeof(double) * nf * (size_t)f->N);
-    int nmax = series ? (int)nf : n_t0;
+    int nmax = series ? k1 - k0 + 1 : n_t0;
     o = malloc(sizeof(int) * (size_t)nmax);
     v = malloc(sizeof(double) * (size_t)nmax);
-    if (!ux || !uy || !o || !v) {
-        snprintf(err, (size_t)errlen, "out of memory (unwrapped trajectories of %zu frames)", nf);
+    if (!o || !v) {
+        snprintf(err, (size_t)errlen, "out of memory");
         rc = AN_EFAIL;
         goto done;
     }
-    if ((rc = vel_unwrap(f, k0, k1, ux, uy, err, errlen))) goto done;
     int n = vel_origins(k0, k1, L, nmax, o);
     double taum;
-    vel_mean_speed(f, k0, ux, uy, n, o, L, v, &taum);
+    if ((rc = vel_mean_speed(f, n, o, L, v, &taum, err, errlen))) goto done;
     print_command(a, f, out);
     fprintf(out, "# <v> = <|R_J(t0 + tau) - R_J(t0)| / tau> over cells J (and origins t0), R_J "
                  "the unwrapped centroid; lengths in sqrt(A0), time in nu/(Ka A0)\n");
@@ -346,8 +342,6 @@ static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
     }
     rc = AN_OK;
 done:
-    free(ux);
-    free(uy);
     free(o);
     free(v);
     frames_close(f);

@@ -306,11 +306,18 @@ static void translation_across_boundaries(void)
         int n = vel_origins(0, nf - 1, 4, 10, o);
         CHECK(n == 10 && o[0] == 0 && o[9] == 16, "origins: n %d, last %d", n, o[n - 1]);
         for (int i = 1; i < n; i++) CHECK(o[i] > o[i - 1], "origins increase");
-        double v[10], taum;
-        vel_mean_speed(f, 0, ux, uy, n, o, 4, v, &taum);
+        double v[21], taum;
+        CHECK(vel_mean_speed(f, n, o, 4, v, &taum, err, sizeof err) == AN_OK, "%s", err);
         double speed = hypot(s.vx, s.vy);
         for (int i = 0; i < n; i++) CHECK_CLOSE(v[i], speed, 1e-10);
         CHECK_CLOSE(taum, 2.0, 1e-12);
+        /* every frame an origin: snapshots are recycled (lag + 1 of them) */
+        int oa[21];
+        int na = vel_origins(0, nf - 1, 3, 21, oa);
+        CHECK(na == 18, "all origins: %d", na);
+        CHECK(vel_mean_speed(f, na, oa, 3, v, &taum, err, sizeof err) == AN_OK, "%s", err);
+        for (int i = 0; i < na; i++) CHECK_CLOSE(v[i], speed, 1e-10);
+        CHECK_CLOSE(taum, 1.5, 1e-12);
         /* instantaneous velocities, forward and (last frame) backward */
         vel_ws_t *w = vel_ws_alloc(N);
         int ks[4] = {0, 1, 2, nf - 1};
