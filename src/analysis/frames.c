@@ -233,11 +233,14 @@ int frames_load(frames_t *f, int k, char *err, int errlen)
             return AN_EINPUT;
         }
     }
-    for (int v = 0; v < f->V; v++)
+    for (int v = 0; v < f->V; v++) {
         if (!isfinite(f->m->x[v]) || !isfinite(f->m->y[v])) {
             snprintf(err, (size_t)errlen, "frame %d: vertex %d is not finite", k, v);
             return AN_EINPUT;
         }
+        /* vmsim stores them wrapped; a foreign file may not */
+        box_wrap(&f->m->box, &f->m->x[v], &f->m->y[v]);
+    }
     for (int c = 0; c < f->N; c++) mesh_cell_centroid(f->m, c, &f->cx[c], &f->cy[c]);
     f->k = k;
     f->t = t;

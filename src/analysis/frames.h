@@ -4,9 +4,10 @@
  * shape) before handing the file to the core reader (trajio.h), so that a
  * malformed file is reported by dataset name: "/frames/Q: missing".  It
  * reads every frame time (and, when present, every T1 count) once.
- * frames_load then reads one frame into the reusable mesh and Q buffers
- * and computes the cell centroids (mesh_cell_centroid: area-weighted,
- * wrapped into the box).
+ * frames_load then reads one frame into the reusable mesh and Q buffers,
+ * wraps the vertices into the box (a no-op for vmsim's files, which store
+ * them wrapped) and computes the cell centroids (mesh_cell_centroid:
+ * area-weighted, wrapped into the box).
  *
  * Windows: frames_window selects the frames with from <= t <= to (a
  * relative tolerance of 1e-9 absorbs the rounding of accumulated time

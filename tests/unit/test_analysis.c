@@ -13,7 +13,12 @@
 #include "t1rate.h"
 #include "velocity.h"
 
+#include "coarse.h"
+#include "correlations.h"
+#include "defects.h"
+
 #include <gsl/gsl_rng.h>
+#include <hdf5.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -436,6 +441,99 @@ static void polygons_are_whole(void)
     remove(p);
 }
 
+
+/* ---- fuzzed frames ---- */
+
+/* Overwrite one element of /frames/<name> (frame 0) in place. */
+static void poke(const char *path, const char *name, int is_int, hsize_t i, hsize_t j, double v)
+{
+    hid_t f = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    char full[64];
+    snprintf(full, sizeof full, "/frames/%s", name);
+    hid_t d = H5Dopen2(f, full, H5P_DEFAULT);
+    hsize_t start[3] = {0, i, j}, cnt[3] = {1, 1, 1};
+    hid_t fs = H5Dget_space(d);
+    H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, cnt, NULL);
+    hid_t ms = H5Screate_simple(3, cnt, NULL);
+    int iv = (int)v;
+    H5Dwrite(d, is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT,
+             is_int ? (const void *)&iv : (const void *)&v);
+    H5Sclose(ms);
+    H5Sclose(fs);
+    H5Dclose(d);
+    H5Fclose(f);
+}
+
+static void corrupt_frames_fail_cleanly(void)
+{
+    /* random damage to the cell lists, positions and Q: every analysis
+     * either works or says AN_EINPUT; never a crash (run under SAN=1) */
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    int ok = 0, refused = 0;
+    for (int it = 0; it < 60; it++) {
+        synth_t s;
+        synth_defaults(&s);
+        s.N = 40;
+        s.frames = 2;
+        s.seed = (unsigned long)it + 1;
+        s.qmode = SYNTH_Q_RANDOM;
+        const char *p = write_synth("fuzz.h5", &s);
+        int V = 80, N = 40;
+        for (int hit = 0; hit < 1 + it % 3; hit++) {
+            int kind = (int)gsl_rng_uniform_int(r, 5);
+            hsize_t c = gsl_rng_uniform_int(r, (unsigned long)N), j = gsl_rng_uniform_int(r, 7);
+            if (kind == 0) poke(p, "cell_vertices", 1, c, j, (double)gsl_rng_uniform_int(r, (unsigned long)V + 4) - 2);
+            else if (kind == 1) poke(p, "cell_vertices", 1, c, j, -1);
+            else if (kind == 2) poke(p, "vertices", 0, gsl_rng_uniform_int(r, (unsigned long)V), j % 2, 1e6 * (gsl_rng_uniform(r) - 0.5));
+            else if (kind == 3) poke(p, "vertices", 0, gsl_rng_uniform_int(r, (unsigned long)V), j % 2, NAN);
+            else poke(p, "Q", 0, c, j % 2, it % 2 ? INFINITY : 1e3);
+        }
+        frames_t *f;
+        CHECK(frames_open(p, 0, &f, err, sizeof err) == AN_OK, "%s", err);
+        int rc = frames_load(f, 0, err, sizeof err);
+        CHECK(rc == AN_OK || rc == AN_EINPUT, "frames_load rc %d", rc);
+        if (rc == AN_OK) {
+            mech_params_t mp;
+            double alpha;
+            frames_params(f, &mp, &alpha, err, sizeof err);
+            obs_ws_t *w = obs_ws_alloc(f->N, f->V);
+            obs_t o;
+            int r2 = obs_compute(w, f->m, f->Qxx, f->Qxy, &mp, alpha, &o, err, sizeof err);
+            CHECK(r2 == AN_OK || r2 == AN_EINPUT, "obs rc %d", r2);
+            for (int c = 0; c < f->N; c++) {
+                CHECK(f->cx[c] >= 0 && f->cx[c] < f->m->box.Lx && f->cy[c] >= 0 &&
+                          f->cy[c] < f->m->box.Ly,
+                      "centroid %d outside the box", c);
+                double px[MESH_KMAX], py[MESH_KMAX];
+                snap_polygon(f->m, c, f->cx[c], f->cy[c], px, py);
+            }
+            defects_params_t dp;
+            defects_params_default(&dp);
+            dp.nx = dp.ny = 8;
+            defects_ws_t *dw = defects_ws_alloc(8, 8);
+            const defect_t *d;
+            int np, nm;
+            defects_find(dw, &dp, &f->m->box, f->N, f->cx, f->cy, f->Qxx, f->Qxy, &d, &np, &nm);
+            corr_ws_t *cw = corr_ws_alloc(f->N, 1.0, 3.0);
+            double cv[3], cq[3];
+            corr_frame(cw, &f->m->box, f->cx, f->cy, f->cx, f->cy, f->Qxx, f->Qxy, cv, cq, NULL);
+            t1rate_contacts_t *ct = t1rate_contacts_alloc(f->N);
+            t1rate_contacts(ct, f->m, w->mw);
+            t1rate_contacts_free(ct);
+            corr_ws_free(cw);
+            defects_ws_free(dw);
+            obs_ws_free(w);
+            ok++;
+        } else {
+            refused++;
+        }
+        frames_close(f);
+        remove(p);
+    }
+    CHECK(refused > 10 && ok > 5, "fuzz: %d analysed, %d refused", ok, refused);
+    gsl_rng_free(r);
+}
+
 int main(void)
 {
     const char *base = getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
@@ -453,6 +551,7 @@ int main(void)
     RUN(translation_across_boundaries);
     RUN(known_number_of_t1s);
     RUN(polygons_are_whole);
+    RUN(corrupt_frames_fail_cleanly);
     rmdir(dir);
     TESTS_DONE();
 }
