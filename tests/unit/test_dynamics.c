@@ -241,6 +241,35 @@ static void filtered_t1_pass_equals_full_scan(void)
     sim_free(s);
 }
 
+/* quasi-static Lees-Edwards shear of a passive tissue: invariants hold,
+ * the strain accumulates, and the tissue resists with sigma_xy > 0 */
+static void shear_protocol_keeps_invariants(void)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = 100;
+    mesh_t *m = voronoi_random(p.N, 4, err, sizeof err);
+    if (!m) return;
+    sim_t *s = sim_create(&p, m, NULL, NULL, 0.0, 0);
+    CHECK(sim_relax(s, 1e-6, 5000, NULL, err, sizeof err) == 0, "%s", err);
+    double row[SIM_NSERIES], sxy0;
+    sim_observe(s, row, err, sizeof err);
+    sxy0 = row[6];
+    for (int inc = 0; inc < 20; inc++) {
+        sim_shear(s, 0.01);
+        for (int k = 0; k < 250; k++)
+            if (sim_step(s, err, sizeof err) != 0) break;
+        int ok = mesh_check(s->m, 1e-9, err, sizeof err);
+        CHECK(ok == 0, "after strain %g: %s", s->m->box.gamma, err);
+        if (ok) break;
+    }
+    sim_observe(s, row, err, sizeof err);
+    CHECK_CLOSE(row[8], 0.2, 1e-12);
+    CHECK(row[6] - sxy0 > 0.01, "a passive solid sheared by 0.2 carries sigma_xy %g (was %g)",
+          row[6], sxy0);
+    sim_free(s);
+}
+
 static void nan_is_reported_with_step_and_cell(void)
 {
     params_t p;
@@ -265,6 +294,7 @@ int main(void)
     RUN(each_accepted_flip_lowers_energy);
     RUN(long_active_run_keeps_invariants);
     RUN(filtered_t1_pass_equals_full_scan);
+    RUN(shear_protocol_keeps_invariants);
     RUN(nan_is_reported_with_step_and_cell);
     TESTS_DONE();
 }
