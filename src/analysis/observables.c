@@ -84,12 +84,13 @@ int obs_compute(obs_ws_t *w, const mesh_t *m, const double *Qxx, const double *Q
 
 enum {
     C_Q, C_THETA, C_QXX, C_QXY, C_AREA, C_PERIM, C_SHAPE, C_SIDES, C_S, C_STHETA, C_SXX,
-    C_SXY, C_SYY, C_DEVSXX, C_DEV, C_PRESSURE, C_SIGXY, C_COUNT
+    C_SXY, C_SYY, C_DEVSXX, C_DEVSXY, C_DEV, C_PRESSURE, C_SIGXY, C_COUNT
 };
 
 const char *const obs_cell_names[] = {
     "q",   "theta", "Qxx", "Qxy", "area", "perimeter", "shape_index", "sides", "s",
-    "s_theta", "sxx", "sxy", "syy", "dev_sxx", "dev_sigma", "pressure", "sigma_xy", NULL,
+    "s_theta", "sxx", "sxy", "syy", "dev_sxx", "dev_sxy", "dev_sigma", "pressure", "sigma_xy",
+    NULL,
 };
 
 int obs_cell_index(const char *name)
@@ -122,6 +123,7 @@ double obs_cell_value(const obs_ws_t *w, const mesh_t *m, const double *Qxx, con
     case C_SXY: return w->sxy[c];
     case C_SYY: return w->syy[c];
     case C_DEVSXX: return 0.5 * (w->sxx[c] - w->syy[c]);
+    case C_DEVSXY: return w->sxy[c];
     case C_DEV: {
         double d = 0.5 * (w->sxx[c] - w->syy[c]);
         return sqrt(2.0 * (d * d + w->sxy[c] * w->sxy[c]));

@@ -45,7 +45,8 @@ int obs_compute(obs_ws_t *w, const mesh_t *m, const double *Qxx, const double *Q
  *   q, theta (director angle 1/2 atan2(Qxy, Qxx), in (-pi/2, pi/2]), Qxx, Qxy,
  *   area, perimeter, shape_index (P/sqrt(A)), sides,
  *   s (s_J), s_theta (long axis of S_J), sxx, sxy, syy (elastic stress),
- *   dev_sxx ((sxx - syy)/2), dev_sigma (|dev sigma_el|), pressure
+ *   dev_sxx ((sxx - syy)/2), dev_sxy (= sxy: the trace does not touch it),
+ *   dev_sigma (|dev sigma_el|), pressure
  *   (-(sxx + syy)/2), sigma_xy (total: sxy + alpha Qxy). */
 extern const char *const obs_cell_names[];
 /* Index of a per-cell quantity, or -1 if there is none of that name. */

@@ -13,6 +13,7 @@
  *
  * The measurements themselves are the analysis library (src/analysis/);
  * this file parses keys, runs the library over the frames and prints. */
+#define _POSIX_C_SOURCE 200809L /* isatty, for the progress line */
 #include "analysis.h"
 
 #include <errno.h>
@@ -20,6 +21,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
 
 #ifndef VM_GIT_COMMIT
 #define VM_GIT_COMMIT "unknown"
@@ -134,6 +137,29 @@ static void print_command(const args_t *a, const frames_t *f, FILE *out)
 static void pr(FILE *out, double v, int last)
 {
     fprintf(out, "%.10g%c", v, last ? '\n' : '\t');
+}
+
+/* Progress with an ETA on stderr for long loops, only on a terminal and
+ * only once a loop has run for two seconds; done = total clears the line. */
+static void progress(const char *what, int done, int total)
+{
+    static time_t start;
+    static int shown;
+    if (done == 0) {
+        start = time(NULL);
+        shown = 0;
+        return;
+    }
+    if (!isatty(STDERR_FILENO)) return;
+    double el = difftime(time(NULL), start);
+    if (done >= total) {
+        if (shown) fprintf(stderr, "\r%60s\r", "");
+        return;
+    }
+    if (el < 2.0) return;
+    shown = 1;
+    fprintf(stderr, "\r%s: frame %d of %d, about %.0f s left   ", what, done, total,
+            el / done * (total - done));
 }
 
 /* Open the file and find the window's frames. */
@@ -490,8 +516,9 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
         rc = AN_EFAIL;
         goto done;
     }
-    int nframes = 0;
+    int nframes = 0, ntot = (k1 - k0) / every + 1;
     double vsum = 0.0;
+    progress("corr", 0, ntot);
     for (int k = k0; k <= k1; k += every) {
         if ((rc = vel_frame(vw, f, k, err, errlen))) goto done;
         if (corr_frame(cw, &vw->box, vw->cx, vw->cy, vw->vx, vw->vy, vw->Qxx, vw->Qxy, cv, cq, np)) {
@@ -508,6 +535,7 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
         for (int c = 0; c < f->N; c++) s += sqrt(vw->vx[c] * vw->vx[c] + vw->vy[c] * vw->vy[c]);
         vsum += s / f->N;
         nframes++;
+        progress("corr", nframes, ntot);
     }
     for (int b = 0; b < nb; b++) {
         cv[b] = nv[b] ? sv[b] / nv[b] : NAN;
@@ -635,7 +663,9 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
                  "in sqrt(A0)\n",
             p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
     fprintf(out, list ? "time\tx\ty\tcharge\n" : "time\tN_plus\tN_minus\tN_dp\n");
+    progress("defects", 0, k1 - k0 + 1);
     for (int k = k0; k <= k1; k++) {
+        progress("defects", k - k0, k1 - k0 + 1);
         if ((rc = frames_load(f, k, err, errlen))) goto done;
         const defect_t *d;
         int np, nm;
@@ -655,6 +685,7 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
         else
             fprintf(out, "%.10g\t%d\t%d\t%d\n", f->t, np, nm, np < nm ? np : nm);
     }
+    progress("defects", k1 - k0 + 1, k1 - k0 + 1);
     rc = AN_OK;
 done:
     defects_ws_free(w);
@@ -770,9 +801,9 @@ static int parse_cols(const char *s, int *idx, const char **names, int *n, int *
             }
             *need_v = 1;
         }
-        const char *stress[] = {"sxx", "sxy", "syy", "dev_sxx", "dev_sigma", "pressure",
-                                "sigma_xy"};
-        for (int i = 0; i < 7; i++)
+        const char *stress[] = {"sxx",       "sxy",      "syy",     "dev_sxx",
+                                "dev_sxy",   "dev_sigma", "pressure", "sigma_xy"};
+        for (int i = 0; i < 8; i++)
             if (strcmp(tok, stress[i]) == 0) *need_p = 1;
         idx[*n] = q;
         names[*n] = tok;
@@ -1026,7 +1057,7 @@ static const cmd_t commands[] = {
      snapshot_keys,
      "cell x y q theta [cols...]\n"
      "  cols: q theta Qxx Qxy area perimeter shape_index sides s s_theta sxx sxy syy\n"
-     "        dev_sxx dev_sigma pressure sigma_xy vx vy speed",
+     "        dev_sxx dev_sxy dev_sigma pressure sigma_xy vx vy speed",
      "Each vertex is placed at the minimum image from the cell's centroid, so a cell\n"
      "cut by the box edge is drawn whole on the side of its centroid.  One block per\n"
      "cell, first vertex repeated, blocks separated by a blank line:\n"
