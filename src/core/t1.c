@@ -8,7 +8,10 @@ t1_ws_t *t1_ws_alloc(int V)
     if (!w) return NULL;
     w->V = V;
     w->stamp = calloc((size_t)V, sizeof(unsigned));
-    if (!w->stamp) {
+    w->mark = calloc((size_t)V, sizeof(unsigned));
+    if (!w->stamp || !w->mark) {
+        free(w->stamp);
+        free(w->mark);
         free(w);
         return NULL;
     }
@@ -19,7 +22,7 @@ void t1_ws_free(t1_ws_t *w)
 {
     if (!w) return;
     free(w->stamp);
-    free(w->cand);
+    free(w->mark);
     free(w);
 }
 
@@ -65,55 +68,59 @@ static int try_edge(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, int b,
 static unsigned next_pass(t1_ws_t *w)
 {
     if (++w->pass == 0) {  /* wrapped around: forget old stamps */
-        for (int v = 0; v < w->V; v++) w->stamp[v] = 0;
+        for (int v = 0; v < w->V; v++) w->stamp[v] = w->mark[v] = 0;
         w->pass = 1;
     }
     return w->pass;
 }
 
-static int cmp_long(const void *x, const void *y)
+/* The full scan's visit of vertex a: its neighbours b > a by increasing
+ * index (so the order does not depend on where a's CCW list starts, which
+ * differs after a restart), stopping at the first flip.  1 if flipped. */
+static int visit_vertex(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, double th2,
+                        double new_len)
 {
-    long a = *(const long *)x, b = *(const long *)y;
-    return (a > b) - (a < b);
+    int nb[3] = {m->vn[3 * a], m->vn[3 * a + 1], m->vn[3 * a + 2]};
+    for (int i = 1; i < 3; i++)
+        for (int j = i; j > 0 && nb[j] < nb[j - 1]; j--) {
+            int tmp = nb[j];
+            nb[j] = nb[j - 1];
+            nb[j - 1] = tmp;
+        }
+    for (int k = 0; k < 3; k++) {
+        int b = nb[k];
+        if (b < a || w->stamp[b] == w->pass) continue;
+        if (try_edge(w, m, p, a, b, th2, new_len)) return 1;
+    }
+    return 0;
 }
 
 int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
                  double threshold, double slack, double new_len)
 {
+    /* mark the lower end of every edge that may be short; the full scan
+     * finds nothing at an unmarked vertex, so visiting only the marked ones
+     * in vertex order gives the same flips */
     double bound = threshold + slack;
-    int n = 0;
+    unsigned pass = next_pass(w);
+    int any = 0;
     for (int c = 0; c < m->N; c++) {
         const double *el = mw->el + (size_t)c * MESH_KMAX;
         const int *l = m->cv + (size_t)c * MESH_KMAX;
         int nv = m->nv[c];
-        for (int j = 0; j < nv; j++) {
+        for (int j = 0; j < nv; j++)
             if (!(el[j] >= bound)) {   /* also catches NaN */
                 int a = l[j], b = l[j + 1 < nv ? j + 1 : 0];
-                if (a > b) continue;  /* each edge once: from the cell that has a < b */
-                if (n == w->ncap) {
-                    int cap = w->ncap ? 2 * w->ncap : 64;
-                    long *nc = realloc(w->cand, sizeof(long) * (size_t)cap);
-                    if (!nc) return t1_pass(w, m, p, threshold, new_len);
-                    w->cand = nc;
-                    w->ncap = cap;
-                }
-                w->cand[n++] = (long)a * m->V + b;
+                w->mark[a < b ? a : b] = pass;
+                any = 1;
             }
-        }
     }
-    if (n == 0) return 0;
-    /* the order of the full scan: by a, then by b */
-    qsort(w->cand, (size_t)n, sizeof(long), cmp_long);
-    unsigned pass = next_pass(w);
+    if (!any) return 0;
     double th2 = threshold * threshold;
     int flips = 0;
-    for (int i = 0; i < n; i++) {
-        int a = (int)(w->cand[i] / m->V), b = (int)(w->cand[i] % m->V);
-        /* edges next to a flip are all incident to a flipped (stamped)
-         * vertex, so every candidate reached here is still an edge */
-        if (w->stamp[a] == pass || w->stamp[b] == pass) continue;
-        flips += try_edge(w, m, p, a, b, th2, new_len);
-    }
+    for (int a = 0; a < m->V; a++)
+        if (w->mark[a] == pass && w->stamp[a] != pass)
+            flips += visit_vertex(w, m, p, a, th2, new_len);
     w->flips += flips;
     return flips;
 }
@@ -123,26 +130,8 @@ int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, dou
     double th2 = threshold * threshold;
     int flips = 0;
     unsigned pass = next_pass(w);
-    for (int a = 0; a < m->V; a++) {
-        if (w->stamp[a] == pass) continue;
-        /* neighbours in increasing index, so the order does not depend on
-         * where a's CCW list happens to start (it differs after a restart) */
-        int nb[3] = {m->vn[3 * a], m->vn[3 * a + 1], m->vn[3 * a + 2]};
-        for (int i = 1; i < 3; i++)
-            for (int j = i; j > 0 && nb[j] < nb[j - 1]; j--) {
-                int tmp = nb[j];
-                nb[j] = nb[j - 1];
-                nb[j - 1] = tmp;
-            }
-        for (int k = 0; k < 3; k++) {
-            int b = nb[k];
-            if (b < a || w->stamp[b] == pass) continue;
-            if (try_edge(w, m, p, a, b, th2, new_len)) {
-                flips++;
-                break;  /* a's neighbour list has changed */
-            }
-        }
-    }
+    for (int a = 0; a < m->V; a++)
+        if (w->stamp[a] != pass) flips += visit_vertex(w, m, p, a, th2, new_len);
     w->flips += flips;
     return flips;
 }

@@ -16,8 +16,7 @@ typedef struct {
     unsigned *stamp;   /* pass number in which a vertex last flipped */
     unsigned pass;
     long long flips, refused_topology, refused_energy;
-    long *cand;        /* candidate edges a * V + b of t1_pass_near */
-    int ncap;
+    unsigned *mark;    /* pass in which a vertex had a candidate edge (t1_pass_near) */
 } t1_ws_t;
 
 t1_ws_t *t1_ws_alloc(int V);
