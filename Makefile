@@ -47,9 +47,11 @@ TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*
 .DEFAULT_GOAL := all
 all: $(PROGS)
 
-$(BUILD)/%.o: src/%.c $(wildcard src/*/*.h)
+# -MMD: each object depends on the headers it includes (build/*/*.d)
+$(BUILD)/%.o: src/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) -MMD -MP -c $< -o $@
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 $(BUILD)/libvmcore.a: $(CORE_OBJ)
 	ar rcs $@ $^
 $(BUILD)/libvmanalysis.a: $(ANALYSIS_OBJ)
@@ -59,9 +61,9 @@ $(BUILD)/libvmmeanfield.a: $(MEANFIELD_OBJ)
 $(BIN)/%: $(BUILD)/prog/%.o $(LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
-$(BUILD)/tests/%: tests/unit/%.c tests/unit/testlib.h $(LIBS) $(wildcard src/*/*.h)
+$(BUILD)/tests/%: tests/unit/%.c $(LIBS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -Itests/unit $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
+	$(CC) $(CFLAGS) -Itests/unit -MMD -MP $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
 
 # The test runner prints one PASS/FAIL line per check and ends with
 # "N passed, N failed".  CHECK_FIGURES=0 skips the figure regression gate.

@@ -218,10 +218,11 @@ int frames_load(frames_t *f, int k, char *err, int errlen)
     char e2[256];
     double t;
     f->k = -1;
-    if (traj_read_frame(f->r, k, f->m, f->Qxx, f->Qxy, &t, NULL, e2, sizeof e2) != 0) {
+    int rrc = traj_read_frame(f->r, k, f->m, f->Qxx, f->Qxy, &t, NULL, e2, sizeof e2);
+    if (rrc != 0) {
         snprintf(err, (size_t)errlen, "%s", e2);
         /* a mesh that does not close is the file's fault, a read error is not */
-        return strstr(e2, "cannot read") ? AN_EFAIL : AN_EINPUT;
+        return rrc == TRAJ_EREAD ? AN_EFAIL : AN_EINPUT;
     }
     for (int c = 0; c < f->N; c++) {
         if (f->m->nv[c] < 3) {

@@ -348,11 +348,11 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
     if (k < 0) k += r->F;
     if (k < 0 || k >= r->F) {
         snprintf(err, (size_t)errlen, "frame %d does not exist (file has %d)", k, r->F);
-        return -1;
+        return TRAJ_EBADFRAME;
     }
     if (m->N != r->N || m->V != r->V) {
         snprintf(err, (size_t)errlen, "mesh size does not match the file");
-        return -1;
+        return TRAJ_EBADFRAME;
     }
     double box[3], t = 0;
     long long t1 = 0;
@@ -366,13 +366,13 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
         (Qxx && read_rec(r->file, "/frames/Q", H5T_NATIVE_DOUBLE, 3, hk, (hsize_t)r->N, 2,
                          r->qbuf) < 0)) {
         snprintf(err, (size_t)errlen, "cannot read frame %d", k);
-        return -1;
+        return TRAJ_EREAD;
     }
     /* t1_count is optional for readers of foreign files */
     if (read_rec(r->file, "/frames/t1_count", H5T_NATIVE_LLONG, 1, hk, 0, 0, &t1) < 0) t1 = 0;
     if (!(box[0] > 0) || !(box[1] > 0)) {
         snprintf(err, (size_t)errlen, "frame %d: bad box", k);
-        return -1;
+        return TRAJ_EBADFRAME;
     }
     m->box = box_make(box[0], box[1], box[2]);
     for (int v = 0; v < r->V; v++) {
@@ -398,7 +398,7 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
     char e2[200];
     if (mesh_build_vertex_view(m, e2, sizeof e2) != 0) {
         snprintf(err, (size_t)errlen, "frame %d: %s", k, e2);
-        return -1;
+        return TRAJ_EBADFRAME;
     }
     return 0;
 }

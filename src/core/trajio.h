@@ -51,7 +51,10 @@ int traj_ncells(const traj_reader_t *r);
 int traj_nvertices(const traj_reader_t *r);
 /* Frame k (negative: from the end, -1 the last) into a mesh allocated by
  * the caller with traj_ncells/traj_nvertices; rebuilds the vertex view.
- * Qxx, Qxy may be NULL.  0, or -1 with err. */
+ * Qxx, Qxy may be NULL.  0; TRAJ_EREAD when the file cannot be read;
+ * TRAJ_EBADFRAME when what it holds is not a valid tissue (no such frame,
+ * wrong size, bad box, cell lists that do not tessellate); err says which. */
+enum { TRAJ_EREAD = -1, TRAJ_EBADFRAME = -2 };
 int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy,
                     double *time, long long *t1_count, char *err, int errlen);
 /* All frame times [nframes] (caller's buffer). */
