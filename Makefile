@@ -41,11 +41,13 @@ MEANFIELD_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/meanfield/*.c))
 LIBS := $(if $(ANALYSIS_OBJ),$(BUILD)/libvmanalysis.a) \
         $(if $(MEANFIELD_OBJ),$(BUILD)/libvmmeanfield.a) $(BUILD)/libvmcore.a
 PROGS := $(patsubst src/prog/%.c,$(BIN)/%,$(wildcard src/prog/*.c))
+# named here so that make treats them as ordinary (not intermediate) files
+PROG_OBJ := $(patsubst src/prog/%.c,$(BUILD)/prog/%.o,$(wildcard src/prog/*.c))
 TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
 
 .PHONY: all check bench clean figures paper update-reference
 .DEFAULT_GOAL := all
-all: $(PROGS)
+all: $(PROGS) $(PROG_OBJ)
 
 # -MMD: each object depends on the headers it includes (build/*/*.d)
 $(BUILD)/%.o: src/%.c
@@ -77,4 +79,3 @@ clean:
 	rm -rf build bin data/quick figures/quick
 
 -include $(wildcard recipes/*.mk)
-.SECONDARY:
