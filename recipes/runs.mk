@@ -17,6 +17,20 @@ VM_RUNS_MK := 1
 
 VMSIM = $(BIN)/vmsim
 
+# Model options every simulated figure shares, beyond the paper's numbers:
+# T2 extrusion of three-sided cells whose area falls below 1e-3 (README,
+# "cell collapse"); without it cells collapse and runs fail in the plastic
+# regime (alpha beta >~ 2.2 at N = 1000).
+VM_MODEL := t2_area=0.001
+
+# $(call vm_run_or_record_failure,COMMAND): run a vmsim COMMAND whose out= is
+# $@; when it fails numerically (exit 3) keep its message in $@.failed and go
+# on, so that a sweep finishes and the figure can show the failed point as
+# such.  Any other failure stops make.
+vm_run_or_record_failure = rm -f $@.failed; $(1) 2>$@.log; rc=$$?; \
+    if [ $$rc -eq 3 ]; then mv $@.log $@.failed; echo "run failed: $$(cat $@.failed)" >&2; \
+    elif [ $$rc -ne 0 ]; then cat $@.log >&2; rm -f $@.log; exit $$rc; else rm -f $@.log; fi
+
 # $(call vm_sqrt_neg,AB): -sqrt(AB), the alpha = beta of activity AB
 vm_sqrt_neg = $(shell awk 'BEGIN { printf "%.17g", -sqrt($(1)) }')
 

@@ -58,6 +58,10 @@ int mech_geometry(const mesh_t *m, mech_ws_t *w)
         double *ex = w->ex + (size_t)c * MESH_KMAX, *ey = w->ey + (size_t)c * MESH_KMAX;
         double *el = w->el + (size_t)c * MESH_KMAX;
         int n = m->nv[c];
+        if (n == 0) {  /* extruded */
+            w->area[c] = w->perim[c] = 0.0;
+            continue;
+        }
         double px = 0.0, py = 0.0, a2 = 0.0, per = 0.0;
         int u = l[0];
         for (int j = 0; j < n; j++) {
@@ -86,6 +90,7 @@ double mech_energy(const mech_ws_t *w, const mech_params_t *p)
 {
     double e = 0.0;
     for (int c = 0; c < w->N; c++) {
+        if (w->perim[c] == 0.0) continue;  /* extruded */
         double da = w->area[c] - p->A0, dp = w->perim[c] - p->P0;
         e += p->Ka * da * da + p->Kp * dp * dp;
     }
@@ -102,6 +107,7 @@ void mech_forces(const mesh_t *m, const mech_ws_t *w, const mech_params_t *p, do
         const double *ex = w->ex + (size_t)c * MESH_KMAX, *ey = w->ey + (size_t)c * MESH_KMAX;
         const double *el = w->el + (size_t)c * MESH_KMAX;
         int n = m->nv[c];
+        if (n == 0) continue;
         double pa = p->Ka * (w->area[c] - p->A0);
         double tp = p->Kp * (w->perim[c] - p->P0);
         /* M = pressure-like dE/dA plus active stress: f = -M dA/dr - tp dP/dr */
@@ -137,6 +143,10 @@ void mech_elastic_stress(const mesh_t *m, const mech_ws_t *w, const mech_params_
         const double *el = w->el + (size_t)c * MESH_KMAX;
         const int *nb = w->nb + (size_t)c * MESH_KMAX;
         int n = m->nv[c];
+        if (n == 0) {
+            sxx[c] = sxy[c] = syy[c] = 0.0;
+            continue;
+        }
         double Pc = w->perim[c], axx = 0.0, axy = 0.0, ayy = 0.0;
         for (int j = 0; j < n; j++) {
             double T = p->Kp * (Pc + w->perim[nb[j]] - 2.0 * p->P0);

@@ -10,6 +10,9 @@
  * cell instead of by edge, and it makes the zero force of a uniform stress
  * manifest (sum_J dA_J/dr_i = 0).  tests/unit/test_mech.c checks both forms.
  *
+ * Extruded cells (nv = 0, see mesh.h) have zero area, perimeter, force
+ * and stress, and no energy.
+ *
  * All per-cell work goes through a workspace of flat per-slot arrays
  * (slot j of cell c is the edge from cv[c][j] to cv[c][j+1]). */
 #ifndef VM_MECH_H

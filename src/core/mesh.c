@@ -75,6 +75,7 @@ int mesh_build_vertex_view(mesh_t *m, char *err, int errlen)
     for (int c = 0; c < m->N; c++) {
         const int *l = m->cv + (size_t)c * MESH_KMAX;
         int n = m->nv[c];
+        if (n == 0) continue;  /* extruded (T2) */
         if (n < 3 || n > MESH_KMAX) {
             snprintf(err, (size_t)errlen, "cell %d has %d sides", c, n);
             rc = -1;
@@ -99,6 +100,11 @@ int mesh_build_vertex_view(mesh_t *m, char *err, int errlen)
         }
     }
     for (int v = 0; v < V; v++) {
+        if (cnt[v] == 0) {  /* removed by a T2 */
+            m->vn[3 * v] = m->vn[3 * v + 1] = m->vn[3 * v + 2] = -1;
+            m->vc[3 * v] = m->vc[3 * v + 1] = m->vc[3 * v + 2] = -1;
+            continue;
+        }
         if (cnt[v] != 3) {
             snprintf(err, (size_t)errlen, "vertex %d is in %d cells, not 3", v, cnt[v]);
             rc = -1;
@@ -163,7 +169,7 @@ int mesh_check(const mesh_t *m, double rel_tol, char *err, int errlen)
     for (int c = 0; c < m->N && rc == 0; c++) {
         const int *l = m->cv + (size_t)c * MESH_KMAX;
         int n = m->nv[c];
-        if (n < 3 || n > MESH_KMAX) {
+        if (n != 0 && (n < 3 || n > MESH_KMAX)) {
             snprintf(err, (size_t)errlen, "cell %d has %d sides", c, n);
             rc = -1;
             break;
@@ -214,6 +220,7 @@ int mesh_check(const mesh_t *m, double rel_tol, char *err, int errlen)
             }
         }
         if (rc) break;
+        if (n == 0) continue;  /* extruded: no area */
         double a, per;
         mesh_cell_area_perimeter(m, c, &a, &per);
         if (!(a > 0.0)) {
@@ -224,6 +231,9 @@ int mesh_check(const mesh_t *m, double rel_tol, char *err, int errlen)
         total += a;
     }
     for (int v = 0; v < V && rc == 0; v++) {
+        if (cnt[v] == 0 && m->vn[3 * v] == -1 && m->vn[3 * v + 1] == -1 &&
+            m->vn[3 * v + 2] == -1)
+            continue;  /* removed by a T2 */
         if (cnt[v] != 3) {
             snprintf(err, (size_t)errlen, "vertex %d is in %d cells, not 3", v, cnt[v]);
             rc = -1;
@@ -422,6 +432,10 @@ void mesh_cell_centroid(const mesh_t *m, int c, double *cx, double *cy)
 {
     const int *l = m->cv + (size_t)c * MESH_KMAX;
     int n = m->nv[c];
+    if (n == 0) {  /* extruded cell: no position */
+        *cx = *cy = NAN;
+        return;
+    }
     /* polygon centroid of the positions unwrapped relative to vertex 0 */
     double px = 0.0, py = 0.0, a2 = 0.0, sx = 0.0, sy = 0.0;
     for (int j = 0; j < n; j++) {
@@ -443,4 +457,56 @@ void mesh_cell_centroid(const mesh_t *m, int c, double *cx, double *cy)
     box_wrap(&m->box, &x, &y);
     *cx = x;
     *cy = y;
+}
+
+int mesh_count_alive(const mesh_t *m)
+{
+    int n = 0;
+    for (int c = 0; c < m->N; c++) n += m->nv[c] > 0;
+    return n;
+}
+
+/* Replace vertex `from` by `to` in cell c and drop the repeat this makes. */
+static void cell_merge_vertex(mesh_t *m, int c, int from, int to)
+{
+    int *l = m->cv + (size_t)c * MESH_KMAX;
+    int n = m->nv[c], k = 0;
+    for (int j = 0; j < n; j++)
+        if (l[j] == from) l[j] = to;
+    int out[MESH_KMAX];
+    for (int j = 0; j < n; j++)
+        if (l[j] != l[(j + n - 1) % n]) out[k++] = l[j];
+    for (int j = 0; j < MESH_KMAX; j++) l[j] = j < k ? out[j] : -1;
+    m->nv[c] = k;
+}
+
+int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen)
+{
+    if (m->nv[c] != 3) return 1;
+    int *l = m->cv + (size_t)c * MESH_KMAX;
+    int v[3] = {l[0], l[1], l[2]}, nb[3];
+    /* the cell across edge v[j] -> v[j+1] */
+    for (int j = 0; j < 3; j++) {
+        int a = v[j], b = v[(j + 1) % 3];
+        nb[j] = -1;
+        for (int k = 0; k < 3; k++)
+            if (m->vn[3 * a + k] == b) nb[j] = m->vc[3 * a + (k + 2) % 3];
+    }
+    if (nb[0] < 0 || nb[0] == nb[1] || nb[1] == nb[2] || nb[0] == nb[2] || nb[0] == c ||
+        nb[1] == c || nb[2] == c)
+        return 1;
+    for (int j = 0; j < 3; j++)
+        if (m->nv[nb[j]] <= 3) return 1;  /* a neighbour would drop below three sides */
+    double cx, cy;
+    mesh_cell_centroid(m, c, &cx, &cy);
+    for (int j = 0; j < 3; j++) {
+        cell_merge_vertex(m, nb[j], v[1], v[0]);
+        cell_merge_vertex(m, nb[j], v[2], v[0]);
+    }
+    for (int j = 0; j < MESH_KMAX; j++) l[j] = -1;
+    m->nv[c] = 0;
+    m->x[v[0]] = cx;
+    m->y[v[0]] = cy;
+    /* the dead vertices keep their last position, out of every cell */
+    return mesh_build_vertex_view(m, err, errlen) == 0 ? 0 : -1;
 }

@@ -13,6 +13,9 @@
  * The two agree through one rule: if c = vc[3v+k], the vertex after v in
  * c's CCW list is vn[3v+k].  mesh_check verifies all of this.
  *
+ * A cell removed by a T2 (mesh_t2_collapse) keeps its index with nv = 0 and
+ * an all -1 list; the two vertices it frees keep theirs with vn = vc = -1.
+ *
  * Positions are stored wrapped into the box; geometry always uses
  * minimum-image edge vectors (box.h). */
 #ifndef VM_MESH_H
@@ -90,7 +93,21 @@ void mesh_t1_undo(mesh_t *m, const mesh_t1_undo_t *undo);
  * from the mesh (mech.h has the batched version for the step loop). */
 void mesh_cell_area_perimeter(const mesh_t *m, int c, double *area, double *perim);
 
-/* Area-weighted centroid of cell c, wrapped into the box. */
+/* T2 (extrusion) of the three-sided cell c: its three vertices merge into
+ * one at its centroid, its three neighbours lose one side each, and c
+ * becomes an extruded cell: nv[c] = 0, its list all -1.  Two vertices are
+ * left in no cell ("dead": vn = vc = -1, position frozen).  Cell and vertex
+ * indices of everything else are unchanged, so N and V stay fixed and
+ * trajectories keep their shape.  Returns 0, 1 if refused (c is not a
+ * triangle, or a neighbour has only three sides, or the neighbours are not
+ * distinct), -1 with err if the result is not a tessellation. */
+int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen);
+
+/* Number of cells not extruded. */
+int mesh_count_alive(const mesh_t *m);
+
+/* Area-weighted centroid of cell c, wrapped into the box (NaN for an
+ * extruded cell). */
 void mesh_cell_centroid(const mesh_t *m, int c, double *cx, double *cy);
 
 #endif

@@ -70,6 +70,7 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
 {
     int N = m->N;
     for (int c = 0; c < N; c++) mesh_cell_centroid(m, c, &w->cx[c], &w->cy[c]);
+    /* extruded cells (NaN centroid) belong to no neighbourhood but their own */
     if (radius <= 0.0) {
         if (ensure_cap(w, N) != 0) return -1;
         for (int c = 0; c < N; c++) {
@@ -95,6 +96,7 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
     w->ncy = ncy;
     for (int i = 0; i < ncx * ncy; i++) w->cell_head[i] = -1;
     for (int c = N - 1; c >= 0; c--) {
+        if (m->nv[c] == 0) continue;
         int ix = (int)(w->cx[c] / b->Lx * ncx), iy = (int)(w->cy[c] / b->Ly * ncy);
         if (ix >= ncx) ix = ncx - 1;
         if (iy >= ncy) iy = ncy - 1;
@@ -108,6 +110,7 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
         w->start[c] = at;
         if (ensure_cap(w, at + N) != 0) return -1;
         w->list[at++] = c;
+        if (m->nv[c] == 0) continue;
         int ix = (int)(w->cx[c] / b->Lx * ncx), iy = (int)(w->cy[c] / b->Ly * ncy);
         if (ix >= ncx) ix = ncx - 1;
         if (iy >= ncy) iy = ncy - 1;
@@ -159,8 +162,10 @@ void nematic_rhs(const nematic_ws_t *w, const double *area, double m_coef, doubl
                 axy += area[d] * sxy[d];
                 wsum += area[d];
             }
-            axx /= wsum;
-            axy /= wsum;
+            if (wsum > 0.0) {  /* zero only for an extruded cell, alone */
+                axx /= wsum;
+                axy /= wsum;
+            }
         } else if (beta != 0.0) {
             for (int q = w->start[c]; q < w->start[c + 1]; q++) {
                 int d = w->list[q];

@@ -25,6 +25,9 @@ const param_info_t params_table[] = {
     {"dt", PT_DOUBLE, "0.02", "time step (forward Euler)"},
     {"t1_threshold", PT_DOUBLE, "0.01", "edges shorter than this are T1 candidates"},
     {"t1_new_len", PT_DOUBLE, "0.015", "length of the edge a T1 creates (> t1_threshold)"},
+    {"t2_area", PT_DOUBLE, "0",
+     "extrude (T2) a three-sided cell whose area falls below this; 0: never, and a cell "
+     "that collapses is a numerical failure"},
     {"relax_ftol", PT_DOUBLE, "1e-6",
      "initial relaxation ends when the largest vertex force is below this"},
     {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},
@@ -57,7 +60,7 @@ static void *field(params_t *p, const char *key)
 {
 #define F(name) if (strcmp(key, #name) == 0) return &p->name
     F(N); F(Ka); F(A0); F(Kp); F(P0); F(alpha); F(beta); F(m); F(tau_q); F(nu);
-    F(dt); F(t1_threshold); F(t1_new_len); F(relax_ftol); F(relax_tmax); F(seed);
+    F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(seed);
     F(shear_dgamma); F(shear_every); F(t_end); F(frame_every); F(series_every);
     F(out); F(init); F(quiet); F(inject_nan_step); F(init_lloyd);
 #undef F
@@ -199,6 +202,7 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (!(p->tau_q > 0)) BAD("tau_q", "must be positive");
     if (!(p->t1_threshold >= 0)) BAD("t1_threshold", "must not be negative");
     if (!(p->t1_new_len > p->t1_threshold)) BAD("t1_new_len", "must exceed t1_threshold");
+    if (!(p->t2_area >= 0)) BAD("t2_area", "must not be negative");
     if (!(p->relax_ftol > 0)) BAD("relax_ftol", "must be positive");
     if (!(p->relax_tmax >= 0)) BAD("relax_tmax", "must not be negative");
     if (!(p->t_end >= 0)) BAD("t_end", "must not be negative");

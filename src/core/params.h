@@ -22,6 +22,7 @@ typedef struct {
     int align_area_weights;    /* 1: neighbourhood mean weighted by cell area */
     /* numerics */
     double dt, t1_threshold, t1_new_len;
+    double t2_area;            /* triangles below this area are extruded (0: never) */
     double relax_ftol, relax_tmax;
     unsigned long seed;
     int init_lloyd;            /* Lloyd iterations of the initial Voronoi points */

@@ -17,6 +17,8 @@ const char *const sim_series_names[SIM_NSERIES] = {
     "gamma",         /* Lees-Edwards strain */
     "t1_count",      /* T1 transitions since t = 0 */
     "fmax",          /* largest vertex force */
+    "t2_count",      /* T2 extrusions since the start of this run */
+    "cells",         /* cells not extruded */
 };
 
 sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double *Qxy, double t0,
@@ -158,6 +160,30 @@ int sim_advance(sim_t *s, char *err, int errlen)
             return SIM_ENOMEM;
         }
     }
+    if (s->p.t2_area > 0.0) {
+        int t2 = 0;
+        for (int c = 0; c < m->N; c++) {
+            if (m->nv[c] != 3) continue;
+            double a, per;
+            mesh_cell_area_perimeter(m, c, &a, &per);
+            if (!(a < s->p.t2_area)) continue;
+            int rc = mesh_t2_collapse(m, c, err, errlen);
+            if (rc < 0) return numeric_failure(s, c, "could not be extruded", err, errlen);
+            if (rc == 0) {
+                s->Qxx[c] = s->Qxy[c] = 0.0;
+                t2++;
+            }
+        }
+        if (t2) {
+            s->t2_count += t2;
+            mech_update_topology(m, s->mw);
+            if (s->p.align == ALIGN_NEIGHBOURS &&
+                nematic_neighbourhood_edges(s->nw, m, s->mw) != 0) {
+                snprintf(err, (size_t)errlen, "out of memory");
+                return SIM_ENOMEM;
+            }
+        }
+    }
     s->computed = 0;
     return SIM_OK;
 }
@@ -243,9 +269,11 @@ int sim_observe(sim_t *s, double *row, char *err, int errlen)
     }
     if (!s->stress_fresh) compute_stress(s);
     const mesh_t *m = s->m;
-    int N = m->N;
+    int N = 0;
     double q = 0, sh = 0, dev = 0, sxy = 0, per = 0;
-    for (int c = 0; c < N; c++) {
+    for (int c = 0; c < m->N; c++) {
+        if (m->nv[c] == 0) continue;  /* extruded */
+        N++;
         q += sqrt(2.0 * (s->Qxx[c] * s->Qxx[c] + s->Qxy[c] * s->Qxy[c]));
         double Sxx, Sxy;
         mech_shape_tensor(s->mw, c, m->nv[c], &Sxx, &Sxy);
@@ -271,5 +299,7 @@ int sim_observe(sim_t *s, double *row, char *err, int errlen)
     row[8] = m->box.gamma;
     row[9] = (double)sim_t1_count(s);
     row[10] = sqrt(f2max);
+    row[11] = (double)s->t2_count;
+    row[12] = (double)N;
     return SIM_OK;
 }

@@ -4,7 +4,9 @@
  *   1. sim_compute: geometry, forces f = -dE/dr + f_act, elastic stress,
  *      dQ/dt (Eq. 5), all from state k;
  *   2. sim_advance: r += dt f / nu and Q += dt dQ/dt together, vertices
- *      wrapped into the box, then the T1 pass (t1.h); t = t0 + (k+1) dt.
+ *      wrapped into the box, then the T1 pass (t1.h), then (if t2_area > 0)
+ *      the T2 pass: every three-sided cell of area below t2_area is
+ *      extruded (mesh_t2_collapse); t = t0 + (k+1) dt.
  * A numerical failure (a cell of non-positive or non-finite area, a
  * non-finite Q) is returned as SIM_ENUMERIC with the step and the cell in
  * the message.
@@ -21,7 +23,7 @@
 enum { SIM_OK = 0, SIM_ENUMERIC = 3, SIM_ENOMEM = 1 };
 
 /* Columns of /series, in order (sim_observe fills a row). */
-#define SIM_NSERIES 11
+#define SIM_NSERIES 13
 extern const char *const sim_series_names[SIM_NSERIES];
 
 typedef struct {
@@ -36,6 +38,7 @@ typedef struct {
     double t0;          /* time of step 0 */
     long step;          /* steps taken since t0 */
     long long t1_base;  /* T1s before t0 (continued runs) */
+    long long t2_count; /* extrusions since t0 */
     int computed;       /* forces and stress are those of the current state */
     int stress_fresh;   /* sxx.. hold the current elastic stress */
     double fmax;        /* largest vertex force of the current state */

@@ -270,6 +270,31 @@ static void shear_protocol_keeps_invariants(void)
     sim_free(s);
 }
 
+/* at alpha beta = 3 cells collapse; with T2 on they are extruded instead,
+ * the run goes on and the invariants hold */
+static void t2_keeps_a_collapsing_tissue_going(void)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = 400;
+    p.alpha = p.beta = -sqrt(3.0);
+    p.t2_area = 1e-3;
+    mesh_t *m = voronoi_random(p.N, 5, err, sizeof err);
+    if (!m) return;
+    sim_t *s = sim_create(&p, m, NULL, NULL, 0.0, 0);
+    CHECK(sim_relax(s, 1e-6, 5000, NULL, err, sizeof err) == 0, "%s", err);
+    int rc = 0;
+    for (int k = 0; k < 20000 && rc == 0; k++) rc = sim_step(s, err, sizeof err);
+    CHECK(rc == 0, "%s", err);
+    CHECK(s->t2_count > 0, "no extrusion: the test does not exercise T2");
+    CHECK(mesh_check(s->m, 1e-9, err, sizeof err) == 0, "%s", err);
+    double row[SIM_NSERIES];
+    sim_observe(s, row, err, sizeof err);
+    CHECK(row[12] == p.N - s->t2_count, "cells %g, extrusions %lld", row[12], s->t2_count);
+    CHECK(isfinite(row[1]) && isfinite(row[3]), "q %g, energy %g", row[1], row[3]);
+    sim_free(s);
+}
+
 static void nan_is_reported_with_step_and_cell(void)
 {
     params_t p;
@@ -295,6 +320,7 @@ int main(void)
     RUN(long_active_run_keeps_invariants);
     RUN(filtered_t1_pass_equals_full_scan);
     RUN(shear_protocol_keeps_invariants);
+    RUN(t2_keeps_a_collapsing_tissue_going);
     RUN(nan_is_reported_with_step_and_cell);
     TESTS_DONE();
 }

@@ -210,6 +210,52 @@ static void t1_refused_below_three_sides(void)
     mesh_free(m);
 }
 
+static void t2_extrudes_a_triangle(void)
+{
+    mesh_t *m = voronoi_random(200, 6, err, sizeof err);
+    if (!m) return;
+    /* make a triangle by flipping edges of cell 0 away, as in the T1 test */
+    int c = 0, guard = 0;
+    while (m->nv[c] > 3 && guard++ < 50) {
+        int a = m->cv[c * MESH_KMAX], b = m->cv[c * MESH_KMAX + 1];
+        if (mesh_t1_flip(m, a, b, 0.015, NULL) != 0) break;
+    }
+    CHECK(m->nv[c] == 3, "no triangle (%d sides)", m->nv[c]);
+    CHECK(mesh_t2_collapse(m, 1, err, sizeof err) == (m->nv[1] == 3 ? 0 : 1),
+          "a non-triangle was extruded");
+    int v[3] = {m->cv[0], m->cv[1], m->cv[2]}, sides = 0, nbr[3], nn[3];
+    for (int j = 0; j < 3; j++) {
+        for (int k = 0; k < 3; k++)
+            if (m->vn[3 * v[j] + k] == v[(j + 1) % 3]) nbr[j] = m->vc[3 * v[j] + (k + 2) % 3];
+        nn[j] = m->nv[nbr[j]];
+    }
+    for (int q = 0; q < m->N; q++) sides += m->nv[q];
+    int alive = mesh_count_alive(m);
+    int rc = mesh_t2_collapse(m, c, err, sizeof err);
+    CHECK(rc == 0, "T2 refused or failed (%d): %s", rc, err);
+    CHECK(m->nv[c] == 0 && m->cv[c * MESH_KMAX] == -1, "the cell is still there");
+    CHECK(mesh_count_alive(m) == alive - 1, "alive %d -> %d", alive, mesh_count_alive(m));
+    for (int j = 0; j < 3; j++)
+        CHECK(m->nv[nbr[j]] == nn[j] - 1, "neighbour %d: %d -> %d sides", nbr[j], nn[j],
+              m->nv[nbr[j]]);
+    int sides2 = 0, dead = 0;
+    for (int q = 0; q < m->N; q++) sides2 += m->nv[q];
+    CHECK(sides2 == sides - 6, "side count %d -> %d", sides, sides2);
+    for (int w = 0; w < m->V; w++) dead += m->vn[3 * w] == -1;
+    CHECK(dead == 2, "%d dead vertices, expected 2", dead);
+    CHECK(mesh_check(m, 1e-9, err, sizeof err) == 0, "after T2: %s", err);
+    /* a mesh with an extruded cell survives the rebuild of the vertex view */
+    mesh_t *re = mesh_alloc(m->N, m->V);
+    mesh_copy(re, m);
+    CHECK(mesh_build_vertex_view(re, err, sizeof err) == 0 && mesh_check(re, 1e-9, err,
+          sizeof err) == 0, "rebuilt: %s", err);
+    double cx, cy;
+    mesh_cell_centroid(m, c, &cx, &cy);
+    CHECK(isnan(cx) && isnan(cy), "an extruded cell has a centroid");
+    mesh_free(re);
+    mesh_free(m);
+}
+
 int main(void)
 {
     RUN(random_tissue_is_valid);
@@ -220,5 +266,6 @@ int main(void)
     RUN(shear_is_affine_on_edges);
     RUN(t1_flip_keeps_invariants_and_undoes);
     RUN(t1_refused_below_three_sides);
+    RUN(t2_extrudes_a_triangle);
     TESTS_DONE();
 }
