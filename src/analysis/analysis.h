@@ -22,6 +22,13 @@
  *   synth.h         synth_    synthetic trajectories with known answers
  *   geom.h          geom_     the branch-free minimum image of the pair loops
  *
+ * T2 extrusions: an extruded cell (vmsim t2_area; nv = 0, all -1 list)
+ * keeps its index, so N never changes; its centroid is NaN (frames.h).
+ * Every measurement uses live cells only: means over the live cells of a
+ * frame, velocities only for cells alive in both frames, no pairs, no
+ * coarse-graining weight, no defect candidate and no polygon for an
+ * extruded cell; k_T1 is normalised by the mean number of live cells.
+ *
  * Conventions: Q is stored as (Qxx, Qxy), q_J = sqrt(Tr Q^2) =
  * sqrt(2 (Qxx^2 + Qxy^2)); for a traceless symmetric X, |X| = sqrt(Tr X^2);
  * lengths in sqrt(A0), times in nu/(Ka A0).  Functions that can fail return

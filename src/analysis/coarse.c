@@ -13,7 +13,9 @@ double cg_point(const cg_kernel_t *k, const box_t *b, int N, const double *cx, c
         double dx = cx[c] - X, dy = cy[c] - Y;
         geom_min_image_wrapped(b, &dx, &dy);
         double r2 = dx * dx + dy * dy;
-        if (r2 >= rc2) continue;
+        /* also false for NaN: extruded cells (no centroid) are left out */
+        if (!(r2 < rc2)) continue;
+        if (isnan(a[c]) || isnan(bv[c])) continue;  /* no value (e.g. no velocity) */
         double wt = exp(h * r2);
         sw += wt;
         sa += wt * a[c];

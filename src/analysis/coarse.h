@@ -9,6 +9,10 @@
  * the cell density 1 of the paper's tissues).  Two components are averaged
  * at once: (Qxx, Qxy) or (vx, vy).
  *
+ * Only live cells count: a cell with a NaN centroid (extruded by a T2) or
+ * a NaN value (a velocity of a cell extruded before the next frame) is
+ * left out of both sums.
+ *
  * The grid: nx x ny points at the centres of the grid elements,
  * R_ij = ((i + 1/2) Lx/nx, (j + 1/2) Ly/ny), stored row by row (index
  * j nx + i); element (i, j) is [i Lx/nx, (i+1) Lx/nx) x [j Ly/ny, (j+1) Ly/ny). */

@@ -133,12 +133,22 @@ static void pairs(corr_ws_t *w, const box_t *b, int i0, int i1, int j0, int j1, 
     }
 }
 
-int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,
-               const double *vx, const double *vy, const double *Qxx, const double *Qxy,
-               double *cv, double *cq, double *npairs)
+/* A cell takes part: its position is known (not extruded) and, with
+ * need_v, its velocity too (alive in both frames of the difference). */
+static inline int takes_part(int c, const double *x, const double *y, const double *vx,
+                             const double *vy, int need_v)
+{
+    if (isnan(x[c]) || isnan(y[c])) return 0;
+    return !need_v || (isfinite(vx[c]) && isfinite(vy[c]));
+}
+
+/* Sort the cells that take part into blocks and fill the histograms.
+ * Returns 0, or -2 when out of memory. */
+static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const double *y,
+                      const double *vx, const double *vy, const double *Qxx, const double *Qxy,
+                      int need_v)
 {
     int N = w->N, nb = w->nbins;
-    if (w->rmax > 0.5 * fmin(b->Lx, b->Ly) * (1.0 + 1e-12)) return -1;
     /* blocks of side ~ max(1, rmax/6) */
     double bs = fmax(1.0, w->rmax / 6.0);
     int nbx = (int)(b->Lx / bs), nby = (int)(b->Ly / bs);
@@ -156,6 +166,10 @@ int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,
     double wx = b->Lx / nbx, wy = b->Ly / nby;
     memset(w->start, 0, sizeof(int) * (size_t)(nblk + 1));
     for (int c = 0; c < N; c++) {
+        if (!takes_part(c, x, y, vx, vy, need_v)) {
+            w->blk[c] = -1;
+            continue;
+        }
         int bx = (int)(x[c] / wx), by = (int)(y[c] / wy);
         bx = bx < 0 ? 0 : bx >= nbx ? nbx - 1 : bx;
         by = by < 0 ? 0 : by >= nby ? nby - 1 : by;
@@ -165,6 +179,7 @@ int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,
     for (int k = 0; k < nblk; k++) w->start[k + 1] += w->start[k];
     /* counting sort, stable in cell order (deterministic) */
     for (int c = 0; c < N; c++) {
+        if (w->blk[c] < 0) continue;
         int slot = w->start[w->blk[c]]++;
         w->X[slot] = x[c];
         w->Y[slot] = y[c];
@@ -192,27 +207,65 @@ int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,
                   ni == 1, ni == 1 ? ox[0] : 0.0, ni == 1 ? oy[0] : 0.0);
         }
     }
-    /* normalisations, in cell order */
-    double nv = 0.0, nq = 0.0;
-    for (int c = 0; c < N; c++) {
-        if (vx && vy) nv += vx[c] * vx[c] + vy[c] * vy[c];
-        if (Qxx && Qxy) nq += Qxx[c] * Qxx[c] + Qxy[c] * Qxy[c];
+    return 0;
+}
+
+/* Bin k of the histograms: sums of v.v, Q:Q/2 and the pair count. */
+static void bin_sums(const corr_ws_t *w, int k, double *sv, double *sq, double *n)
+{
+    int nb = w->nbins;
+    double a = 0.0, q = 0.0;
+    long long nn = 0;
+    for (int h = 0; h < NACC; h++) {
+        const double *acc = w->acc + (size_t)h * 2 * (nb + 1);
+        a += acc[2 * k];
+        q += acc[2 * k + 1];
+        nn += w->cnt[(size_t)h * (nb + 1) + k];
     }
-    nv /= N;
-    nq /= N;
-    for (int k = 0; k < nb; k++) {
-        double sv = 0.0, sq = 0.0;
-        long long nn = 0;
-        for (int a = 0; a < NACC; a++) {
-            const double *h = w->acc + (size_t)a * 2 * (nb + 1);
-            sv += h[2 * k];
-            sq += h[2 * k + 1];
-            nn += w->cnt[(size_t)a * (nb + 1) + k];
+    *sv = a;
+    *sq = q;
+    *n = (double)nn;
+}
+
+int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,
+               const double *vx, const double *vy, const double *Qxx, const double *Qxy,
+               double *cv, double *cq, double *npairs)
+{
+    int N = w->N, nb = w->nbins;
+    if (w->rmax > 0.5 * fmin(b->Lx, b->Ly) * (1.0 + 1e-12)) return -1;
+    int have_v = vx && vy, have_q = Qxx && Qxy;
+    /* normalisations, in cell order, over the cells that take part */
+    double nv = 0.0, nq = 0.0;
+    int nlive = 0, nvok = 0;
+    for (int c = 0; c < N; c++) {
+        if (!takes_part(c, x, y, vx, vy, 0)) continue;
+        nlive++;
+        if (have_q) nq += Qxx[c] * Qxx[c] + Qxy[c] * Qxy[c];
+        if (have_v && takes_part(c, x, y, vx, vy, 1)) {
+            nvok++;
+            nv += vx[c] * vx[c] + vy[c] * vy[c];
         }
-        double n = (double)nn;
+    }
+    nv = nvok ? nv / nvok : 0.0;
+    nq = nlive ? nq / nlive : 0.0;
+    /* every live cell; when some have no velocity (extruded before the next
+     * frame), C_v needs a second pass over those that have one */
+    int split = have_v && nvok < nlive;
+    if (accumulate(w, b, x, y, split ? NULL : vx, split ? NULL : vy, Qxx, Qxy, 0)) return -2;
+    for (int k = 0; k < nb; k++) {
+        double sv, sq, n;
+        bin_sums(w, k, &sv, &sq, &n);
         if (npairs) npairs[k] = n;
-        if (cv && vx && vy) cv[k] = n > 0 && nv > 0 ? sv / n / nv : NAN;
-        if (cq && Qxx && Qxy) cq[k] = n > 0 && nq > 0 ? sq / n / nq : NAN;
+        if (cv && have_v && !split) cv[k] = n > 0 && nv > 0 ? sv / n / nv : NAN;
+        if (cq && have_q) cq[k] = n > 0 && nq > 0 ? sq / n / nq : NAN;
+    }
+    if (split) {
+        if (accumulate(w, b, x, y, vx, vy, NULL, NULL, 1)) return -2;
+        for (int k = 0; k < nb; k++) {
+            double sv, sq, n;
+            bin_sums(w, k, &sv, &sq, &n);
+            if (cv) cv[k] = n > 0 && nv > 0 ? sv / n / nv : NAN;
+        }
     }
     return 0;
 }

@@ -10,6 +10,13 @@
  * R_k = (k+1) dR, as in the paper's formula; distinct pairs only (I != J,
  * each unordered pair once, which leaves the ratios unchanged).
  *
+ * Extruded cells (T2): a cell with a NaN position takes part in nothing
+ * (pairs, normalisations); a live cell with a NaN velocity (extruded
+ * before the next frame) takes part in C_Q but not in C_v, whose pairs
+ * and normalisation <v.v> are then those of the cells with a velocity
+ * (a second pass over the pairs, only for such frames).  npairs counts
+ * the pairs of live cells.
+ *
  * One frame at a time (corr_frame); averaging over frames is the caller's
  * (vmanalyze averages the per-frame C(R) over the window's frames).
  *
@@ -45,7 +52,7 @@ int corr_nbins(const corr_ws_t *w);
  * its output is not touched.  cv, cq [nbins] get C_v, C_Q (NaN for an
  * empty bin or a vanishing normalisation); npairs [nbins] (may be NULL)
  * the number of pairs in each bin.  rmax must not exceed half the
- * shorter box side (returns -1 then, else 0). */
+ * shorter box side (returns -1 then, -2 when out of memory, else 0). */
 int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,
                const double *vx, const double *vy, const double *Qxx, const double *Qxy,
                double *cv, double *cq, double *npairs);

@@ -102,7 +102,8 @@ int defects_find(defects_ws_t *w, const defects_params_t *p, const box_t *b, int
     memset(w->cand, 0, (size_t)nx * ny);
     double qth2 = p->qth * p->qth;
     for (int c = 0; c < N; c++)
-        if (2.0 * (Qxx[c] * Qxx[c] + Qxy[c] * Qxy[c]) < qth2) {
+        if (!isnan(cx[c]) && !isnan(cy[c]) &&  /* extruded cells mark nothing */
+            2.0 * (Qxx[c] * Qxx[c] + Qxy[c] * Qxy[c]) < qth2) {
             int i, j;
             cg_element(b, nx, ny, cx[c], cy[c], &i, &j);
             w->cand[j * nx + i] = 1;

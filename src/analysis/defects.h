@@ -25,7 +25,11 @@
  *     coarse-grained amplitude |Q^| at the point, smallest first (the
  *     point nearest the core), then by grid index; each is kept unless a
  *     kept defect of its sign lies within dmin.
- * A defect's position is its grid point. */
+ * A defect's position is its grid point.
+ *
+ * Extruded cells (T2; NaN centroid, and Q = 0 in vmsim's files) take part
+ * in neither step 1 (coarse.h) nor step 2: only a live cell with q_J < qth
+ * marks a candidate. */
 #ifndef VM_DEFECTS_H
 #define VM_DEFECTS_H
 

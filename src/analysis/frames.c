@@ -224,8 +224,10 @@ int frames_load(frames_t *f, int k, char *err, int errlen)
         /* a mesh that does not close is the file's fault, a read error is not */
         return rrc == TRAJ_EREAD ? AN_EFAIL : AN_EINPUT;
     }
+    int alive = 0;
     for (int c = 0; c < f->N; c++) {
-        if (f->m->nv[c] < 3) {
+        alive += f->m->nv[c] > 0;
+        if (f->m->nv[c] != 0 && f->m->nv[c] < 3) {  /* 0: extruded (T2) */
             snprintf(err, (size_t)errlen, "frame %d: cell %d has %d vertices", k, c, f->m->nv[c]);
             return AN_EINPUT;
         }
@@ -234,7 +236,12 @@ int frames_load(frames_t *f, int k, char *err, int errlen)
             return AN_EINPUT;
         }
     }
+    if (alive == 0) {
+        snprintf(err, (size_t)errlen, "frame %d: every cell is extruded", k);
+        return AN_EINPUT;
+    }
     for (int v = 0; v < f->V; v++) {
+        if (f->m->vn[3 * v] < 0) continue;  /* freed by a T2: in no cell */
         if (!isfinite(f->m->x[v]) || !isfinite(f->m->y[v])) {
             snprintf(err, (size_t)errlen, "frame %d: vertex %d is not finite", k, v);
             return AN_EINPUT;
@@ -245,6 +252,7 @@ int frames_load(frames_t *f, int k, char *err, int errlen)
     for (int c = 0; c < f->N; c++) mesh_cell_centroid(f->m, c, &f->cx[c], &f->cy[c]);
     f->k = k;
     f->t = t;
+    f->alive = alive;
     return AN_OK;
 }
 

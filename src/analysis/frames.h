@@ -9,6 +9,13 @@
  * them wrapped) and computes the cell centroids (mesh_cell_centroid:
  * area-weighted, wrapped into the box).
  *
+ * Extruded cells (T2, mesh.h): a cell whose row of /frames/cell_vertices is
+ * all -1 is extruded; it keeps its index (N never changes), its centroid
+ * is NaN and it counts in no mean (every command uses live cells only, see
+ * their headers); frames_load counts the live ones (alive).  The two
+ * vertices a T2 frees are in no cell; their stored positions are ignored.
+ * A cell with one or two vertices is still an error.
+ *
  * Windows: frames_window selects the frames with from <= t <= to (a
  * relative tolerance of 1e-9 absorbs the rounding of accumulated time
  * steps).  A window must lie inside the run: from before the first frame
@@ -37,8 +44,12 @@ typedef struct {
     double t;            /* its time */
     mesh_t *m;
     double *Qxx, *Qxy;   /* [N] */
-    double *cx, *cy;     /* [N] centroids, wrapped into the box */
+    double *cx, *cy;     /* [N] centroids, wrapped into the box (NaN: extruded) */
+    int alive;           /* cells not extruded (nv > 0) */
 } frames_t;
+
+/* Cell c of the loaded frame is not extruded. */
+#define FRAMES_ALIVE(f, c) ((f)->m->nv[c] > 0)
 
 /* Open path.  Returns AN_OK with *out set, or AN_EINPUT (no such file, not
  * HDF5, a dataset missing or malformed, times not increasing) or AN_EFAIL,

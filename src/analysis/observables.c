@@ -57,10 +57,16 @@ int obs_compute(obs_ws_t *w, const mesh_t *m, const double *Qxx, const double *Q
                 snprintf(err, (size_t)errlen, "cell %d: edge %d has no cell across it", c, j);
                 return AN_EINPUT;
             }
+    if (mesh_count_alive(m) == 0) {
+        snprintf(err, (size_t)errlen, "every cell is extruded");
+        return AN_EINPUT;
+    }
     mech_elastic_stress(m, w->mw, p, w->sxx, w->sxy, w->syy);
-    int N = m->N;
+    int N = 0;
     double q = 0, s = 0, per = 0, dev = 0, sxy = 0;
-    for (int c = 0; c < N; c++) {
+    for (int c = 0; c < m->N; c++) {
+        if (m->nv[c] == 0) continue;  /* extruded (T2) */
+        N++;
         q += sqrt(2.0 * (Qxx[c] * Qxx[c] + Qxy[c] * Qxy[c]));
         double Sxx, Sxy;
         mech_shape_tensor(w->mw, c, m->nv[c], &Sxx, &Sxy);
@@ -79,6 +85,7 @@ int obs_compute(obs_ws_t *w, const mesh_t *m, const double *Qxx, const double *Q
     o->dev_sigma_el = dev / N;
     o->sigma_xy = sxy / N;
     o->energy = mech_energy(w->mw, p);
+    o->cells = N;
     return AN_OK;
 }
 
@@ -104,6 +111,7 @@ double obs_cell_value(const obs_ws_t *w, const mesh_t *m, const double *Qxx, con
                       double alpha, int quantity, int c)
 {
     double Sxx, Sxy, a = w->mw->area[c], P = w->mw->perim[c];
+    if (m->nv[c] == 0) return NAN;  /* extruded */
     switch (quantity) {
     case C_Q: return sqrt(2.0 * (Qxx[c] * Qxx[c] + Qxy[c] * Qxy[c]));
     case C_THETA: return obs_angle(Qxx[c], Qxy[c]);

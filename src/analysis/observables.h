@@ -13,8 +13,13 @@
  *   energy        E (Eq. 1), the sum over cells
  *   gamma         the Lees-Edwards strain of the frame
  *
- * Averages are plain means over the N cells (or the edges, for tension).
- * The column names match vmsim's /series, so the two can be compared. */
+ *   cells         the number of live (not extruded) cells
+ *
+ * Averages are plain means over the live cells of the frame (or their
+ * edges, for tension); cells extruded by a T2 (nv = 0, mesh.h) count in
+ * none of them, exactly as in vmsim's /series (they have no area,
+ * perimeter, stress or energy).  The column names match vmsim's /series,
+ * so the two can be compared. */
 #ifndef VM_OBSERVABLES_H
 #define VM_OBSERVABLES_H
 
@@ -22,6 +27,7 @@
 
 typedef struct {
     double gamma, q, s, shape_index, tension, dev_sigma_el, sigma_xy, energy;
+    int cells;   /* live cells, the N of the means */
 } obs_t;
 
 /* Workspace: the core's geometry workspace and the elastic stress of
@@ -36,8 +42,8 @@ obs_ws_t *obs_ws_alloc(int N, int V);
 void obs_ws_free(obs_ws_t *w);
 
 /* Geometry, stresses and the observables of mesh m with nematic Q.
- * Returns AN_OK, or AN_EINPUT when a cell's area is not positive (err
- * names the cell). */
+ * Returns AN_OK, or AN_EINPUT when a live cell's area is not positive or
+ * no cell is alive (err names the cell). */
 int obs_compute(obs_ws_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
                 const mech_params_t *p, double alpha, obs_t *o, char *err, int errlen);
 
@@ -47,7 +53,8 @@ int obs_compute(obs_ws_t *w, const mesh_t *m, const double *Qxx, const double *Q
  *   s (s_J), s_theta (long axis of S_J), sxx, sxy, syy (elastic stress),
  *   dev_sxx ((sxx - syy)/2), dev_sxy (= sxy: the trace does not touch it),
  *   dev_sigma (|dev sigma_el|), pressure
- *   (-(sxx + syy)/2), sigma_xy (total: sxy + alpha Qxy). */
+ *   (-(sxx + syy)/2), sigma_xy (total: sxy + alpha Qxy).
+ * Every quantity of an extruded cell is NaN. */
 extern const char *const obs_cell_names[];
 /* Index of a per-cell quantity, or -1 if there is none of that name. */
 int obs_cell_index(const char *name);

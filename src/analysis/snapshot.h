@@ -5,7 +5,8 @@
  * relative to the cell's (wrapped) centroid: the polygon comes out whole,
  * on the side of the box edge where its centroid lies, and may stick out
  * of the box by less than a cell diameter.  (A cell is far smaller than
- * half the box, so the minimum image is the right one.) */
+ * half the box, so the minimum image is the right one.)  An extruded
+ * cell (T2, nv = 0) has no polygon: snap_polygon returns 0. */
 #ifndef VM_SNAPSHOT_H
 #define VM_SNAPSHOT_H
 

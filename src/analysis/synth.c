@@ -70,6 +70,7 @@ static int flips(mesh_t *m, gsl_rng *r, int n, unsigned char *touched)
     for (int tries = 0; done < n && tries < 100 * n + 100; tries++) {
         int a = (int)gsl_rng_uniform_int(r, (unsigned long)m->V);
         int b = m->vn[3 * a + (int)gsl_rng_uniform_int(r, 3)];
+        if (b < 0) continue;  /* a vertex freed by a T2 */
         mesh_t1_cells_t t;
         if (mesh_t1_cells(m, a, b, &t) != 0) continue;
         int cells[4] = {t.c_lose_a, t.c_lose_b, t.c_gain_a, t.c_gain_b}, busy = 0;
@@ -86,6 +87,69 @@ static int flips(mesh_t *m, gsl_rng *r, int n, unsigned char *touched)
         for (int i = 0; i < 4; i++) touched[cells[i]] = 1;
         done++;
     }
+    return done;
+}
+
+/* Mark c and every cell sharing a vertex with it. */
+static void mark_around(const mesh_t *m, int c, unsigned char *touched)
+{
+    touched[c] = 1;
+    for (int j = 0; j < m->nv[c]; j++) {
+        int v = m->cv[(size_t)c * MESH_KMAX + j];
+        for (int k = 0; k < 3; k++) touched[m->vc[3 * v + k]] = 1;
+    }
+}
+
+static int near_touched(const mesh_t *m, int c, const unsigned char *touched)
+{
+    if (touched[c]) return 1;
+    for (int j = 0; j < m->nv[c]; j++) {
+        int v = m->cv[(size_t)c * MESH_KMAX + j];
+        for (int k = 0; k < 3; k++)
+            if (touched[m->vc[3 * v + k]]) return 1;
+    }
+    return 0;
+}
+
+/* Up to n cells of base, in index order and far apart, shrunk to triangles
+ * by T1 flips on their edges (base changes: frame 0), and the same mesh
+ * with those triangles extruded into after (frames 1, 2, ...).  Their
+ * indices into which[]; returns how many, or -1 when out of memory. */
+static int make_t2(mesh_t *base, mesh_t *after, int n, int *which, unsigned char *touched)
+{
+    char err[200];
+    int N = base->N, done = 0;
+    mesh_t *save = mesh_alloc(N, base->V);
+    if (!save) return -1;
+    memset(touched, 0, (size_t)N);
+    for (int c = 0; c < N && done < n; c++) {
+        if (near_touched(base, c, touched)) continue;
+        mesh_copy(save, base);
+        for (int guard = 0; base->nv[c] > 3 && guard < MESH_KMAX; guard++) {
+            const int *l = base->cv + (size_t)c * MESH_KMAX;
+            int a = l[0], b = l[1];
+            double dx = base->x[b] - base->x[a], dy = base->y[b] - base->y[a];
+            box_min_image(&base->box, &dx, &dy);
+            if (mesh_t1_flip(base, a, b, 0.2 * sqrt(dx * dx + dy * dy), NULL) != 0) break;
+        }
+        int ok = base->nv[c] == 3 && mesh_check(base, 1e-9, err, sizeof err) == 0;
+        if (ok) {
+            mesh_copy(after, base);
+            ok = mesh_t2_collapse(after, c, err, sizeof err) == 0 &&
+                 mesh_check(after, 1e-9, err, sizeof err) == 0;
+        }
+        if (!ok) {
+            mesh_copy(base, save);
+            continue;
+        }
+        mark_around(save, c, touched);
+        mark_around(base, c, touched);
+        which[done++] = c;
+    }
+    mesh_copy(after, base);
+    for (int i = 0; i < done; i++)
+        if (mesh_t2_collapse(after, which[i], err, sizeof err) != 0) done = -1;
+    mesh_free(save);
     return done;
 }
 
@@ -132,8 +196,9 @@ int synth_write(const char *path, const synth_t *s, char *err, int errlen)
         return AN_EINPUT;
     }
     if (s->gamma != 0.0) box_shear_affine(&base->box, s->gamma, base->x, base->y, base->V);
-    int N = base->N, V = base->V, rc = AN_OK;
-    mesh_t *m = mesh_alloc(N, V);
+    int N = base->N, V = base->V, rc = AN_OK, nt2 = 0;
+    mesh_t *m = mesh_alloc(N, V), *after = NULL;
+    int *gone = NULL;
     double *Qxx = malloc(sizeof(double) * (size_t)N), *Qxy = malloc(sizeof(double) * (size_t)N);
     unsigned char *touched = malloc((size_t)N);
     gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
@@ -144,6 +209,20 @@ int synth_write(const char *path, const synth_t *s, char *err, int errlen)
         goto done;
     }
     gsl_rng_set(r, s->seed);
+    if (s->t2 > 0) {
+        after = mesh_alloc(N, V);
+        gone = malloc(sizeof(int) * (size_t)s->t2);
+        if (!after || !gone || (nt2 = make_t2(base, after, s->t2, gone, touched)) < 0) {
+            snprintf(err, (size_t)errlen, "t2: could not extrude cells");
+            rc = AN_EFAIL;
+            goto done;
+        }
+        if (nt2 < s->t2) {
+            snprintf(err, (size_t)errlen, "t2: only %d cells of this tissue can be extruded", nt2);
+            rc = AN_EINPUT;
+            goto done;
+        }
+    }
     make_q(s, base, Qxx, Qxy);
     params_t p = s->params;
     p.N = N;
@@ -157,6 +236,10 @@ int synth_write(const char *path, const synth_t *s, char *err, int errlen)
     }
     long long t1 = 0;
     for (int k = 0; k < s->frames; k++) {
+        if (k == 1 && nt2 > 0) {  /* the extrusions, as vmsim does them: Q = 0 */
+            mesh_copy(base, after);
+            for (int i = 0; i < nt2; i++) Qxx[gone[i]] = Qxy[gone[i]] = 0.0;
+        }
         if (k > 0 && s->t1_per_frame > 0) t1 += flips(base, r, s->t1_per_frame, touched);
         double t = s->t0 + k * s->dt;
         mesh_copy(m, base);
@@ -187,5 +270,7 @@ done:
     free(Qxy);
     mesh_free(m);
     mesh_free(base);
+    if (after) mesh_free(after);
+    free(gone);
     return rc;
 }

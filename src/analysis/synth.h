@@ -25,6 +25,12 @@
  *    the old) between consecutive frames, on edges whose four cells no
  *    other flip of the same interval touches, so /frames/t1_count and the
  *    contact count of t1rate.h must both see exactly that many;
+ *  - t2 cells extruded (T2, mesh_t2_collapse) between frames 0 and 1: the
+ *    first t2 cells in index order that are far enough apart are shrunk
+ *    to triangles by T1 flips on their edges before frame 0 (the initial
+ *    tissue: not counted in t1_count), then extruded, their Q set to 0, as
+ *    vmsim does; frames 1, 2, ... have N - t2 live cells (and move rigidly
+ *    like the others);
  *  - drop: after writing, delete the link /frames/NAME (a leading '/'
  *    names any link) or the root attribute NAME, to make malformed files. */
 #ifndef VM_SYNTH_H
@@ -46,6 +52,7 @@ typedef struct {
     double q0, theta0;
     double p1x, p1y, p2x, p2y, core;
     int t1_per_frame;
+    int t2;                   /* cells extruded between frames 0 and 1 */
     char drop[128];
     params_t params;          /* written as the root attributes (N is set here) */
     const char *git_commit;   /* provenance attributes (NULL: "unknown") */

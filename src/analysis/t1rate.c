@@ -32,6 +32,7 @@ void t1rate_contacts(t1rate_contacts_t *c, const mesh_t *m, mech_ws_t *w)
         const int *nb = w->nb + (size_t)a * MESH_KMAX;
         for (int j = 0; j < m->nv[a]; j++) {
             int b = nb[j];
+            if (b < 0 || m->nv[b] == 0) continue;  /* no cell across (never for a tissue) */
             /* insertion into the sorted list, skipping repeats */
             int p = n;
             while (p > 0 && l[p - 1] > b) p--;
@@ -51,6 +52,8 @@ long t1rate_new_contacts(const t1rate_contacts_t *before, const t1rate_contacts_
         const int *la = after->nbr + (size_t)a * MESH_KMAX;
         const int *lb = before->nbr + (size_t)a * MESH_KMAX;
         int na = after->nn[a], nb = before->nn[a], q = 0;
+        /* an extruded cell has no contacts (nn = 0): it makes none, and a
+         * T2 joins only cells that touched already */
         for (int p = 0; p < na; p++) {
             int b = la[p];
             if (b <= a) continue;
@@ -61,4 +64,4 @@ long t1rate_new_contacts(const t1rate_contacts_t *before, const t1rate_contacts_
     return count;
 }
 
-double t1rate_rate(long long n_t1, double tau, int N) { return (double)n_t1 / (tau * N); }
+double t1rate_rate(long long n_t1, double tau, double N) { return (double)n_t1 / (tau * N); }

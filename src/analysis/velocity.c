@@ -12,6 +12,10 @@ void vel_displacement(const box_t *b, int n, const double *xa, const double *ya,
 {
     for (int i = 0; i < n; i++) {
         double ddx = xb[i] - xa[i], ddy = yb[i] - ya[i];
+        if (isnan(ddx) || isnan(ddy)) {  /* extruded at a or at b */
+            dx[i] = dy[i] = NAN;
+            continue;
+        }
         geom_min_image_wrapped(b, &ddx, &ddy);
         dx[i] = ddx;
         dy[i] = ddy;
@@ -73,6 +77,12 @@ int vel_origins(int k0, int k1, int L, int n_t0, int *o)
 int vel_mean_speed(frames_t *f, int n, const int *o, int L, double *v, double *tau_mean,
                    char *err, int errlen)
 {
+    return vel_mean_speed_cells(f, n, o, L, v, NULL, tau_mean, err, errlen);
+}
+
+int vel_mean_speed_cells(frames_t *f, int n, const int *o, int L, double *v, int *cells,
+                         double *tau_mean, char *err, int errlen)
+{
     int N = f->N, rc = AN_OK;
     *tau_mean = NAN;
     if (n < 1) return AN_OK;
@@ -114,11 +124,16 @@ int vel_mean_speed(frames_t *f, int n, const int *o, int L, double *v, double *t
             const double *x0 = sx + (size_t)(first_open % slots) * N;
             const double *y0 = sy + (size_t)(first_open % slots) * N;
             double tau = f->time[k] - f->time[o[first_open]], sum = 0.0;
+            int used = 0;
             for (int c = 0; c < N; c++) {
                 double ex = ux[c] - x0[c], ey = uy[c] - y0[c];
+                /* NaN: extruded at the origin or since */
+                if (isnan(ex) || isnan(ey)) continue;
                 sum += sqrt(ex * ex + ey * ey);
+                used++;
             }
-            v[first_open] = sum / N / tau;
+            v[first_open] = used ? sum / used / tau : NAN;
+            if (cells) cells[first_open] = used;
             ts += tau;
             first_open++;
         }

@@ -25,14 +25,21 @@
  * Instantaneous velocities (for C_v and the coarse-grained velocity field):
  *   v_J(t_k) = [R_J(t_{k+1}) - R_J(t_k)] / (t_{k+1} - t_k),
  * the forward difference to the next frame of the file, or the backward
- * difference from the previous one for the file's last frame. */
+ * difference from the previous one for the file's last frame.
+ *
+ * Extruded cells (T2, frames.h) have NaN centroids, so every displacement,
+ * unwrapped position and velocity of a cell that is extruded in either
+ * frame is NaN (a T2 is final: an unwrapped trajectory stays NaN from the
+ * first frame where the cell is gone).  <v> averages over the cells alive
+ * at both t0 and t0 + tau only (a cell extruded in between is left out);
+ * a velocity v_J(t_k) exists only for cells alive in both frames used. */
 #ifndef VM_VELOCITY_H
 #define VM_VELOCITY_H
 
 #include "frames.h"
 
 /* Displacements (dx, dy)[N] of n centroids from (xa, ya) to (xb, yb), all
- * wrapped into the box, minimum image in box b. */
+ * wrapped into the box, minimum image in box b; NaN where either end is. */
 void vel_displacement(const box_t *b, int n, const double *xa, const double *ya,
                       const double *xb, const double *yb, double *dx, double *dy);
 
@@ -48,6 +55,10 @@ int vel_unwrap(frames_t *f, int k0, int k1, double *ux, double *uy, char *err, i
  * unwrapped centroids, so memory does not grow with the run. */
 int vel_mean_speed(frames_t *f, int n, const int *o, int L, double *v, double *tau_mean,
                    char *err, int errlen);
+/* The same, and cells[i] (if not NULL) the number of cells in the mean
+ * v[i] (alive at o_i and o_i + L); v[i] is NaN when there are none. */
+int vel_mean_speed_cells(frames_t *f, int n, const int *o, int L, double *v, int *cells,
+                         double *tau_mean, char *err, int errlen);
 
 /* The n_t0 origins of the window k0..k1 for lag L (see above) into o
  * [n_t0]; returns how many there are (0 when L > k1 - k0). */

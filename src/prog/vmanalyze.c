@@ -219,7 +219,7 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
     int nf = k1 - k0 + 1;
     if ((rc = frames_params(f, &mp, &alpha, err, errlen))) goto done;
     w = obs_ws_alloc(f->N, f->V);
-    series = malloc(sizeof(double) * NOBS * (size_t)nf);
+    series = malloc(sizeof(double) * (NOBS + 1) * (size_t)nf);
     if (!w || !series) {
         snprintf(err, (size_t)errlen, "out of memory");
         rc = AN_EFAIL;
@@ -230,7 +230,7 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
                  "time in nu/(Ka A0)\n");
     if (!mean)
         fprintf(out, "time\tgamma\tq\ts\tshape_index\ttension\tdev_sigma_el\tsigma_xy\tenergy\t"
-                     "t1_count\n");
+                     "t1_count\tcells\n");
     for (int k = k0; k <= k1; k++) {
         obs_t o;
         if ((rc = frames_load(f, k, err, errlen))) goto done;
@@ -239,13 +239,14 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
             snprintf(err, (size_t)errlen, "frame %d: %s", k, e2);
             goto done;
         }
-        double *v = series + (size_t)NOBS * (k - k0);
+        double *v = series + (size_t)(NOBS + 1) * (k - k0);
         obs_values(&o, v);
+        v[NOBS] = o.cells;
         if (!mean) {
             pr(out, f->t, 0);
             pr(out, o.gamma, 0);
             for (int i = 0; i < NOBS; i++) pr(out, v[i], 0);
-            fprintf(out, "%lld\n", f->t1[k]);
+            fprintf(out, "%lld\t%d\n", f->t1[k], o.cells);
         }
     }
     if (mean) {
@@ -256,9 +257,9 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
             goto done;
         }
         int used = 0;
-        double m[NOBS], se[NOBS];
-        for (int i = 0; i < NOBS; i++) {
-            for (int k = 0; k < nf; k++) x[k] = series[(size_t)NOBS * k + i];
+        double m[NOBS + 1], se[NOBS + 1];
+        for (int i = 0; i < NOBS + 1; i++) {
+            for (int k = 0; k < nf; k++) x[k] = series[(size_t)(NOBS + 1) * k + i];
             stats_block_mean(x, nf, blocks, &m[i], &se[i], &used);
         }
         free(x);
@@ -267,9 +268,9 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
                 used);
         fprintf(out, "from\tto\tframes\tblocks");
         for (int i = 0; i < NOBS; i++) fprintf(out, "\t%s\t%s_se", obs_names[i], obs_names[i]);
-        fprintf(out, "\n");
+        fprintf(out, "\tcells\tcells_se\n");
         fprintf(out, "%.10g\t%.10g\t%d\t%d", f->time[k0], f->time[k1], nf, used);
-        for (int i = 0; i < NOBS; i++) fprintf(out, "\t%.10g\t%.10g", m[i], se[i]);
+        for (int i = 0; i < NOBS + 1; i++) fprintf(out, "\t%.10g\t%.10g", m[i], se[i]);
         fprintf(out, "\n");
     }
     rc = AN_OK;
@@ -335,41 +336,49 @@ static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
     }
     if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
     double *v = NULL;
-    int *o = NULL;
+    int *o = NULL, *nc = NULL;
     if ((rc = lag_frames(f, k0, k1, htau, tau, &L, err, errlen))) goto done;
     int nmax = series ? k1 - k0 + 1 : n_t0;
     o = malloc(sizeof(int) * (size_t)nmax);
     v = malloc(sizeof(double) * (size_t)nmax);
-    if (!o || !v) {
+    nc = malloc(sizeof(int) * (size_t)nmax);
+    if (!o || !v || !nc) {
         snprintf(err, (size_t)errlen, "out of memory");
         rc = AN_EFAIL;
         goto done;
     }
     int n = vel_origins(k0, k1, L, nmax, o);
     double taum;
-    if ((rc = vel_mean_speed(f, n, o, L, v, &taum, err, errlen))) goto done;
+    if ((rc = vel_mean_speed_cells(f, n, o, L, v, nc, &taum, err, errlen))) goto done;
+    double ncm = 0.0;
+    for (int i = 0; i < n; i++) ncm += nc[i];
+    ncm /= n;
     print_command(a, f, out);
     fprintf(out, "# <v> = <|R_J(t0 + tau) - R_J(t0)| / tau> over cells J (and origins t0), R_J "
                  "the unwrapped centroid; lengths in sqrt(A0), time in nu/(Ka A0)\n");
+    fprintf(out, "# cells: only those alive at both t0 and t0 + tau (N: their number, mean over "
+                 "the origins)\n");
     if (series) {
-        fprintf(out, "t0\ttau\tv\n");
+        fprintf(out, "t0\ttau\tv\tN\n");
         for (int i = 0; i < n; i++) {
             pr(out, f->time[o[i]], 0);
             pr(out, f->time[o[i] + L] - f->time[o[i]], 0);
-            pr(out, v[i], 1);
+            pr(out, v[i], 0);
+            fprintf(out, "%d\n", nc[i]);
         }
     } else {
         double m, se;
         stats_mean_se(v, n, &m, &se);
         fprintf(out, "# v_se: standard error over the origins (NaN for one origin)\n");
         fprintf(out, "from\tto\ttau\tn_t0\tN\tv\tv_se\n");
-        fprintf(out, "%.10g\t%.10g\t%.10g\t%d\t%d\t%.10g\t%.10g\n", f->time[k0], f->time[k1], taum,
-                n, f->N, m, se);
+        fprintf(out, "%.10g\t%.10g\t%.10g\t%d\t%.10g\t%.10g\t%.10g\n", f->time[k0], f->time[k1],
+                taum, n, ncm, m, se);
     }
     rc = AN_OK;
 done:
     free(o);
     free(v);
+    free(nc);
     frames_close(f);
     return rc;
 }
@@ -392,6 +401,7 @@ static int run_t1rate(const args_t *a, FILE *out, char *err, int errlen)
     mech_ws_t *mw = NULL;
     t1rate_contacts_t *ca = NULL, *cb = NULL;
     long *fresh = NULL;
+    int *alive = NULL;
     if (k1 <= k0) {
         snprintf(err, (size_t)errlen, "from: the window holds one frame; a rate needs two");
         rc = AN_EINPUT;
@@ -401,7 +411,8 @@ static int run_t1rate(const args_t *a, FILE *out, char *err, int errlen)
     ca = t1rate_contacts_alloc(f->N);
     cb = t1rate_contacts_alloc(f->N);
     fresh = calloc((size_t)(k1 - k0 + 1), sizeof(long));
-    if (!mw || !ca || !cb || !fresh) {
+    alive = calloc((size_t)(k1 - k0 + 1), sizeof(int));
+    if (!mw || !ca || !cb || !fresh || !alive) {
         snprintf(err, (size_t)errlen, "out of memory");
         rc = AN_EFAIL;
         goto done;
@@ -410,6 +421,7 @@ static int run_t1rate(const args_t *a, FILE *out, char *err, int errlen)
     for (int k = k0; k <= k1; k++) {
         if ((rc = frames_load(f, k, err, errlen))) goto done;
         t1rate_contacts(cb, f->m, mw);
+        alive[k - k0] = f->alive;
         if (k > k0) {
             fresh[k - k0] = t1rate_new_contacts(ca, cb);
             total += fresh[k - k0];
@@ -428,24 +440,30 @@ static int run_t1rate(const args_t *a, FILE *out, char *err, int errlen)
     fprintf(out, "# k_T1 = N_T1 / (tau N), N_T1 from /frames/t1_count; new_contacts: cell pairs "
                  "sharing an edge at the end of an interval but not at its start (one per T1); "
                  "time in nu/(Ka A0)\n");
+    fprintf(out, "# N: live (not extruded) cells, the mean over the frames of the window (of "
+                 "the interval's two frames for series=1)\n");
     if (series) {
-        fprintf(out, "t_start\tt_end\tN_T1\tk_T1\tnew_contacts\n");
+        fprintf(out, "t_start\tt_end\tN_T1\tk_T1\tnew_contacts\tN\n");
         for (int k = k0 + 1; k <= k1; k++) {
             long long n = f->t1[k] - f->t1[k - 1];
             double tau = f->time[k] - f->time[k - 1];
-            fprintf(out, "%.10g\t%.10g\t%lld\t%.10g\t%ld\n", f->time[k - 1], f->time[k], n,
-                    t1rate_rate(n, tau, f->N), fresh[k - k0]);
+            double Nm = 0.5 * (alive[k - k0 - 1] + alive[k - k0]);
+            fprintf(out, "%.10g\t%.10g\t%lld\t%.10g\t%ld\t%.10g\n", f->time[k - 1], f->time[k], n,
+                    t1rate_rate(n, tau, Nm), fresh[k - k0], Nm);
         }
     } else {
         long long n = f->t1[k1] - f->t1[k0];
-        double tau = f->time[k1] - f->time[k0];
+        double tau = f->time[k1] - f->time[k0], Nm = 0.0;
+        for (int k = k0; k <= k1; k++) Nm += alive[k - k0];
+        Nm /= k1 - k0 + 1;
         fprintf(out, "from\tto\ttau\tN\tN_T1\tk_T1\tnew_contacts\n");
-        fprintf(out, "%.10g\t%.10g\t%.10g\t%d\t%lld\t%.10g\t%ld\n", f->time[k0], f->time[k1], tau,
-                f->N, n, t1rate_rate(n, tau, f->N), total);
+        fprintf(out, "%.10g\t%.10g\t%.10g\t%.10g\t%lld\t%.10g\t%ld\n", f->time[k0], f->time[k1],
+                tau, Nm, n, t1rate_rate(n, tau, Nm), total);
     }
     rc = AN_OK;
 done:
     free(fresh);
+    free(alive);
     t1rate_contacts_free(ca);
     t1rate_contacts_free(cb);
     mech_ws_free(mw);
@@ -521,7 +539,14 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
     progress("corr", 0, ntot);
     for (int k = k0; k <= k1; k += every) {
         if ((rc = vel_frame(vw, f, k, err, errlen))) goto done;
-        if (corr_frame(cw, &vw->box, vw->cx, vw->cy, vw->vx, vw->vy, vw->Qxx, vw->Qxy, cv, cq, np)) {
+        int crc = corr_frame(cw, &vw->box, vw->cx, vw->cy, vw->vx, vw->vy, vw->Qxx, vw->Qxy, cv,
+                             cq, np);
+        if (crc == -2) {
+            snprintf(err, (size_t)errlen, "out of memory");
+            rc = AN_EFAIL;
+            goto done;
+        }
+        if (crc) {
             snprintf(err, (size_t)errlen, "rmax: %g exceeds half the box at frame %d", rmax, k);
             rc = AN_EINPUT;
             goto done;
@@ -532,8 +557,14 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
             sp[b] += np[b];
         }
         double s = 0.0;
-        for (int c = 0; c < f->N; c++) s += sqrt(vw->vx[c] * vw->vx[c] + vw->vy[c] * vw->vy[c]);
-        vsum += s / f->N;
+        int nvc = 0;
+        for (int c = 0; c < f->N; c++) {
+            double sp2 = sqrt(vw->vx[c] * vw->vx[c] + vw->vy[c] * vw->vy[c]);
+            if (isnan(sp2)) continue;  /* extruded in this frame or the next */
+            s += sp2;
+            nvc++;
+        }
+        vsum += nvc ? s / nvc : 0.0;
         nframes++;
         progress("corr", nframes, ntot);
     }
@@ -866,7 +897,9 @@ static int run_snapshot(const args_t *a, FILE *out, char *err, int errlen)
     fprintf(out, "\n");
     int iq = obs_cell_index("q"), ith = obs_cell_index("theta");
     double px[MESH_KMAX + 1], py[MESH_KMAX + 1], val[MAXCOLS + 2];
+    int shown = 0;
     for (int c = 0; c < f->N; c++) {
+        if (!FRAMES_ALIVE(f, c)) continue;  /* extruded: nothing to draw */
         val[0] = obs_cell_value(ow, f->m, f->Qxx, f->Qxy, alpha, iq, c);
         val[1] = obs_cell_value(ow, f->m, f->Qxx, f->Qxy, alpha, ith, c);
         for (int i = 0; i < ncol; i++) {
@@ -887,8 +920,9 @@ static int run_snapshot(const args_t *a, FILE *out, char *err, int errlen)
             px[n] = px[0];
             py[n] = py[0];
             n++;
-            if (c > 0) fprintf(out, "\n");
+            if (shown) fprintf(out, "\n");
         }
+        shown++;
         for (int j = 0; j < n; j++) {
             fprintf(out, "%d\t%.10g\t%.10g", c, px[j], py[j]);
             for (int i = 0; i < ncol + 2; i++) fprintf(out, "\t%.10g", val[i]);
@@ -925,6 +959,7 @@ static const key_t_ synth_keys[] = {
     {"p2y", "0.5 Ly", "(y)"},
     {"core", "1", "q = q0 d / core within core of a defect"},
     {"t1_per_frame", "0", "T1 flips between consecutive frames"},
+    {"t2", "0", "cells extruded (T2) between frames 0 and 1"},
     {"drop", "", "delete /frames/NAME (or the root attribute NAME) after writing"},
     {"(model)", "", "any vmsim parameter (alpha, Ka, A0, Kp, P0, ...) for the root attributes"},
     {NULL, NULL, NULL},
@@ -938,7 +973,7 @@ static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
     synth_defaults(&s);
     const char *own[] = {"N",   "seed", "hex_cols", "hex_rows", "gamma", "frames", "t0",
                          "dt",  "vx",   "vy",       "q",        "q0",    "theta0", "p1x",
-                         "p1y", "p2x",  "p2y",      "core",     "t1_per_frame", "drop"};
+                         "p1y", "p2x",  "p2y",      "core",     "t1_per_frame", "drop", "t2"};
     for (int i = 0; i < a->n; i++) {
         int mine = 0;
         for (size_t j = 0; j < sizeof own / sizeof own[0]; j++) mine |= !strcmp(own[j], a->key[i]);
@@ -962,7 +997,8 @@ static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
         (rc = get_double(a, "p2x", -1, NULL, &s.p2x, err, errlen)) ||
         (rc = get_double(a, "p2y", -1, NULL, &s.p2y, err, errlen)) ||
         (rc = get_positive(a, "core", 1, &s.core, err, errlen)) ||
-        (rc = get_int(a, "t1_per_frame", 0, 0, 1000000, &s.t1_per_frame, err, errlen)))
+        (rc = get_int(a, "t1_per_frame", 0, 0, 1000000, &s.t1_per_frame, err, errlen)) ||
+        (rc = get_int(a, "t2", 0, 0, 100000000, &s.t2, err, errlen)))
         return rc;
     s.seed = (unsigned long)seed;
     const char *q = raw(a, "q");
@@ -997,16 +1033,19 @@ static const cmd_t commands[] = {
     {"obs", "per-frame observables (q, s, <P>, <T>, stresses, energy, T1 count), or window "
             "means",
      obs_keys,
-     "time gamma q s shape_index tension dev_sigma_el sigma_xy energy t1_count\n"
+     "time gamma q s shape_index tension dev_sigma_el sigma_xy energy t1_count cells\n"
      "  q = <sqrt(Tr Q^2)>, s = <sqrt(2 Tr S^2)> (Eq. 8), shape_index = <P_J>/sqrt(A0),\n"
      "  tension = <T_e> over edges (Eq. 7), dev_sigma_el = <|dev sigma_el|>, sigma_xy =\n"
-     "  <sigma_el_xy + alpha Qxy>, energy = E (Eq. 1); mean=1: from to frames blocks and\n"
-     "  NAME NAME_se for each of q .. energy (block standard errors)",
+     "  <sigma_el_xy + alpha Qxy>, energy = E (Eq. 1), cells = live cells; mean=1: from\n"
+     "  to frames blocks and NAME NAME_se for each of q .. energy and cells (block\n"
+     "  standard errors)",
      "Everything is recomputed from the frames (vertices, cell lists, Q) and the model\n"
      "parameters stored as root attributes; /series is not used.  Standard errors:\n"
      "the window's frames are cut into `blocks` contiguous blocks and se is the\n"
      "scatter of the block means / sqrt(blocks), honest when a block is longer than\n"
-     "the correlation time.",
+     "the correlation time.  T2 extrusions: means are over the live cells of each\n"
+     "frame (cells), tension over their edges; an extruded cell (empty vertex list)\n"
+     "counts nowhere, as in vmsim's /series.",
      run_obs},
     {"velocity", "mean cell speed <v> over cells and origins t0 (unwrapped centroids)",
      velocity_keys, "from to tau n_t0 N v v_se   (series=1: t0 tau v)",
@@ -1014,14 +1053,20 @@ static const cmd_t commands[] = {
      "between consecutive frames (the Lees-Edwards shift included), which is right\n"
      "only if no cell moves half a box between two frames.  A change of strain\n"
      "between frames (shear steps) counts as displacement.  v_se is the scatter\n"
-     "over the origins / sqrt(n_t0).",
+     "over the origins / sqrt(n_t0).  T2 extrusions: only cells alive at both t0\n"
+     "and t0 + tau count (a cell extruded in between is left out); N is their\n"
+     "number, the mean over the origins (series=1: per origin).",
      run_velocity},
     {"t1rate", "T1 rate k_T1 = N_T1 / (tau N) over the window", t1rate_keys,
-     "from to tau N N_T1 k_T1 new_contacts   (series=1: t_start t_end N_T1 k_T1 new_contacts)",
+     "from to tau N N_T1 k_T1 new_contacts\n"
+     "  (series=1: t_start t_end N_T1 k_T1 new_contacts N)",
      "N_T1 = t1_count(to) - t1_count(from) from /frames/t1_count.  new_contacts counts,\n"
      "from the cell lists alone, the cell pairs sharing an edge at the end of each\n"
      "frame interval but not at its start: one per T1 unless a T1 is undone before\n"
-     "the next frame.",
+     "the next frame.  N is the number of live (not extruded) cells, the mean over\n"
+     "the window's frames (series=1: over the interval's two frames), so k_T1 =\n"
+     "N_T1 / (tau N) stays a rate per cell when T2s remove cells; extruded cells\n"
+     "have no contacts and a T2 makes no new one.",
      run_t1rate},
     {"corr", "velocity and nematic correlation functions C_v(R), C_Q(R)", corr_keys,
      "R C_v C_Q pairs   (then '# v = ..; Cv_mean ..; l_v ..; l_Q ..')\n"
@@ -1033,7 +1078,9 @@ static const cmd_t commands[] = {
      "is normalised by that frame's <v.v> (<Q:Q>), then averaged over the frames.\n"
      "Cv_mean is the mean of C_v over the bins labelled Rlo..Rhi (2, 3, 4), 0 when\n"
      "v < vmin; l_v is the first zero crossing of C_v, linear interpolation from\n"
-     "C(0) = 1 (NaN if C_v stays positive up to rmax).",
+     "C(0) = 1 (NaN if C_v stays positive up to rmax).  T2 extrusions: only live\n"
+     "cells count (pairs, <Q:Q>); C_v, <v.v> and v only over the cells alive in\n"
+     "both frames of their velocity.",
      run_corr},
     {"defects", "+-1/2 topological defects of the coarse-grained Q field (Appendix D)",
      defects_keys, "time N_plus N_minus N_dp   (list=1: time x y charge)",
@@ -1046,12 +1093,15 @@ static const cmd_t commands[] = {
      "4. |k -+ 1/2| < ktol: a +-1/2 defect at the grid point;\n"
      "5. same-sign defects closer than dmin grid spacings are one: the k closest\n"
      "   to +-1/2 is kept (ties, the rule as k is a half-integer: smaller |Q^|).\n"
-     "N_dp = min(N_plus, N_minus).",
+     "N_dp = min(N_plus, N_minus).  T2 extrusions: extruded cells (no centroid)\n"
+     "take part in neither the coarse-graining nor the candidates.",
      run_defects},
     {"field", "coarse-grained Q and velocity on the grid (for sticks and arrows)", field_keys,
      "x y Qxx Qxy q theta vx vy   (a blank line after each grid row)",
      "Grid and kernel as for defects; velocities as for corr (NaN with one frame).\n"
-     "Sticks: plot with vectors from (x, y) -+ l (cos theta, sin theta)/2.",
+     "Sticks: plot with vectors from (x, y) -+ l (cos theta, sin theta)/2.\n"
+     "T2 extrusions: only live cells are coarse-grained; for v, only the cells\n"
+     "alive in both frames of the difference.",
      run_field},
     {"snapshot", "one frame's cells as whole closed polygons with per-cell values",
      snapshot_keys,
@@ -1061,14 +1111,18 @@ static const cmd_t commands[] = {
      "Each vertex is placed at the minimum image from the cell's centroid, so a cell\n"
      "cut by the box edge is drawn whole on the side of its centroid.  One block per\n"
      "cell, first vertex repeated, blocks separated by a blank line:\n"
-     "  plot 'snap.tsv' using 2:3:4 with filledcurves closed fillcolor palette",
+     "  plot 'snap.tsv' using 2:3:4 with filledcurves closed fillcolor palette\n"
+     "Extruded cells (T2) are skipped: no polygon, no centroid row.  vx, vy, speed\n"
+     "are NaN for a cell extruded before the next frame.",
      run_snapshot},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
      "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"
      "Answers known in closed form: <v> = |(vx, vy)|, C_v = 1, C_Q = 1 for uniform Q,\n"
      "the planted defects, k_T1 = t1_per_frame / (dt N), and for hexagons s = 0,\n"
-     "<P> = sqrt(8 sqrt 3), <T> = Kp (2 <P> - 2 P0).",
+     "<P> = sqrt(8 sqrt 3), <T> = Kp (2 <P> - 2 P0).  t2=K: K cells, shrunk to\n"
+     "triangles in frame 0, are extruded between frames 0 and 1 (Q set to 0);\n"
+     "the motion is rigid again from frame 1 on.",
      run_synth},
     {NULL, NULL, NULL, NULL, NULL, NULL},
 };

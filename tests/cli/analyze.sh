@@ -67,7 +67,7 @@ close "$(col "$T/o" dev_sigma_el)" 0 1e-12 && pass obs_hex_dev || fail obs_hex_d
 # sigma_xy = alpha Qxy = -1.5 * 0.3/sqrt2 sin 0.8
 close "$(col "$T/o" sigma_xy)" -0.228268 1e-5 && pass obs_hex_sigma_xy || fail obs_hex_sigma_xy
 [ "$(grep -vc '^#' "$T/o")" -eq 4 ] && pass obs_rows || fail obs_rows
-grep -v '^#' "$T/o" | head -1 | grep -q '^time	gamma	q	s	shape_index	tension	dev_sigma_el	sigma_xy	energy	t1_count$' \
+grep -v '^#' "$T/o" | head -1 | grep -q '^time	gamma	q	s	shape_index	tension	dev_sigma_el	sigma_xy	energy	t1_count	cells$' \
     && pass obs_header || fail obs_header
 "$A" obs "$T/hex.h5" mean=1 >"$T/om" || fail obs_mean_runs
 close "$(col "$T/om" q)" 0.3 1e-12 && [ "$(col "$T/om" frames)" = 3 ] && [ "$(col "$T/om" q_se)" = 0 ] \
@@ -127,6 +127,48 @@ awk -F'\t' '/^#/||/^x/{next} NF==0 {blank++; next} {n++; if (($7-3.1)^2 + ($8+4.
     && pass field_grid || fail field_grid
 "$A" synth "$T/one.h5" N=50 frames=1 || fail synth_one
 "$A" field "$T/one.h5" >"$T/f" && [ "$(col "$T/f" vx)" = nan ] && pass field_one_frame || fail field_one_frame
+
+# ---- T2 extrusions: 3 of 300 cells extruded between frames 0 and 1 ----
+# (t = 0, 2, ..., 10; t2.h5 moves rigidly, t2t1.h5 has 4 T1s per interval)
+"$A" synth "$T/t2.h5" N=300 frames=6 dt=2 vx=0.3 vy=-0.4 t2=3 q0=0.4 || fail synth_t2
+"$A" synth "$T/t2t1.h5" N=300 frames=6 dt=2 t2=3 t1_per_frame=4 || fail synth_t2t1
+ok=1
+for c in obs velocity t1rate corr defects field snapshot; do
+    "$A" $c "$T/t2.h5" >"$T/t2_$c" 2>"$T/err" || { ok=0; fail "t2_${c}_runs" "$(cat "$T/err")"; }
+    grep -v '^#' "$T/t2_$c" | grep -qi 'nan' && { ok=0; fail "t2_${c}_finite"; }
+done
+[ $ok = 1 ] && pass t2_every_command
+# obs: live-cell means (q_J = q0 for every live cell; the extruded have Q = 0)
+awk -F'\t' '/^#/||/^time/{next} { n++; c[n] = $11; if (($3 - 0.4)^2 > 1e-20) bad = 1 }
+    END { exit bad || n != 6 || c[1] != 300 || c[2] != 297 || c[6] != 297 }' "$T/t2_obs" \
+    && pass t2_obs_live_cells || fail t2_obs_live_cells "$(cat "$T/t2_obs")"
+"$A" obs "$T/t2.h5" mean=1 >"$T/o" && close "$(col "$T/o" cells)" 297.5 1e-9 \
+    && close "$(col "$T/o" q)" 0.4 1e-12 && pass t2_obs_mean || fail t2_obs_mean "$(cat "$T/o")"
+# velocity: exact after the extrusion, the extruded cells left out
+"$A" velocity "$T/t2.h5" from=2 >"$T/v" && close "$(col "$T/v" v)" 0.5 1e-10 \
+    && [ "$(col "$T/v" N)" = 297 ] && pass t2_velocity_exact || fail t2_velocity_exact "$(cat "$T/v")"
+"$A" velocity "$T/t2.h5" tau=2 series=1 >"$T/v" && [ "$(col "$T/v" N 1)" = 297 ] \
+    && close "$(col "$T/v" v 2)" 0.5 1e-10 && pass t2_velocity_series || fail t2_velocity_series "$(cat "$T/v")"
+# t1rate: N = mean live cells over the 6 frames = 297.5; 20 T1s in tau = 10
+"$A" t1rate "$T/t2t1.h5" >"$T/t2_t1rate" || fail t2_t1rate_runs
+[ "$(col "$T/t2_t1rate" N_T1)" = 20 ] && close "$(col "$T/t2_t1rate" N)" 297.5 1e-9 \
+    && close "$(col "$T/t2_t1rate" k_T1)" "$(awk 'BEGIN { printf "%.12g", 20 / (10 * 297.5) }')" 1e-12 \
+    && [ "$(col "$T/t2_t1rate" new_contacts)" = 20 ] \
+    && pass t2_t1rate_normalisation || fail t2_t1rate_normalisation "$(cat "$T/t2_t1rate")"
+"$A" t1rate "$T/t2t1.h5" series=1 >"$T/t" && close "$(col "$T/t" N 1)" 298.5 1e-9 \
+    && close "$(col "$T/t" N 2)" 297 1e-9 && pass t2_t1rate_series || fail t2_t1rate_series "$(cat "$T/t")"
+# snapshot: no polygon and no centroid row for an extruded cell
+"$A" snapshot "$T/t2.h5" frame=0 centroids=1 >"$T/s0" && "$A" snapshot "$T/t2.h5" centroids=1 >"$T/s" \
+    && [ "$(grep -v '^#' "$T/s0" | grep -vc '^cell')" = 300 ] \
+    && [ "$(grep -v '^#' "$T/s" | grep -vc '^cell')" = 297 ] \
+    && pass t2_snapshot_centroids || fail t2_snapshot_centroids
+awk -F'\t' '/^#/||/^cell/{next} NF==0 { blocks++; next } { cells[$1] = 1 }
+    END { for (c in cells) k++; exit k != 297 || blocks != 296 }' "$T/t2_snapshot" \
+    && pass t2_snapshot_polygons || fail t2_snapshot_polygons
+# corr: rigid after the extrusion, C_v = 1
+"$A" corr "$T/t2.h5" from=2 summary=1 >"$T/c" && close "$(col "$T/c" Cv_mean)" 1 1e-9 \
+    && close "$(col "$T/c" v)" 0.5 1e-10 && pass t2_corr || fail t2_corr "$(cat "$T/c")"
+bad synth_t2_too_many "t2" synth "$T/t2x.h5" N=20 t2=15
 
 # ---- snapshot ----
 "$A" snapshot "$T/move.h5" frame=3 cols=area,sides,dev_sigma,vx,speed >"$T/s" || fail snapshot_runs
