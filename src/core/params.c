@@ -26,8 +26,8 @@ const param_info_t params_table[] = {
     {"t1_threshold", PT_DOUBLE, "0.01", "edges shorter than this are T1 candidates"},
     {"t1_new_len", PT_DOUBLE, "0.015", "length of the edge a T1 creates (> t1_threshold)"},
     {"t2_area", PT_DOUBLE, "0",
-     "extrude (T2) a three-sided cell whose area falls below this; 0: never, and a cell "
-     "that collapses is a numerical failure"},
+     "extrude (T2) a cell whose area falls below this (reduced to a triangle by T1s "
+     "first); 0: never, and a cell that collapses is a numerical failure"},
     {"relax_ftol", PT_DOUBLE, "1e-6",
      "initial relaxation ends when the largest vertex force is below this"},
     {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},

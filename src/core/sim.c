@@ -163,10 +163,32 @@ int sim_advance(sim_t *s, char *err, int errlen)
     if (s->p.t2_area > 0.0) {
         int t2 = 0;
         for (int c = 0; c < m->N; c++) {
-            if (m->nv[c] != 3) continue;
+            /* areas barely change in a step: the state-k area is a filter */
+            if (m->nv[c] == 0 || !(s->mw->area[c] < 10.0 * s->p.t2_area)) continue;
             double a, per;
             mesh_cell_area_perimeter(m, c, &a, &per);
             if (!(a < s->p.t2_area)) continue;
+            /* a small polygon is first reduced to a triangle: T1s on its
+             * shortest edges, whatever the energy (it is being extruded) */
+            while (m->nv[c] > 3) {
+                const int *l = m->cv + (size_t)c * MESH_KMAX;
+                int n = m->nv[c], best = -1;
+                double bl = INFINITY;
+                for (int j = 0; j < n; j++) {
+                    int u = l[j], v = l[(j + 1) % n];
+                    mesh_t1_cells_t t;
+                    if (mesh_t1_cells(m, u, v, &t) != 0) continue;
+                    double dx = m->x[v] - m->x[u], dy = m->y[v] - m->y[u];
+                    box_min_image(&m->box, &dx, &dy);
+                    if (dx * dx + dy * dy < bl) {
+                        bl = dx * dx + dy * dy;
+                        best = j;
+                    }
+                }
+                if (best < 0) break;
+                if (mesh_t1_flip(m, l[best], l[(best + 1) % n], s->p.t1_new_len, NULL) != 0)
+                    break;
+            }
             int rc = mesh_t2_collapse(m, c, err, errlen);
             if (rc < 0) return numeric_failure(s, c, "could not be extruded", err, errlen);
             if (rc == 0) {

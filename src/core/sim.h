@@ -5,8 +5,11 @@
  *      dQ/dt (Eq. 5), all from state k;
  *   2. sim_advance: r += dt f / nu and Q += dt dQ/dt together, vertices
  *      wrapped into the box, then the T1 pass (t1.h), then (if t2_area > 0)
- *      the T2 pass: every three-sided cell of area below t2_area is
- *      extruded (mesh_t2_collapse); t = t0 + (k+1) dt.
+ *      the T2 pass: every cell of area below t2_area is extruded
+ *      (mesh_t2_collapse), a polygon of more than three sides first reduced
+ *      to a triangle by T1s on its shortest edges, with no energy test (these
+ *      are part of the extrusion and are not counted as T1s);
+ *      t = t0 + (k+1) dt.
  * A numerical failure (a cell of non-positive or non-finite area, a
  * non-finite Q) is returned as SIM_ENUMERIC with the step and the cell in
  * the message.
