@@ -162,9 +162,14 @@ int sim_advance(sim_t *s, char *err, int errlen)
     }
     if (s->p.t2_area > 0.0) {
         int t2 = 0;
+        /* a vertex moved at most d this step, so a cell's area changed by at
+         * most P d + n d^2: the state-k area is a safe filter (small cells
+         * can swing with period two, so no looser rule will do) */
+        double d = h * s->fmax * (1.0 + 1e-9) + 1e-15;
         for (int c = 0; c < m->N; c++) {
-            /* areas barely change in a step: the state-k area is a filter */
-            if (m->nv[c] == 0 || !(s->mw->area[c] < 10.0 * s->p.t2_area)) continue;
+            if (m->nv[c] == 0 ||
+                !(s->mw->area[c] - s->mw->perim[c] * d - m->nv[c] * d * d < s->p.t2_area))
+                continue;
             double a, per;
             mesh_cell_area_perimeter(m, c, &a, &per);
             if (!(a < s->p.t2_area)) continue;
