@@ -99,23 +99,8 @@ vm_plot = @echo "gnuplot $(1) -> $(2).$(3)" && mkdir -p $(dir $(2)) \
     $(if $(filter pdf,$(3)),&& $(VM_PDF_FIXDATE) $(2).$(3).tmp) \
     && mv $(2).$(3).tmp $(2).$(3)
 
-# ---- simulations: one make target per run, named by its parameters, so that
-# `make -j2` runs a sweep two at a time and an interrupted sweep resumes.
-#   $(call vm_run_file,PARAMS)   the run's HDF5 file:
-#       "N=1000 alpha=-1.2 beta=-1.2 seed=1" -> $(RUN_DIR)/N1000_alpha-1.2_beta-1.2_seed1.h5
-#       ('=' dropped, ':' -> '-', spaces -> '_'; no '/' in values; the name is for
-#       people and make, nothing parses it back)
-#   $(eval $(call vm_run_rule,PARAMS[,EXTRA-PREREQUISITES]))   its rule: bin/vmsim PARAMS
-#       out=FILE quiet=1 (vmsim writes FILE.tmp and renames it when complete).  The
-#       simulator and EXTRA-PREREQUISITES (e.g. an init= file) are order-only, as
-#       in recipes/runs.mk; FORCE=1 re-runs.
-vm_space := $(subst ,, )
-vm_run_file = $(RUN_DIR)/$(subst $(vm_space),_,$(subst :,-,$(subst =,,$(strip $(1))))).h5
-define vm_run_rule
-$(call vm_run_file,$(1)): $(VM_FORCE) | $(BIN)/vmsim $(2)
-	@mkdir -p $$(@D)
-	$(BIN)/vmsim $(1) out=$$@ quiet=1
-endef
+# ---- simulations: recipes/runs.mk (one make target per run, order-only on
+# the simulator, numerical failures recorded as RUN.failed).
 
 # ---- aggregate targets; FIGURES is complete only after every recipe is read,
 # hence the second expansion ($$).
