@@ -48,7 +48,9 @@
 #   Outcome at SCALE=paper (paper/report.md): q <= 0.11 below ab = 1, q and s
 #   rise monotonically above; <v> <= 4e-5 and at most 3 T1s in the window for
 #   ab = 1.2-1.8; marginal, bursty flow at 2.0-2.2; sustained flow from 2.4
-#   (<v> ~ 2e-3-9e-3, k_T1 ~ 1e-4-1e-3); the ab = 3.0 run fails at t = 3.8e4.
+#   (<v> ~ 2e-3-1.6e-2, k_T1 ~ 1e-4-2e-3); q and s level off at 3.0.  T2
+#   extrusions: 0 for ab <= 1, 2-8 per run up to 2.4, 18, 74 and 250 (of 1000)
+#   at 2.6, 2.8 and 3.0.
 #
 # Time: SCALE=paper 2.5-3 min per run on one core (2e6 steps), 16 runs: about
 #   45 min with make -j1, 27 min with make -j2 (measured); the analysis of
