@@ -94,6 +94,17 @@ static int numeric_failure(const sim_t *s, int cell, const char *what, char *err
     return SIM_ENUMERIC;
 }
 
+/* The largest vertex force of the forces in s->fx, s->fy. */
+static double max_force(const sim_t *s)
+{
+    double f2max = 0.0;
+    for (int v = 0; v < s->m->V; v++) {
+        double f2 = s->fx[v] * s->fx[v] + s->fy[v] * s->fy[v];
+        if (f2 > f2max) f2max = f2;
+    }
+    return sqrt(f2max);
+}
+
 static void compute_stress(sim_t *s)
 {
     mech_elastic_stress(s->m, s->mw, &s->mp, s->sxx, s->sxy, s->syy);
@@ -310,11 +321,6 @@ int sim_observe(sim_t *s, double *row, char *err, int errlen)
         sxy += s->sxy[c] + s->p.alpha * s->Qxy[c];
         per += s->mw->perim[c];
     }
-    double f2max = 0.0;
-    for (int v = 0; v < m->V; v++) {
-        double f2 = s->fx[v] * s->fx[v] + s->fy[v] * s->fy[v];
-        if (f2 > f2max) f2max = f2;
-    }
     row[0] = sim_time(s);
     row[1] = q / N;
     row[2] = sh / N;
@@ -325,7 +331,7 @@ int sim_observe(sim_t *s, double *row, char *err, int errlen)
     row[7] = per / N;
     row[8] = m->box.gamma;
     row[9] = (double)sim_t1_count(s);
-    row[10] = sqrt(f2max);
+    row[10] = max_force(s);
     row[11] = (double)s->t2_count;
     row[12] = (double)N;
     return SIM_OK;

@@ -44,24 +44,25 @@ static int attr_string(hid_t obj, const char *name, const char *value)
     return e < 0 ? -1 : 0;
 }
 
-static int attr_double(hid_t obj, const char *name, double v)
+/* A scalar attribute stored as ftype, written from memory of type mtype. */
+static int attr_scalar(hid_t obj, const char *name, hid_t ftype, hid_t mtype, const void *v)
 {
     hid_t s = H5Screate(H5S_SCALAR);
-    hid_t a = H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t e = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+    hid_t a = H5Acreate2(obj, name, ftype, s, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t e = a < 0 ? -1 : H5Awrite(a, mtype, v);
     if (a >= 0) H5Aclose(a);
     H5Sclose(s);
     return e < 0 ? -1 : 0;
 }
 
+static int attr_double(hid_t obj, const char *name, double v)
+{
+    return attr_scalar(obj, name, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, &v);
+}
+
 static int attr_long(hid_t obj, const char *name, long long v)
 {
-    hid_t s = H5Screate(H5S_SCALAR);
-    hid_t a = H5Acreate2(obj, name, H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t e = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_LLONG, &v);
-    if (a >= 0) H5Aclose(a);
-    H5Sclose(s);
-    return e < 0 ? -1 : 0;
+    return attr_scalar(obj, name, H5T_STD_I64LE, H5T_NATIVE_LLONG, &v);
 }
 
 /* An extensible dataset [0, d1, d2] (rank 1..3) of type t. */

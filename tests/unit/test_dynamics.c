@@ -145,7 +145,7 @@ static void each_accepted_flip_lowers_energy(void)
     mesh_t *m = voronoi_random(200, 5, err, sizeof err);
     if (!m) return;
     mech_params_t p = {1.0, 1.0, 0.1, -0.5};
-    int accepted = 0, refused = 0;
+    int accepted = 0;
     /* flip edge by edge with a threshold of 0.1, comparing energies here */
     for (int a = 0; a < m->V; a++)
         for (int k = 0; k < 3; k++) {
@@ -161,15 +161,12 @@ static void each_accepted_flip_lowers_energy(void)
             if (f >= 1) {
                 CHECK(total_energy(copy, &p) < e0, "a pass of %d flips raised the energy", f);
                 accepted++;
-            } else {
-                refused++;
             }
             mesh_free(copy);
             t1_ws_free(w);
         }
     CHECK(accepted > 0, "no accepted flip");
     mesh_free(m);
-    (void)refused;
 }
 
 static void long_active_run_keeps_invariants(void)
