@@ -1,4 +1,5 @@
 #include "mech.h"
+#include "par.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -7,16 +8,31 @@ mech_ws_t *mech_ws_alloc(int N, int V)
 {
     mech_ws_t *w = calloc(1, sizeof *w);
     if (!w) return NULL;
-    size_t ns = (size_t)N * MESH_KMAX;
+    size_t ns = (size_t)N * MESH_KMAX, ne = 3 * (size_t)V / 2 + 1;
     w->N = N;
     w->V = V;
+    w->threads = 1;
     w->area = malloc(sizeof(double) * (size_t)N);
     w->perim = malloc(sizeof(double) * (size_t)N);
-    w->ex = malloc(sizeof(double) * ns);
-    w->ey = malloc(sizeof(double) * ns);
-    w->el = malloc(sizeof(double) * ns);
     w->nb = malloc(sizeof(int) * ns);
-    if (!w->area || !w->perim || !w->ex || !w->ey || !w->el || !w->nb) {
+    w->sidx = malloc(sizeof(int) * ns);
+    w->ssg = malloc(sizeof(double) * ns);
+    w->eu = malloc(sizeof(int) * ne);
+    w->ev = malloc(sizeof(int) * ne);
+    w->ecl = malloc(sizeof(int) * ne);
+    w->ecr = malloc(sizeof(int) * ne);
+    w->ex = malloc(sizeof(double) * ne);
+    w->ey = malloc(sizeof(double) * ne);
+    w->el = malloc(sizeof(double) * ne);
+    w->ei = malloc(sizeof(double) * ne);
+    w->fe = malloc(sizeof(double) * 4 * ne);
+    w->te = malloc(sizeof(double) * 3 * ne);
+    w->hm = malloc(sizeof(double) * 3 * (size_t)N);
+    w->tp = malloc(sizeof(double) * (size_t)N);
+    w->vedge = malloc(sizeof(int) * 3 * (size_t)V);
+    if (!w->area || !w->perim || !w->nb || !w->sidx || !w->ssg || !w->eu || !w->ev || !w->ecl ||
+        !w->ecr || !w->ex || !w->ey || !w->el || !w->ei || !w->fe || !w->te || !w->hm ||
+        !w->tp || !w->vedge) {
         mech_ws_free(w);
         return NULL;
     }
@@ -28,62 +44,144 @@ void mech_ws_free(mech_ws_t *w)
     if (!w) return;
     free(w->area);
     free(w->perim);
+    free(w->nb);
+    free(w->sidx);
+    free(w->ssg);
+    free(w->eu);
+    free(w->ev);
+    free(w->ecl);
+    free(w->ecr);
     free(w->ex);
     free(w->ey);
     free(w->el);
-    free(w->nb);
+    free(w->ei);
+    free(w->fe);
+    free(w->te);
+    free(w->hm);
+    free(w->tp);
+    free(w->vedge);
     free(w);
 }
 
 void mech_update_topology(const mesh_t *m, mech_ws_t *w)
 {
+    const int K = MESH_KMAX;
     for (int c = 0; c < m->N; c++) {
-        const int *l = m->cv + (size_t)c * MESH_KMAX;
+        const int *l = m->cv + (size_t)c * K;
         int n = m->nv[c];
         for (int j = 0; j < n; j++) {
             int v = l[j], nx = l[j + 1 < n ? j + 1 : 0], across = -1;
             for (int k = 0; k < 3; k++)
                 if (m->vn[3 * v + k] == nx) across = m->vc[3 * v + (k + 2) % 3];
-            w->nb[(size_t)c * MESH_KMAX + j] = across;
+            w->nb[(size_t)c * K + j] = across;
         }
+    }
+    /* Each undirected edge once, numbered in the order of the cell lists
+     * (which a trajectory stores as they are, so a restart numbers them
+     * alike): created at the slot where it runs from the lower vertex index
+     * to the higher, its reverse slot found by vertex pair (two cells of a
+     * small box may share more than one edge). */
+    int E = 0;
+    for (int v = 0; v < 3 * m->V; v++) w->vedge[v] = -1;
+    for (int c = 0; c < m->N; c++) {
+        const int *l = m->cv + (size_t)c * K;
+        int n = m->nv[c];
+        for (int j = 0; j < n; j++) {
+            int u = l[j], v = l[j + 1 < n ? j + 1 : 0];
+            if (u > v) continue;
+            int d = w->nb[(size_t)c * K + j];
+            w->eu[E] = u;
+            w->ev[E] = v;
+            w->ecl[E] = c;
+            w->ecr[E] = c;  /* stays so only in a broken mesh (mesh_check): no reads out of range */
+            w->sidx[(size_t)c * K + j] = E;
+            w->ssg[(size_t)c * K + j] = 1.0;
+            if (d >= 0) {
+                const int *ld = m->cv + (size_t)d * K;
+                int nd = m->nv[d];
+                for (int k = 0; k < nd; k++)
+                    if (ld[k] == v && ld[k + 1 < nd ? k + 1 : 0] == u) {
+                        w->ecr[E] = d;
+                        w->sidx[(size_t)d * K + k] = E;
+                        w->ssg[(size_t)d * K + k] = -1.0;
+                    }
+            }
+            /* a vertex's edges in the order they were numbered */
+            for (int end = 0; end < 2; end++) {
+                int *ve = w->vedge + 3 * (end ? v : u);
+                int k = ve[0] < 0 ? 0 : ve[1] < 0 ? 1 : 2;
+                ve[k] = 2 * E + end;
+            }
+            E++;
+        }
+    }
+    w->E = E;
+    w->topology_ready = 1;
+}
+
+/* The kernels below loop over a range [lo, hi) of edges, cells or
+ * vertices (par.h), take scalars by value and arrays as restrict
+ * pointers, so that each is one tight loop. */
+
+/* Edges' minimum-image vectors, lengths and inverse lengths. */
+static void edges_geometry(int lo, int hi, box_t b, const double *restrict x,
+                           const double *restrict y, const int *restrict eu,
+                           const int *restrict ev, double *restrict ex, double *restrict ey,
+                           double *restrict el, double *restrict ei)
+{
+    for (int e = lo; e < hi; e++) {
+        int u = eu[e], v = ev[e];
+        double dx = x[v] - x[u], dy = y[v] - y[u];
+        box_min_image(&b, &dx, &dy);
+        double len = sqrt(dx * dx + dy * dy);
+        ex[e] = dx;
+        ey[e] = dy;
+        el[e] = len;
+        ei[e] = 1.0 / len;
+    }
+}
+
+/* Cells' areas and perimeters from their edges: the shoelace on positions
+ * relative to the first vertex, each edge taken in the cell's direction
+ * (the reverse one negated, which is exact).  Extruded cells: zero. */
+static void cells_area_perim(int lo, int hi, const int *restrict nv, const int *restrict sidx,
+                             const double *restrict ssg, const double *restrict ex,
+                             const double *restrict ey, const double *restrict el,
+                             double *restrict area, double *restrict perim)
+{
+    for (int c = lo; c < hi; c++) {
+        const int *si = sidx + (size_t)c * MESH_KMAX;
+        const double *sg = ssg + (size_t)c * MESH_KMAX;
+        int n = nv[c];
+        double px = 0.0, py = 0.0, a2 = 0.0, per = 0.0;
+        for (int j = 0; j < n; j++) {
+            int e = si[j];
+            double dx = sg[j] * ex[e], dy = sg[j] * ey[e];
+            a2 += px * dy - py * dx;
+            px += dx;
+            py += dy;
+            per += el[e];
+        }
+        area[c] = 0.5 * a2;
+        perim[c] = per;
     }
 }
 
 int mech_geometry(const mesh_t *m, mech_ws_t *w)
 {
-    int bad = -1;
+    if (!w->topology_ready) mech_update_topology(m, w);
+    const box_t b = m->box;
     const double *x = m->x, *y = m->y;
-    for (int c = 0; c < m->N; c++) {
-        const int *l = m->cv + (size_t)c * MESH_KMAX;
-        double *ex = w->ex + (size_t)c * MESH_KMAX, *ey = w->ey + (size_t)c * MESH_KMAX;
-        double *el = w->el + (size_t)c * MESH_KMAX;
-        int n = m->nv[c];
-        if (n == 0) {  /* extruded */
-            w->area[c] = w->perim[c] = 0.0;
-            continue;
-        }
-        double px = 0.0, py = 0.0, a2 = 0.0, per = 0.0;
-        int u = l[0];
-        for (int j = 0; j < n; j++) {
-            int v = l[j + 1 < n ? j + 1 : 0];
-            double dx = x[v] - x[u], dy = y[v] - y[u];
-            box_min_image(&m->box, &dx, &dy);
-            double len = sqrt(dx * dx + dy * dy);
-            ex[j] = dx;
-            ey[j] = dy;
-            el[j] = len;
-            /* shoelace on positions relative to the first vertex */
-            a2 += px * dy - py * dx;
-            px += dx;
-            py += dy;
-            per += len;
-            u = v;
-        }
-        w->area[c] = 0.5 * a2;
-        w->perim[c] = per;
-        if (bad < 0 && !(w->area[c] > 0.0)) bad = c;
-    }
-    return bad;
+    const int *eu = w->eu, *ev = w->ev, *nv = m->nv, *sidx = w->sidx;
+    const double *ssg = w->ssg;
+    double *ex = w->ex, *ey = w->ey, *el = w->el, *ei = w->ei;
+    double *area = w->area, *perim = w->perim;
+    int nth = w->threads, N = m->N;
+    PAR_RANGE(nth, w->E, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
+    PAR_RANGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim));
+    for (int c = 0; c < N; c++)
+        if (nv[c] > 0 && !(area[c] > 0.0)) return c;
+    return -1;
 }
 
 double mech_energy(const mech_ws_t *w, const mech_params_t *p)
@@ -91,103 +189,163 @@ double mech_energy(const mech_ws_t *w, const mech_params_t *p)
     double e = 0.0;
     for (int c = 0; c < w->N; c++) {
         if (w->perim[c] == 0.0) continue;  /* extruded */
-        double da = w->area[c] - p->A0, dp = w->perim[c] - p->P0;
-        e += p->Ka * da * da + p->Kp * dp * dp;
+        e += mech_cell_energy(p, w->area[c], w->perim[c]);
     }
-    return 0.5 * e;
+    return e;
 }
 
-void mech_forces(const mesh_t *m, const mech_ws_t *w, const mech_params_t *p, double alpha,
-                 const double *Qxx, const double *Qxy, double *fx, double *fy)
+/* Cells' coefficients: half of M_c = Ka (A - A0) I + alpha Q_c (Qxx NULL:
+ * no active stress), and tp_c = Kp (P - P0) = dE_c/dP. */
+static void cells_coefficients(int lo, int hi, const double *restrict area,
+                               const double *restrict perim, mech_params_t p, double alpha,
+                               const double *restrict Qxx, const double *restrict Qxy,
+                               double *restrict hm, double *restrict tp)
 {
-    for (int i = 0; i < m->V; i++) fx[i] = fy[i] = 0.0;
-    int active = Qxx && Qxy && alpha != 0.0;
-    for (int c = 0; c < m->N; c++) {
-        const int *l = m->cv + (size_t)c * MESH_KMAX;
-        const double *ex = w->ex + (size_t)c * MESH_KMAX, *ey = w->ey + (size_t)c * MESH_KMAX;
-        const double *el = w->el + (size_t)c * MESH_KMAX;
-        int n = m->nv[c];
-        if (n == 0) continue;
-        double pa = p->Ka * (w->area[c] - p->A0);
-        double tp = p->Kp * (w->perim[c] - p->P0);
-        /* M = pressure-like dE/dA plus active stress: f = -M dA/dr - tp dP/dr */
-        double mxx = pa, myy = pa, mxy = 0.0;
-        if (active) {
+    for (int c = lo; c < hi; c++) {
+        double pa = p.Ka * (area[c] - p.A0), mxx = pa, myy = pa, mxy = 0.0;
+        if (Qxx) {
             mxx += alpha * Qxx[c];
             myy -= alpha * Qxx[c];
             mxy = alpha * Qxy[c];
         }
-        /* unit vectors of the previous edge */
-        double pex = ex[n - 1], pey = ey[n - 1], pinv = 1.0 / el[n - 1];
-        for (int j = 0; j < n; j++) {
-            double nex = ex[j], ney = ey[j], ninv = 1.0 / el[j];
-            /* dA/dr_j = 1/2 (e_prev + e_next) rotated by -90 degrees */
-            double gax = 0.5 * (pey + ney), gay = -0.5 * (pex + nex);
-            /* dP/dr_j = unit(e_prev) - unit(e_next) */
-            double gpx = pex * pinv - nex * ninv, gpy = pey * pinv - ney * ninv;
-            int v = l[j];
-            fx[v] -= mxx * gax + mxy * gay + tp * gpx;
-            fy[v] -= mxy * gax + myy * gay + tp * gpy;
-            pex = nex;
-            pey = ney;
-            pinv = ninv;
+        hm[3 * c] = 0.5 * mxx;
+        hm[3 * c + 1] = 0.5 * mxy;
+        hm[3 * c + 2] = 0.5 * myy;
+        tp[c] = p.Kp * (perim[c] - p.P0);
+    }
+}
+
+/* Edges' forces on their two ends (mech.h), if fe, and their tension
+ * tensors T e (x) e / |e|, if te. */
+static void edges_force_stress(int lo, int hi, const int *restrict ecl, const int *restrict ecr,
+                               const double *restrict ex, const double *restrict ey,
+                               const double *restrict ei, const double *restrict hm,
+                               const double *restrict tp, double *restrict fe,
+                               double *restrict te)
+{
+    for (int e = lo; e < hi; e++) {
+        int c = ecl[e], d = ecr[e];
+        double dx = ex[e], dy = ey[e];
+        /* T_e / |e|, T_e = Kp (P_c - P0) + Kp (P_d - P0) (Eq. 7) */
+        double s = (tp[c] + tp[d]) * ei[e];
+        if (fe) {
+            /* 1/2 (M_c - M_d) R e, R (x, y) = (y, -x) */
+            double hxx = hm[3 * c] - hm[3 * d], hxy = hm[3 * c + 1] - hm[3 * d + 1];
+            double hyy = hm[3 * c + 2] - hm[3 * d + 2];
+            double ax = hxx * dy - hxy * dx, ay = hxy * dy - hyy * dx;
+            double tx = s * dx, ty = s * dy;
+            fe[4 * e] = tx - ax;
+            fe[4 * e + 1] = ty - ay;
+            fe[4 * e + 2] = -tx - ax;
+            fe[4 * e + 3] = -ty - ay;
+        }
+        if (te) {
+            te[3 * e] = s * dx * dx;
+            te[3 * e + 1] = s * dx * dy;
+            te[3 * e + 2] = s * dy * dy;
         }
     }
 }
 
-void mech_elastic_stress(const mesh_t *m, const mech_ws_t *w, const mech_params_t *p,
-                         double *sxx, double *sxy, double *syy)
+/* Vertices' forces: their edges' contributions in numbering order. */
+static void vertices_force(int lo, int hi, const int *restrict vedge, const double *restrict fe,
+                           double *restrict fx, double *restrict fy)
 {
-    for (int c = 0; c < m->N; c++) {
-        const double *ex = w->ex + (size_t)c * MESH_KMAX, *ey = w->ey + (size_t)c * MESH_KMAX;
-        const double *el = w->el + (size_t)c * MESH_KMAX;
-        const int *nb = w->nb + (size_t)c * MESH_KMAX;
-        int n = m->nv[c];
+    for (int v = lo; v < hi; v++) {
+        int o0 = vedge[3 * v], o1 = vedge[3 * v + 1], o2 = vedge[3 * v + 2];
+        if (o0 < 0) {  /* a vertex freed by a T2 */
+            fx[v] = fy[v] = 0.0;
+            continue;
+        }
+        fx[v] = fe[2 * o0] + fe[2 * o1] + fe[2 * o2];
+        fy[v] = fe[2 * o0 + 1] + fe[2 * o1 + 1] + fe[2 * o2 + 1];
+    }
+}
+
+/* Cells' elastic stress (Eq. 6) from their edges' tension tensors. */
+static void cells_stress(int lo, int hi, const int *restrict nv, const int *restrict sidx,
+                         const double *restrict area, const double *restrict te, double Ka,
+                         double A0, double *restrict sxx, double *restrict sxy,
+                         double *restrict syy)
+{
+    for (int c = lo; c < hi; c++) {
+        int n = nv[c];
         if (n == 0) {
             sxx[c] = sxy[c] = syy[c] = 0.0;
             continue;
         }
-        double Pc = w->perim[c], axx = 0.0, axy = 0.0, ayy = 0.0;
+        const int *si = sidx + (size_t)c * MESH_KMAX;
+        double axx = 0.0, axy = 0.0, ayy = 0.0;
         for (int j = 0; j < n; j++) {
-            double T = p->Kp * (Pc + w->perim[nb[j]] - 2.0 * p->P0);
-            double s = T / el[j];
-            axx += s * ex[j] * ex[j];
-            axy += s * ex[j] * ey[j];
-            ayy += s * ey[j] * ey[j];
+            const double *t = te + 3 * si[j];
+            axx += t[0];
+            axy += t[1];
+            ayy += t[2];
         }
-        double pa = p->Ka * (w->area[c] - p->A0), h = 0.5 / w->area[c];
+        double pa = Ka * (area[c] - A0), h = 0.5 / area[c];
         sxx[c] = pa + h * axx;
         sxy[c] = h * axy;
         syy[c] = pa + h * ayy;
     }
 }
 
+void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,
+                       const double *Qxx, const double *Qxy, double *fx, double *fy,
+                       double *sxx, double *sxy, double *syy)
+{
+    int nth = w->threads, N = m->N;
+    const mech_params_t pp = *p;
+    const double *area = w->area, *perim = w->perim;
+    const double *qx = Qxx && Qxy && alpha != 0.0 ? Qxx : NULL, *qy = qx ? Qxy : NULL;
+    double *hm = w->hm, *tp = w->tp;
+    PAR_RANGE(nth, N, lo, hi, cells_coefficients(lo, hi, area, perim, pp, alpha, qx, qy, hm, tp));
+    const int *ecl = w->ecl, *ecr = w->ecr;
+    const double *ex = w->ex, *ey = w->ey, *ei = w->ei;
+    double *fe = fx ? w->fe : NULL, *te = sxx ? w->te : NULL;
+    PAR_RANGE(nth, w->E, lo, hi, edges_force_stress(lo, hi, ecl, ecr, ex, ey, ei, hm, tp, fe, te));
+    if (fx) {
+        const int *vedge = w->vedge;
+        PAR_RANGE(nth, m->V, lo, hi, vertices_force(lo, hi, vedge, fe, fx, fy));
+    }
+    if (sxx) {
+        const int *nv = m->nv, *sidx = w->sidx;
+        PAR_RANGE(nth, N, lo, hi, cells_stress(lo, hi, nv, sidx, area, te, pp.Ka, pp.A0, sxx, sxy, syy));
+    }
+}
+
+void mech_forces(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,
+                 const double *Qxx, const double *Qxy, double *fx, double *fy)
+{
+    mech_force_stress(m, w, p, alpha, Qxx, Qxy, fx, fy, NULL, NULL, NULL);
+}
+
+void mech_elastic_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p,
+                         double *sxx, double *sxy, double *syy)
+{
+    mech_force_stress(m, w, p, 0.0, NULL, NULL, NULL, NULL, sxx, sxy, syy);
+}
+
 double mech_mean_tension(const mesh_t *m, const mech_ws_t *w, const mech_params_t *p)
 {
-    /* every edge is in two cells: summing over all slots counts it twice,
-     * and the number of slots is twice the number of edges */
+    (void)m;
     double sum = 0.0;
-    long ns = 0;
-    for (int c = 0; c < m->N; c++) {
-        const int *nb = w->nb + (size_t)c * MESH_KMAX;
-        for (int j = 0; j < m->nv[c]; j++) {
-            sum += p->Kp * (w->perim[c] + w->perim[nb[j]] - 2.0 * p->P0);
-            ns++;
-        }
+    for (int e = 0; e < w->E; e++) {
+        int c = w->ecl[e], d = w->ecr[e];
+        sum += p->Kp * (w->perim[c] + w->perim[d] - 2.0 * p->P0);
     }
-    return ns ? sum / (double)ns : 0.0;
+    return w->E ? sum / (double)w->E : 0.0;
 }
 
 void mech_shape_tensor(const mech_ws_t *w, int c, int nsides, double *Sxx, double *Sxy)
 {
-    const double *ex = w->ex + (size_t)c * MESH_KMAX, *ey = w->ey + (size_t)c * MESH_KMAX;
-    const double *el = w->el + (size_t)c * MESH_KMAX;
+    const int *si = w->sidx + (size_t)c * MESH_KMAX;
     double axx = 0.0, axy = 0.0, ayy = 0.0;
     for (int j = 0; j < nsides; j++) {
-        double s = 1.0 / el[j];
-        axx += s * ex[j] * ex[j];
-        axy += s * ex[j] * ey[j];
-        ayy += s * ey[j] * ey[j];
+        int e = si[j];
+        double s = w->ei[e], dx = w->ex[e], dy = w->ey[e];
+        axx += s * dx * dx;
+        axy += s * dx * dy;
+        ayy += s * dy * dy;
     }
     double ip = 1.0 / w->perim[c];
     /* traceless: (axx + ayy) = P, so Sxx = (axx - ayy) / (2P) */

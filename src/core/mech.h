@@ -5,16 +5,29 @@
  *   sigma_J^el = Ka (A_J - A0) I + 1/(2 A_J) sum_{e in J} T_e l_e (x) l_e / l_e
  *   T_e = Kp (P_I + P_J - 2 P0)                                       (Eqs. 6-7)
  *
- * The active force is written with dA_J/dr_i: it is Eq. 3's edge form
- * (each edge's traction split equally between its end vertices) summed by
- * cell instead of by edge, and it makes the zero force of a uniform stress
- * manifest (sum_J dA_J/dr_i = 0).  tests/unit/test_mech.c checks both forms.
+ * Forces by edge.  Summing Eq. 3 and -dE/dr over the two cells c (left,
+ * whose CCW list runs u -> v) and d (right) of an edge e = r_v - r_u gives
+ * its whole contribution to its two end vertices:
+ *
+ *   f_u += -1/2 (M_c - M_d) R e + T_e e/|e|,   f_v += -1/2 (M_c - M_d) R e - T_e e/|e|,
+ *
+ * with M_J = Ka (A_J - A0) I + alpha Q_J (pressure plus active stress),
+ * R (x, y) = (y, -x) and T_e = Kp (P_c - P0) + Kp (P_d - P0) the tension of
+ * Eq. 7.  So each edge is visited once per step: its vector, length and
+ * inverse length, its force on both ends and its tension tensor
+ * T_e e (x) e / |e|, which both cells' stresses (Eq. 6) sum.  A uniform
+ * stress (M_c = M_d) gives no force, manifestly.  tests/unit/test_mech.c
+ * checks the forces against finite differences of E and against the
+ * per-cell form -sum_J sigma_J . dA_J/dr.
  *
  * Extruded cells (nv = 0, see mesh.h) have zero area, perimeter, force
  * and stress, and no energy.
  *
- * All per-cell work goes through a workspace of flat per-slot arrays
- * (slot j of cell c is the edge from cv[c][j] to cv[c][j+1]). */
+ * Layout: edge arrays (each undirected edge once) and per-cell slot
+ * tables (slot j of cell c is the edge from cv[c][j] to cv[c][j+1]) that
+ * name the edge and its direction.  Every loop is a pure map over edges,
+ * cells or vertices that gathers in a fixed order (no scatter), so the
+ * result does not depend on how the loops are split between threads. */
 #ifndef VM_MECH_H
 #define VM_MECH_H
 
@@ -26,33 +39,62 @@ typedef struct {
 
 typedef struct {
     int N, V;
+    int threads;            /* OpenMP threads for the step kernels (1: serial) */
     double *area, *perim;   /* [N] */
-    double *ex, *ey, *el;   /* [N*MESH_KMAX] minimum-image edge vectors, lengths */
-    int *nb;                /* [N*MESH_KMAX] cell across each edge (mech_update_topology) */
+    int *nb;                /* [N*MESH_KMAX] cell across each slot's edge */
+    int *sidx;              /* [N*MESH_KMAX] the slot's edge */
+    double *ssg;            /* [N*MESH_KMAX] +1 if the slot runs eu -> ev, -1 if ev -> eu */
+    /* undirected edges: E of them, edge e runs from vertex eu[e] to ev[e]
+     * (eu < ev) in the list of cell ecl[e], and back in that of ecr[e] */
+    int E;
+    int *eu, *ev, *ecl, *ecr;
+    double *ex, *ey, *el, *ei;   /* [E] minimum-image vector r_ev - r_eu, length, 1/length */
+    double *fe;             /* [4E] force on eu (x, y) then on ev (x, y) from the edge */
+    double *te;             /* [3E] tension tensor T e (x) e / |e|: xx, xy, yy */
+    double *hm;             /* [3N] half of M_J = Ka (A - A0) I + alpha Q: xx, xy, yy */
+    double *tp;             /* [N] Kp (P_J - P0) */
+    int *vedge;             /* [3V] 2e + end (end 0: v = eu[e], 1: v = ev[e]); -1: no cell */
+    int topology_ready;     /* mech_update_topology ran for the current mesh */
 } mech_ws_t;
 
 mech_ws_t *mech_ws_alloc(int N, int V);
 void mech_ws_free(mech_ws_t *w);
 
-/* Cells across each edge; call after any topology change. */
+/* The edge list, the slot tables, the cells across each edge and the
+ * vertices' edges; call after any topology change (mech_geometry calls it
+ * the first time). */
 void mech_update_topology(const mesh_t *m, mech_ws_t *w);
 
-/* Areas, perimeters and edge vectors.  Returns -1, or the first cell whose
+/* Edge vectors, areas and perimeters.  Returns -1, or the first cell whose
  * area is not positive (or not finite). */
 int mech_geometry(const mesh_t *m, mech_ws_t *w);
+
+/* Forces on every vertex (if fx, fy are not NULL) and the elastic stress
+ * of every cell (Eq. 6, if sxx, sxy, syy are not NULL), from the geometry
+ * in w, in one pass over the edges:
+ *   f = -dE/dr - sum_J (alpha Q_J) . dA_J/dr.
+ * Qxx, Qxy may be NULL (no active stress) or alpha may be 0. */
+void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,
+                       const double *Qxx, const double *Qxy, double *fx, double *fy,
+                       double *sxx, double *sxy, double *syy);
+
+/* Energy of one cell (Eq. 1): the one definition the total energy, the
+ * T1 acceptance test and the force tests use. */
+static inline double mech_cell_energy(const mech_params_t *p, double area, double perim)
+{
+    double da = area - p->A0, dp = perim - p->P0;
+    return 0.5 * (p->Ka * da * da + p->Kp * dp * dp);
+}
 
 /* Energy (Eq. 1) from the geometry in w. */
 double mech_energy(const mech_ws_t *w, const mech_params_t *p);
 
-/* Forces on every vertex from the geometry in w:
- *   f = -dE/dr - sum_J (alpha Q_J) . dA_J/dr.
- * Qxx, Qxy may be NULL (no active stress) or alpha may be 0. */
-void mech_forces(const mesh_t *m, const mech_ws_t *w, const mech_params_t *p, double alpha,
+/* mech_force_stress with forces only. */
+void mech_forces(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,
                  const double *Qxx, const double *Qxy, double *fx, double *fy);
 
-/* Elastic stress of every cell (Eq. 6), symmetric: sxx, sxy, syy [N].
- * Needs mech_update_topology. */
-void mech_elastic_stress(const mesh_t *m, const mech_ws_t *w, const mech_params_t *p,
+/* mech_force_stress with the elastic stress only (symmetric: sxx, sxy, syy). */
+void mech_elastic_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p,
                          double *sxx, double *sxy, double *syy);
 
 /* Mean edge tension <T_e> over edges, each edge counted once. */

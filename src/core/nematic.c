@@ -1,4 +1,5 @@
 #include "nematic.h"
+#include "par.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -15,7 +16,10 @@ nematic_ws_t *nematic_ws_alloc(int N)
     w->cx = malloc(sizeof(double) * (size_t)N);
     w->cy = malloc(sizeof(double) * (size_t)N);
     w->cell_next = malloc(sizeof(int) * (size_t)N);
-    if (!w->start || !w->list || !w->cx || !w->cy || !w->cell_next) {
+    w->wdxx = malloc(sizeof(double) * (size_t)N);
+    w->wdxy = malloc(sizeof(double) * (size_t)N);
+    w->threads = 1;
+    if (!w->start || !w->list || !w->cx || !w->cy || !w->cell_next || !w->wdxx || !w->wdxy) {
         nematic_ws_free(w);
         return NULL;
     }
@@ -31,6 +35,8 @@ void nematic_ws_free(nematic_ws_t *w)
     free(w->cy);
     free(w->cell_head);
     free(w->cell_next);
+    free(w->wdxx);
+    free(w->wdxy);
     free(w);
 }
 
@@ -146,20 +152,41 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
     return 0;
 }
 
-void nematic_rhs(const nematic_ws_t *w, const double *area, double m_coef, double beta,
-                 double tau_q,
-                 const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
-                 const double *syy, double *dQxx, double *dQxy)
+/* Cells' deviatoric elastic stress, weighted by their area if area is
+ * not NULL: each cell's once, for every neighbourhood that holds it. */
+static void cells_weighted_deviator(int lo, int hi, const double *restrict area,
+                                    const double *restrict sxx, const double *restrict sxy,
+                                    const double *restrict syy, double *restrict wdxx,
+                                    double *restrict wdxy)
 {
-    double inv_tau = 1.0 / tau_q;
-    for (int c = 0; c < w->N; c++) {
+    for (int d = lo; d < hi; d++) {
+        if (area) {
+            wdxx[d] = area[d] * 0.5 * (sxx[d] - syy[d]);
+            wdxy[d] = area[d] * sxy[d];
+        } else {
+            wdxx[d] = 0.5 * (sxx[d] - syy[d]);
+            wdxy[d] = sxy[d];
+        }
+    }
+}
+
+/* Eq. 5's right-hand side for cells lo..hi-1, from the (weighted)
+ * deviatoric stresses wdxx, wdxy of their neighbourhoods. */
+static void cells_rhs(int lo, int hi, const int *restrict start, const int *restrict list,
+                      const double *restrict wdxx, const double *restrict wdxy,
+                      const double *restrict area, double m_coef, double beta, double inv_tau,
+                      const double *restrict Qxx, const double *restrict Qxy,
+                      double *restrict dQxx, double *restrict dQxy)
+{
+    for (int c = lo; c < hi; c++) {
         double axx = 0.0, axy = 0.0;
+        int q0 = start[c], q1 = start[c + 1];
         if (beta != 0.0 && area) {
             double wsum = 0.0;
-            for (int q = w->start[c]; q < w->start[c + 1]; q++) {
-                int d = w->list[q];
-                axx += area[d] * 0.5 * (sxx[d] - syy[d]);
-                axy += area[d] * sxy[d];
+            for (int q = q0; q < q1; q++) {
+                int d = list[q];
+                axx += wdxx[d];
+                axy += wdxy[d];
                 wsum += area[d];
             }
             if (wsum > 0.0) {  /* zero only for an extruded cell, alone */
@@ -167,12 +194,12 @@ void nematic_rhs(const nematic_ws_t *w, const double *area, double m_coef, doubl
                 axy /= wsum;
             }
         } else if (beta != 0.0) {
-            for (int q = w->start[c]; q < w->start[c + 1]; q++) {
-                int d = w->list[q];
-                axx += 0.5 * (sxx[d] - syy[d]);
-                axy += sxy[d];
+            for (int q = q0; q < q1; q++) {
+                int d = list[q];
+                axx += wdxx[d];
+                axy += wdxy[d];
             }
-            double inv = 1.0 / (double)(w->start[c + 1] - w->start[c]);
+            double inv = 1.0 / (double)(q1 - q0);
             axx *= inv;
             axy *= inv;
         }
@@ -181,4 +208,20 @@ void nematic_rhs(const nematic_ws_t *w, const double *area, double m_coef, doubl
         dQxx[c] = (g * Qxx[c] - beta * axx) * inv_tau;
         dQxy[c] = (g * Qxy[c] - beta * axy) * inv_tau;
     }
+}
+
+void nematic_rhs(nematic_ws_t *w, const double *area, double m_coef, double beta,
+                 double tau_q,
+                 const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
+                 const double *syy, double *dQxx, double *dQxy)
+{
+    double inv_tau = 1.0 / tau_q;
+    int N = w->N, nth = w->threads;
+    double *wdxx = w->wdxx, *wdxy = w->wdxy;
+    const int *start = w->start, *list = w->list;
+    if (beta != 0.0)
+        PAR_RANGE(nth, N, lo, hi, cells_weighted_deviator(lo, hi, area, sxx, sxy, syy, wdxx, wdxy));
+    PAR_RANGE(nth, N, lo, hi,
+              cells_rhs(lo, hi, start, list, wdxx, wdxy, area, m_coef, beta, inv_tau, Qxx, Qxy,
+                        dQxx, dQxy));
 }

@@ -19,6 +19,8 @@ typedef struct {
     int cap;             /* capacity of list */
     double *cx, *cy;     /* centroids (radius mode) */
     int *cell_head, *cell_next, ncx, ncy;  /* bins for the radius search */
+    double *wdxx, *wdxy; /* [N] weighted deviatoric stress of each cell (nematic_rhs) */
+    int threads;         /* OpenMP threads for nematic_rhs (1: serial) */
 } nematic_ws_t;
 
 nematic_ws_t *nematic_ws_alloc(int N);
@@ -38,7 +40,7 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
  * (sum_K A_K sigma_K / sum_K A_K: the stress of the neighbourhood as one
  * body, which a shrinking cell's 1/A-divergent stress cannot dominate),
  * else equally. */
-void nematic_rhs(const nematic_ws_t *w, const double *area, double m_coef, double beta,
+void nematic_rhs(nematic_ws_t *w, const double *area, double m_coef, double beta,
                  double tau_q,
                  const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
                  const double *syy, double *dQxx, double *dQxy);

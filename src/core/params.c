@@ -44,6 +44,8 @@ const param_info_t params_table[] = {
      "start from the last frame of this vmsim file (its tissue, Q, time, strain) "
      "instead of a new relaxed Voronoi tissue"},
     {"quiet", PT_INT, "0", "1: no progress line on stderr"},
+    {"threads", PT_INT, "1",
+     "threads of the step loop (OpenMP); the trajectory is bit-identical for every count"},
     {"inject_nan_step", PT_LONG, "-1", "testing only: make vertex 0 NaN at this step"},
     {NULL, PT_INT, NULL, NULL},
 };
@@ -62,7 +64,7 @@ static void *field(params_t *p, const char *key)
     F(N); F(Ka); F(A0); F(Kp); F(P0); F(alpha); F(beta); F(m); F(tau_q); F(nu);
     F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(seed);
     F(shear_dgamma); F(shear_every); F(t_end); F(frame_every); F(series_every);
-    F(out); F(init); F(quiet); F(inject_nan_step); F(init_lloyd);
+    F(out); F(init); F(quiet); F(threads); F(inject_nan_step); F(init_lloyd);
 #undef F
     if (strcmp(key, "align") == 0) return &p->align;
     if (strcmp(key, "align_weight") == 0) return &p->align_area_weights;
@@ -212,6 +214,7 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (p->out[0] == '\0') BAD("out", "must name a file");
     if (p->quiet != 0 && p->quiet != 1) BAD("quiet", "must be 0 or 1");
     if (p->init_lloyd < 0 || p->init_lloyd > 1000) BAD("init_lloyd", "must be 0..1000");
+    if (p->threads < 1 || p->threads > 256) BAD("threads", "must be 1..256");
 #undef BAD
     return 0;
 }

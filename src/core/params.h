@@ -32,6 +32,7 @@ typedef struct {
     double t_end, frame_every, series_every;
     char out[PARAMS_PATH_MAX], init[PARAMS_PATH_MAX];
     int quiet;
+    int threads;               /* OpenMP threads of the step loop */
     long inject_nan_step;      /* testing: poison a vertex at this step (-1: never) */
 } params_t;
 

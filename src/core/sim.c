@@ -1,4 +1,5 @@
 #include "sim.h"
+#include "par.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -20,6 +21,18 @@ const char *const sim_series_names[SIM_NSERIES] = {
     "t2_count",      /* T2 extrusions since the start of this run */
     "cells",         /* cells not extruded */
 };
+
+/* Everything derived from the topology, after the mesh changed (a T1 or
+ * a T2): the workspace's edge and slot tables and the neighbourhoods. */
+static int refresh_topology(sim_t *s, char *err, int errlen)
+{
+    mech_update_topology(s->m, s->mw);
+    if (s->p.align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, s->m, s->mw) != 0) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        return SIM_ENOMEM;
+    }
+    return SIM_OK;
+}
 
 sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double *Qxy, double t0,
                   long long t1_base)
@@ -55,8 +68,9 @@ sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double 
     }
     if (Qxx) memcpy(s->Qxx, Qxx, sizeof(double) * (size_t)N);
     if (Qxy) memcpy(s->Qxy, Qxy, sizeof(double) * (size_t)N);
-    mech_update_topology(m, s->mw);
-    if (p->align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, m, s->mw) != 0) {
+    s->mw->threads = s->nw->threads = p->threads;
+    char err[64];
+    if (refresh_topology(s, err, sizeof err) != SIM_OK) {
         s->m = NULL;
         sim_free(s);
         return NULL;
@@ -119,10 +133,12 @@ int sim_compute(sim_t *s, char *err, int errlen)
         snprintf(what, sizeof what, "has area %g", s->mw->area[bad]);
         return numeric_failure(s, bad, what, err, errlen);
     }
-    mech_forces(s->m, s->mw, &s->mp, s->p.alpha, s->Qxx, s->Qxy, s->fx, s->fy);
-    s->stress_fresh = 0;
-    if (s->p.beta != 0.0) {
-        compute_stress(s);
+    /* forces and (when Q aligns to it) the elastic stress in one pass */
+    int want_stress = s->p.beta != 0.0;
+    mech_force_stress(s->m, s->mw, &s->mp, s->p.alpha, s->Qxx, s->Qxy, s->fx, s->fy,
+                      want_stress ? s->sxx : NULL, s->sxy, s->syy);
+    s->stress_fresh = want_stress;
+    if (want_stress) {
         if (s->p.align == ALIGN_RADIUS &&
             nematic_neighbourhood_radius(s->nw, s->m, s->p.align_n * R0_HEX) != 0) {
             snprintf(err, (size_t)errlen, "out of memory");
@@ -135,27 +151,93 @@ int sim_compute(sim_t *s, char *err, int errlen)
     return SIM_OK;
 }
 
+/* The T2 pass of sim_advance: extrude every cell whose area fell below
+ * t2_area in this step (sim.h).  Returns the number extruded, or
+ * -SIM_ENUMERIC with err. */
+static int t2_pass(sim_t *s, char *err, int errlen)
+{
+    mesh_t *m = s->m;
+    int t2 = 0;
+    /* a vertex moved at most d this step, so a cell's area changed by at
+     * most P d + n d^2: the state-k area is a safe filter (small cells
+     * can swing with period two, so no looser rule will do) */
+    double d = s->p.dt / s->p.nu * s->fmax * (1.0 + 1e-9) + 1e-15;
+    for (int c = 0; c < m->N; c++) {
+        if (m->nv[c] == 0 ||
+            !(s->mw->area[c] - s->mw->perim[c] * d - m->nv[c] * d * d < s->p.t2_area))
+            continue;
+        double a, per;
+        mesh_cell_area_perimeter(m, c, &a, &per);
+        if (!(a < s->p.t2_area)) continue;
+        /* a small polygon is first reduced to a triangle: T1s on its
+         * shortest edges, whatever the energy (it is being extruded) */
+        while (m->nv[c] > 3) {
+            const int *l = m->cv + (size_t)c * MESH_KMAX;
+            int n = m->nv[c], best = -1;
+            double bl = INFINITY;
+            for (int j = 0; j < n; j++) {
+                int u = l[j], v = l[(j + 1) % n];
+                mesh_t1_cells_t t;
+                if (mesh_t1_cells(m, u, v, &t) != 0) continue;
+                double dx = m->x[v] - m->x[u], dy = m->y[v] - m->y[u];
+                box_min_image(&m->box, &dx, &dy);
+                if (dx * dx + dy * dy < bl) {
+                    bl = dx * dx + dy * dy;
+                    best = j;
+                }
+            }
+            if (best < 0) break;
+            if (mesh_t1_flip(m, l[best], l[(best + 1) % n], s->p.t1_new_len, NULL) != 0) break;
+        }
+        int rc = mesh_t2_collapse(m, c, err, errlen);
+        if (rc < 0) return -numeric_failure(s, c, "could not be extruded", err, errlen);
+        if (rc == 0) {
+            s->Qxx[c] = s->Qxy[c] = 0.0;
+            t2++;
+        }
+    }
+    return t2;
+}
+
+/* Vertices moved by h f and wrapped into the box. */
+static void vertices_move(int lo, int hi, double h, const double *restrict fx,
+                          const double *restrict fy, box_t b, double *restrict x,
+                          double *restrict y)
+{
+    for (int v = lo; v < hi; v++) {
+        x[v] += h * fx[v];
+        y[v] += h * fy[v];
+        box_wrap(&b, &x[v], &y[v]);
+    }
+}
+
+/* Q of cells lo..hi-1 advanced by dt dQ/dt. */
+static void cells_advance_q(int lo, int hi, double dt, const double *restrict dQxx,
+                            const double *restrict dQxy, double *restrict Qxx,
+                            double *restrict Qxy)
+{
+    for (int c = lo; c < hi; c++) {
+        Qxx[c] += dt * dQxx[c];
+        Qxy[c] += dt * dQxy[c];
+    }
+}
+
 int sim_advance(sim_t *s, char *err, int errlen)
 {
     mesh_t *m = s->m;
-    double h = s->p.dt / s->p.nu, dt = s->p.dt, f2max = 0.0;
-    for (int v = 0; v < m->V; v++) {
-        double fx = s->fx[v], fy = s->fy[v], f2 = fx * fx + fy * fy;
-        if (f2 > f2max) f2max = f2;
-        m->x[v] += h * fx;
-        m->y[v] += h * fy;
-        box_wrap(&m->box, &m->x[v], &m->y[v]);
-    }
-    s->fmax = sqrt(f2max);
-    double qsum = 0.0;
-    for (int c = 0; c < m->N; c++) {
-        s->Qxx[c] += dt * s->dQxx[c];
-        s->Qxy[c] += dt * s->dQxy[c];
-        qsum += s->Qxx[c] + s->Qxy[c];
-    }
+    double h = s->p.dt / s->p.nu, dt = s->p.dt;
+    int nth = s->p.threads, V = m->V, N = m->N;
+    const double *fx = s->fx, *fy = s->fy;
+    s->fmax = max_force(s);  /* of state k: the T1 and T2 filters need it */
+    PAR_RANGE(nth, V, lo, hi, vertices_move(lo, hi, h, fx, fy, m->box, m->x, m->y));
+    double *Qxx = s->Qxx, *Qxy = s->Qxy, qsum = 0.0;
+    const double *dQxx = s->dQxx, *dQxy = s->dQxy;
+    PAR_RANGE(nth, N, lo, hi, cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy));
+    /* finite terms give a finite (or overflowing, then rescanned) sum */
+    for (int c = 0; c < N; c++) qsum += Qxx[c] + Qxy[c];
     if (!isfinite(qsum)) {
-        for (int c = 0; c < m->N; c++)
-            if (!isfinite(s->Qxx[c]) || !isfinite(s->Qxy[c]))
+        for (int c = 0; c < N; c++)
+            if (!isfinite(Qxx[c]) || !isfinite(Qxy[c]))
                 return numeric_failure(s, c, "has a non-finite Q", err, errlen);
     }
     s->step++;
@@ -163,64 +245,21 @@ int sim_advance(sim_t *s, char *err, int errlen)
     /* only edges that were within reach of the threshold before the move:
      * no edge changed by more than twice the largest displacement */
     double slack = 2.0 * h * s->fmax * (1.0 + 1e-9) + 1e-12;
-    if (s->p.t1_threshold > 0.0 &&
-        t1_pass_near(s->tw, m, s->mw, &s->mp, s->p.t1_threshold, slack, s->p.t1_new_len) > 0) {
-        mech_update_topology(m, s->mw);
-        if (s->p.align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, m, s->mw) != 0) {
-            snprintf(err, (size_t)errlen, "out of memory");
-            return SIM_ENOMEM;
-        }
-    }
+    int changed = 0;
+    if (s->p.t1_threshold > 0.0)
+        changed += t1_pass_near(s->tw, m, s->mw, &s->mp, s->p.t1_threshold, slack,
+                                s->p.t1_new_len) > 0;
+    /* the T2 filter reads the state-k geometry, which the T1s above did
+     * not touch (the workspace is refreshed only below) */
     if (s->p.t2_area > 0.0) {
-        int t2 = 0;
-        /* a vertex moved at most d this step, so a cell's area changed by at
-         * most P d + n d^2: the state-k area is a safe filter (small cells
-         * can swing with period two, so no looser rule will do) */
-        double d = h * s->fmax * (1.0 + 1e-9) + 1e-15;
-        for (int c = 0; c < m->N; c++) {
-            if (m->nv[c] == 0 ||
-                !(s->mw->area[c] - s->mw->perim[c] * d - m->nv[c] * d * d < s->p.t2_area))
-                continue;
-            double a, per;
-            mesh_cell_area_perimeter(m, c, &a, &per);
-            if (!(a < s->p.t2_area)) continue;
-            /* a small polygon is first reduced to a triangle: T1s on its
-             * shortest edges, whatever the energy (it is being extruded) */
-            while (m->nv[c] > 3) {
-                const int *l = m->cv + (size_t)c * MESH_KMAX;
-                int n = m->nv[c], best = -1;
-                double bl = INFINITY;
-                for (int j = 0; j < n; j++) {
-                    int u = l[j], v = l[(j + 1) % n];
-                    mesh_t1_cells_t t;
-                    if (mesh_t1_cells(m, u, v, &t) != 0) continue;
-                    double dx = m->x[v] - m->x[u], dy = m->y[v] - m->y[u];
-                    box_min_image(&m->box, &dx, &dy);
-                    if (dx * dx + dy * dy < bl) {
-                        bl = dx * dx + dy * dy;
-                        best = j;
-                    }
-                }
-                if (best < 0) break;
-                if (mesh_t1_flip(m, l[best], l[(best + 1) % n], s->p.t1_new_len, NULL) != 0)
-                    break;
-            }
-            int rc = mesh_t2_collapse(m, c, err, errlen);
-            if (rc < 0) return numeric_failure(s, c, "could not be extruded", err, errlen);
-            if (rc == 0) {
-                s->Qxx[c] = s->Qxy[c] = 0.0;
-                t2++;
-            }
-        }
-        if (t2) {
-            s->t2_count += t2;
-            mech_update_topology(m, s->mw);
-            if (s->p.align == ALIGN_NEIGHBOURS &&
-                nematic_neighbourhood_edges(s->nw, m, s->mw) != 0) {
-                snprintf(err, (size_t)errlen, "out of memory");
-                return SIM_ENOMEM;
-            }
-        }
+        int t2 = t2_pass(s, err, errlen);
+        if (t2 < 0) return -t2;
+        s->t2_count += t2;
+        changed += t2 > 0;
+    }
+    if (changed) {
+        int rc = refresh_topology(s, err, errlen);
+        if (rc) return rc;
     }
     s->computed = 0;
     return SIM_OK;

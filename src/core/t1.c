@@ -30,8 +30,7 @@ double t1_cell_energy(const mesh_t *m, const mech_params_t *p, int c)
 {
     double a, per;
     mesh_cell_area_perimeter(m, c, &a, &per);
-    double da = a - p->A0, dp = per - p->P0;
-    return 0.5 * (p->Ka * da * da + p->Kp * dp * dp);
+    return mech_cell_energy(p, a, per);
 }
 
 static double four_cell_energy(const mesh_t *m, const mech_params_t *p, const mesh_t1_cells_t *t)
@@ -104,17 +103,12 @@ int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t
     double bound = threshold + slack;
     unsigned pass = next_pass(w);
     int any = 0;
-    for (int c = 0; c < m->N; c++) {
-        const double *el = mw->el + (size_t)c * MESH_KMAX;
-        const int *l = m->cv + (size_t)c * MESH_KMAX;
-        int nv = m->nv[c];
-        for (int j = 0; j < nv; j++)
-            if (!(el[j] >= bound)) {   /* also catches NaN */
-                int a = l[j], b = l[j + 1 < nv ? j + 1 : 0];
-                w->mark[a < b ? a : b] = pass;
-                any = 1;
-            }
-    }
+    /* the workspace's edges run from the lower vertex index to the higher */
+    for (int e = 0; e < mw->E; e++)
+        if (!(mw->el[e] >= bound)) {   /* also catches NaN */
+            w->mark[mw->eu[e]] = pass;
+            any = 1;
+        }
     if (!any) return 0;
     double th2 = threshold * threshold;
     int flips = 0;

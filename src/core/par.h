@@ -1,0 +1,52 @@
+/* par.h - how the step loop uses threads.
+ *
+ * Every parallel loop of the simulator is a pure map: iteration i writes
+ * only the outputs of element i (an edge, a cell or a vertex) from inputs
+ * nobody writes in the loop, so the result is bit-identical for every
+ * thread count and schedule.  Sums over elements (energies, observables)
+ * stay serial, in index order.
+ *
+ * PAR_RANGE(nth, n, lo, hi, call): run `call` once per thread on its
+ * contiguous share [lo, hi) of 0..n-1 (lo and hi are declared by the macro;
+ * a kernel loops over its range itself, so the compiler sees one plain
+ * loop).  With nth == 1 no OpenMP runtime call is made at all: its
+ * fork/join would cost several per cent of a small step.  The pragma
+ * names the variable `nth` literally, so the first argument must be an int
+ * variable called nth. */
+#ifndef VM_PAR_H
+#define VM_PAR_H
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+/* This thread's share [*lo, *hi) of 0..n-1 in the current team. */
+static inline void par_share(int n, int *lo, int *hi)
+{
+#ifdef _OPENMP
+    int t = omp_get_thread_num(), T = omp_get_num_threads();
+#else
+    int t = 0, T = 1;
+#endif
+    long chunk = ((long)n + T - 1) / T, a = chunk * t, b = a + chunk;
+    *lo = (int)(a < n ? a : n);
+    *hi = (int)(b < n ? b : n);
+}
+
+#define PAR_RANGE(nth, n, lo, hi, ...)                                            \
+    do {                                                                          \
+        int par_n_ = (n);                                                         \
+        if ((nth) > 1) {                                                          \
+            _Pragma("omp parallel num_threads(nth)")                              \
+            {                                                                     \
+                int lo, hi;                                                       \
+                par_share(par_n_, &lo, &hi);                                      \
+                __VA_ARGS__;                                                      \
+            }                                                                     \
+        } else {                                                                  \
+            int lo = 0, hi = par_n_;                                              \
+            __VA_ARGS__;                                                          \
+        }                                                                         \
+    } while (0)
+
+#endif
