@@ -1,28 +1,67 @@
 #!/bin/bash
-# make bench: speed of the step loop, one core.
-#  (a) the paper's model in the plastic regime: N=1000, P0=-0.5,
-#      alpha=beta=-sqrt(2.4), m=-1, 1e5 steps from the relaxed tissue
-#  (b) a passive workload: N=1000, Ka=1, Kp=1, P0=3.8, alpha=beta=0, 1e4 steps
-# Prints microseconds per step and nanoseconds per vertex-step (V = 2N).
+# make bench: speed of the step loop.  Never part of `make check`.
+#
+# Workloads (every active one is the figure model: P0 = -0.5, m = -1,
+# alpha = beta = -sqrt(2.4), t2_area = 0.001, frames and series off):
+#   (a) N = 1000, 1e5 steps, 1 thread          the paper-scale unit of work
+#   (b) passive N = 1000, Ka = Kp = 1, P0 = 3.8, 1e4 steps, 1 thread
+#   (c) N = 1e4 and 1e5, 1 thread              scaling with N (memory locality)
+#   (d) N = 1e4, 2 threads                     the threads= key
+# Each time is the median of BENCH_REPS runs (default 3); ns/vertex-step
+# divides by V = 2N.  The tissues for (c, d) are relaxed only loosely
+# (relax_ftol = 0.01): the speed of a step does not depend on it.
+# Prints one table, then the peak memory of N = 1e5 while building the
+# tissue and while stepping (GNU time's maximum resident set size).
 set -eu
 BIN=${1:-bin}
+REPS=${BENCH_REPS:-3}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-N=1000
-STEPS_A=${BENCH_STEPS_A:-100000}
-STEPS_B=${BENCH_STEPS_B:-10000}
-$BIN/vmsim N=$N seed=1 t_end=0 out=$T/relaxed.h5 quiet=1
-a=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
-report() {
-    local name=$1 steps=$2 log=$3
-    awk -v name="$name" -v steps="$steps" -v V=$((2 * N)) '
-        /us\/step/ { for (i = 1; i <= NF; i++) if ($i == "steps" && $(i+1) == "in") secs = $(i+2) }
-        END { us = 1e6 * secs / steps; printf "%-44s %9.2f us/step %8.2f ns/vertex-step\n", name, us, 1e3 * us / V }' "$log"
+AB=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
+MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9 quiet=1"
+TIME=/usr/bin/time
+[ -x $TIME ] || TIME=
+
+# us/step of one run: vmsim's summary line "K steps in S s"
+us_per_step() {
+    awk '/ steps in / { for (i = 1; i <= NF; i++) if ($i == "steps" && $(i+1) == "in") { k = $(i-1); s = $(i+2) } }
+         END { if (k > 0) printf "%.3f\n", 1e6 * s / k; else print "nan" }' "$1"
 }
-$BIN/vmsim init=$T/relaxed.h5 alpha=$a beta=$a t_end=$(awk "BEGIN{print $STEPS_A*0.02}") \
-    frame_every=1e9 series_every=1e9 out=$T/a.h5 2>$T/a.log
-report "(a) active, ab=2.4, N=$N, $STEPS_A steps" $STEPS_A $T/a.log
-$BIN/vmsim init=$T/relaxed.h5 Ka=1 Kp=1 P0=3.8 alpha=0 beta=0 t_end=$(awk "BEGIN{print $STEPS_B*0.02}") \
-    frame_every=1e9 series_every=1e9 out=$T/b.h5 2>$T/b.log
-report "(b) passive, P0=3.8 Kp=1, N=$N, $STEPS_B steps" $STEPS_B $T/b.log
-grep -h "T1s" $T/a.log $T/b.log | sed 's/^/   /'
+median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
+
+# relaxed tissue of N cells (loosely relaxed above N = 1000)
+tissue() {
+    local N=$1 extra=""
+    [ "$N" -gt 1000 ] && extra="relax_ftol=0.01"
+    [ -f $T/relaxed$N.h5 ] || ${TIME:+$TIME -f %M -o $T/mem_build$N} \
+        $BIN/vmsim N=$N seed=1 t_end=0 $extra out=$T/relaxed$N.h5 quiet=1
+}
+
+# row NAME N THREADS STEPS ARGS...: median us/step over REPS runs
+row() {
+    local name=$1 N=$2 th=$3 steps=$4; shift 4
+    tissue $N
+    local tend
+    tend=$(awk -v s=$steps 'BEGIN { print s * 0.02 }')
+    for r in $(seq $REPS); do
+        ${TIME:+$TIME -f %M -o $T/mem_run$N} $BIN/vmsim init=$T/relaxed$N.h5 "$@" threads=$th \
+            t_end=$tend out=$T/run.h5 2>$T/log || { cat $T/log >&2; exit 1; }
+        us_per_step $T/log
+    done | median | awk -v n="$name" -v N=$N -v th=$th '
+        { printf "%-30s %7d %7d %12.2f %14.2f\n", n, N, th, $1, 1e3 * $1 / (2 * N) }'
+}
+
+printf "%-30s %7s %7s %12s %14s\n" workload N threads us/step ns/vertex-step
+row "(a) active ab=2.4" 1000 1 100000 $MODEL
+row "(b) passive P0=3.8 Kp=1" 1000 1 10000 Ka=1 Kp=1 P0=3.8 alpha=0 beta=0 \
+    frame_every=1e9 series_every=1e9 quiet=1
+row "(c) active ab=2.4" 10000 1 5000 $MODEL
+row "(c) active ab=2.4" 100000 1 500 $MODEL
+row "(d) active ab=2.4" 10000 2 5000 $MODEL
+if [ -n "$TIME" ]; then
+    echo "peak memory N=100000: building the tissue $(( $(cat $T/mem_build100000) / 1024 )) MB," \
+         "stepping $(( $(cat $T/mem_run100000) / 1024 )) MB"
+else
+    echo "peak memory: install GNU time (package 'time') to measure it"
+fi
+echo "machine: $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), load $(cut -d' ' -f1-3 /proc/loadavg)"

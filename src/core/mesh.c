@@ -510,3 +510,48 @@ int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen)
     /* the dead vertices keep their last position, out of every cell */
     return mesh_build_vertex_view(m, err, errlen) == 0 ? 0 : -1;
 }
+
+int mesh_renumber_vertices_by_cells(mesh_t *m)
+{
+    int V = m->V, next = 0;
+    int *perm = malloc(sizeof(int) * (size_t)V);     /* old -> new */
+    int *iv = malloc(sizeof(int) * 6 * (size_t)V);   /* new vn, vc */
+    double *xy = malloc(sizeof(double) * 2 * (size_t)V);
+    if (!perm || !iv || !xy) {
+        free(perm);
+        free(iv);
+        free(xy);
+        return -1;
+    }
+    for (int v = 0; v < V; v++) perm[v] = -1;
+    for (int c = 0; c < m->N; c++)
+        for (int j = 0; j < m->nv[c]; j++) {
+            int v = m->cv[(size_t)c * MESH_KMAX + j];
+            if (perm[v] < 0) perm[v] = next++;
+        }
+    for (int v = 0; v < V; v++)  /* vertices in no cell keep their relative order, last */
+        if (perm[v] < 0) perm[v] = next++;
+    for (int v = 0; v < V; v++) {
+        int w = perm[v];
+        xy[w] = m->x[v];
+        xy[V + w] = m->y[v];
+        for (int k = 0; k < 3; k++) {
+            int nb = m->vn[3 * v + k];
+            iv[3 * w + k] = nb < 0 ? -1 : perm[nb];
+            iv[3 * V + 3 * w + k] = m->vc[3 * v + k];
+        }
+    }
+    memcpy(m->x, xy, sizeof(double) * (size_t)V);
+    memcpy(m->y, xy + V, sizeof(double) * (size_t)V);
+    memcpy(m->vn, iv, sizeof(int) * 3 * (size_t)V);
+    memcpy(m->vc, iv + 3 * V, sizeof(int) * 3 * (size_t)V);
+    for (int c = 0; c < m->N; c++)
+        for (int j = 0; j < m->nv[c]; j++) {
+            int *slot = m->cv + (size_t)c * MESH_KMAX + j;
+            *slot = perm[*slot];
+        }
+    free(perm);
+    free(iv);
+    free(xy);
+    return 0;
+}

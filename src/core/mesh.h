@@ -103,6 +103,13 @@ void mesh_cell_area_perimeter(const mesh_t *m, int c, double *area, double *peri
  * distinct), -1 with err if the result is not a tessellation. */
 int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen);
 
+/* Renumber the vertices in the order of their first appearance in the
+ * cell lists (cell 0's first, then cell 1's new ones, ...), so that the
+ * vertices of neighbouring cells sit close in memory when the cells do.
+ * Geometry and topology are unchanged (CCW orders kept).  0, or -1 when
+ * out of memory (the mesh is then unchanged). */
+int mesh_renumber_vertices_by_cells(mesh_t *m);
+
 /* Number of cells not extruded. */
 int mesh_count_alive(const mesh_t *m);
 

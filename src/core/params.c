@@ -31,6 +31,10 @@ const param_info_t params_table[] = {
     {"relax_ftol", PT_DOUBLE, "1e-6",
      "initial relaxation ends when the largest vertex force is below this"},
     {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},
+    {"relax_t2_area", PT_DOUBLE, "0.001",
+     "during the initial relaxation, extrude (T2) a cell whose area falls below this "
+     "(the tiny cells of a random Voronoi tissue collapse under the tension of P0 < 0); "
+     "0: never"},
     {"seed", PT_ULONG, "1", "random seed of the initial Voronoi points"},
     {"init_lloyd", PT_INT, "0",
      "Lloyd iterations applied to the random points before the initial relaxation"},
@@ -62,7 +66,7 @@ static void *field(params_t *p, const char *key)
 {
 #define F(name) if (strcmp(key, #name) == 0) return &p->name
     F(N); F(Ka); F(A0); F(Kp); F(P0); F(alpha); F(beta); F(m); F(tau_q); F(nu);
-    F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(seed);
+    F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(relax_t2_area); F(seed);
     F(shear_dgamma); F(shear_every); F(t_end); F(frame_every); F(series_every);
     F(out); F(init); F(quiet); F(threads); F(inject_nan_step); F(init_lloyd);
 #undef F
@@ -207,6 +211,7 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (!(p->t2_area >= 0)) BAD("t2_area", "must not be negative");
     if (!(p->relax_ftol > 0)) BAD("relax_ftol", "must be positive");
     if (!(p->relax_tmax >= 0)) BAD("relax_tmax", "must not be negative");
+    if (!(p->relax_t2_area >= 0)) BAD("relax_t2_area", "must not be negative");
     if (!(p->t_end >= 0)) BAD("t_end", "must not be negative");
     if (!(p->frame_every > 0)) BAD("frame_every", "must be positive");
     if (!(p->series_every > 0)) BAD("series_every", "must be positive");

@@ -24,6 +24,7 @@ typedef struct {
     double dt, t1_threshold, t1_new_len;
     double t2_area;            /* triangles below this area are extruded (0: never) */
     double relax_ftol, relax_tmax;
+    double relax_t2_area;      /* T2 threshold during the initial relaxation (0: never) */
     unsigned long seed;
     int init_lloyd;            /* Lloyd iterations of the initial Voronoi points */
     /* shear protocol (Appendix C) */

@@ -287,8 +287,12 @@ int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int er
      * force averaged over two consecutive steps, (f_k + f_{k+1})/2, i.e.
      * the mean vertex velocity over two steps times nu; it is the plain
      * force wherever nothing oscillates. */
-    double alpha = s->p.alpha, beta = s->p.beta;
+    double alpha = s->p.alpha, beta = s->p.beta, t2_area = s->p.t2_area;
     int V = s->m->V;
+    /* A random Voronoi tissue has tiny cells, more of them the larger N;
+     * at P0 < 0 the tension of their neighbours crushes them to zero area
+     * (no dt resolves a collapse).  They are extruded, as in the run. */
+    if (s->p.relax_t2_area > 0.0) s->p.t2_area = s->p.relax_t2_area;
     double *pfx = malloc(sizeof(double) * 2 * (size_t)V);
     if (!pfx) {
         snprintf(err, (size_t)errlen, "out of memory");
@@ -330,6 +334,7 @@ int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int er
     free(pfx);
     s->p.alpha = alpha;
     s->p.beta = beta;
+    s->p.t2_area = t2_area;
     if (steps) *steps = k;
     /* the relaxed tissue is t = 0 */
     s->step = 0;

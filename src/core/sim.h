@@ -14,8 +14,9 @@
  * non-finite Q) is returned as SIM_ENUMERIC with the step and the cell in
  * the message.
  *
- * The initial tissue is relaxed by the same dynamics with Q = 0 and T1s
- * on, until the largest vertex force is below relax_ftol (sim_relax). */
+ * The initial tissue is relaxed by the same dynamics with Q = 0, T1s on
+ * and T2s of cells below relax_t2_area, until the two-step mean force is
+ * below relax_ftol (sim_relax). */
 #ifndef VM_SIM_H
 #define VM_SIM_H
 
@@ -64,9 +65,11 @@ int sim_step(sim_t *s, char *err, int errlen);
 /* Simple shear of the box and the tissue by dgamma (Appendix C). */
 void sim_shear(sim_t *s, double dgamma);
 
-/* Relax with Q = 0 and no activity until max |f| < ftol, at most tmax in
- * time; the relaxed state becomes t = 0 (step counter reset, T1 count
- * kept at zero).  Returns SIM_OK, SIM_ENUMERIC, or -1 when tmax ran out. */
+/* Relax with Q = 0 and no activity until the largest two-step mean vertex
+ * force is below ftol, at most tmax in time, extruding cells whose area
+ * falls below p.relax_t2_area (counted in t2_count); the relaxed state
+ * becomes t = 0 (step counter reset, T1 count kept at zero).  Returns
+ * SIM_OK, SIM_ENUMERIC, or -1 when tmax ran out. */
 int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int errlen);
 
 /* The series row of the current state (computes it if needed). */

@@ -197,7 +197,76 @@ done:
         mesh_free(m);
         return NULL;
     }
+    if (mesh_renumber_vertices_by_cells(m) != 0) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        mesh_free(m);
+        return NULL;
+    }
     return m;
+}
+
+/* Index of cell (x, y) along the Hilbert curve filling a 2^order square
+ * (the classic rotate-and-reflect walk). */
+static unsigned long long hilbert_index(unsigned order, unsigned x, unsigned y)
+{
+    unsigned long long d = 0;
+    for (unsigned s = 1u << (order - 1); s > 0; s >>= 1) {
+        unsigned rx = (x & s) > 0, ry = (y & s) > 0;
+        d += (unsigned long long)s * s * ((3 * rx) ^ ry);
+        if (ry == 0) {  /* rotate the quadrant */
+            if (rx == 1) {
+                x = s - 1 - (x & (s - 1));
+                y = s - 1 - (y & (s - 1));
+            }
+            unsigned t = x;
+            x = y;
+            y = t;
+        }
+        x &= s - 1;
+        y &= s - 1;
+    }
+    return d;
+}
+
+typedef struct {
+    unsigned long long key;
+    int i;
+} hkey_t;
+
+static int hkey_cmp(const void *a, const void *b)
+{
+    const hkey_t *p = a, *q = b;
+    if (p->key != q->key) return p->key < q->key ? -1 : 1;
+    return (p->i > q->i) - (p->i < q->i);
+}
+
+int voronoi_hilbert_order(double L, int n, double *px, double *py)
+{
+    const unsigned order = 16, side = 1u << order;
+    hkey_t *k = malloc(sizeof(hkey_t) * (size_t)n);
+    double *tmp = malloc(sizeof(double) * 2 * (size_t)n);
+    if (!k || !tmp) {
+        free(k);
+        free(tmp);
+        return -1;
+    }
+    for (int i = 0; i < n; i++) {
+        double fx = px[i] / L * side, fy = py[i] / L * side;
+        unsigned gx = fx < 0 ? 0 : fx >= side ? side - 1 : (unsigned)fx;
+        unsigned gy = fy < 0 ? 0 : fy >= side ? side - 1 : (unsigned)fy;
+        k[i].key = hilbert_index(order, gx, gy);
+        k[i].i = i;
+    }
+    qsort(k, (size_t)n, sizeof *k, hkey_cmp);
+    for (int i = 0; i < n; i++) {
+        tmp[i] = px[k[i].i];
+        tmp[n + i] = py[k[i].i];
+    }
+    memcpy(px, tmp, sizeof(double) * (size_t)n);
+    memcpy(py, tmp + n, sizeof(double) * (size_t)n);
+    free(k);
+    free(tmp);
+    return 0;
 }
 
 mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen)
@@ -219,7 +288,10 @@ mesh_t *voronoi_random_lloyd(int N, unsigned long seed, int lloyd, char *err, in
             p[i] = L * gsl_rng_uniform(r);
             p[N + i] = L * gsl_rng_uniform(r);
         }
-        m = voronoi_periodic(L, L, N, p, p + N, err, errlen);
+        if (voronoi_hilbert_order(L, N, p, p + N) != 0)
+            snprintf(err, (size_t)errlen, "out of memory");
+        else
+            m = voronoi_periodic(L, L, N, p, p + N, err, errlen);
         /* Lloyd iterations: move each point to its cell's centroid */
         for (int it = 0; it < lloyd && m; it++) {
             for (int i = 0; i < N; i++) mesh_cell_centroid(m, i, &p[i], &p[N + i]);

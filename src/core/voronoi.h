@@ -16,18 +16,27 @@
 #include "mesh.h"
 
 /* Tessellate n points (px, py inside [0,Lx) x [0,Ly), no shear) into a
- * mesh of n cells and 2n vertices; cell J is the Voronoi cell of point J.
- * Returns NULL with a message in err on failure. */
+ * mesh of n cells and 2n vertices; cell J is the Voronoi cell of point J,
+ * and the vertices are numbered in the order of their first appearance in
+ * the cell lists (mesh_renumber_vertices_by_cells).  Returns NULL with a
+ * message in err on failure. */
 mesh_t *voronoi_periodic(double Lx, double Ly, int n, const double *px, const double *py,
                          char *err, int errlen);
 
 /* The paper's initial tissue before relaxation: N points uniform in a
  * square box of side sqrt(N) (GSL mt19937 seeded with seed, x then y for
- * each point), tessellated. */
+ * each point), numbered along a Hilbert curve (voronoi_hilbert_order), so
+ * that cells and vertices close in space are close in memory, then
+ * tessellated. */
 mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen);
 /* The same followed by lloyd Lloyd iterations (each point moved to the
  * centroid of its cell and the tissue rebuilt): fewer tiny cells. */
 mesh_t *voronoi_random_lloyd(int N, unsigned long seed, int lloyd, char *err, int errlen);
+
+/* Reorder n points (px, py in [0,L) x [0,L)) along a Hilbert curve on a
+ * 2^16 x 2^16 grid (ties by the original index: deterministic).  0, or -1
+ * when out of memory (points unchanged). */
+int voronoi_hilbert_order(double L, int n, double *px, double *py);
 
 /* A regular tissue of ncol x nrow hexagons of the given area, two edges of
  * each along x ("flat top"); ncol must be even.  Box: ncol * 3a/2 by

@@ -184,8 +184,10 @@ int main(int argc, char **argv)
         rc = sim_relax(s, p.relax_ftol, p.relax_tmax, &rsteps, err, sizeof err);
         if (rc) return finish(&r, 3, err);
         if (!p.quiet)
-            fprintf(stderr, "vmsim: initial tissue relaxed in %ld steps (max force %.2g)\n",
-                    rsteps, s->fmax);
+            fprintf(stderr,
+                    "vmsim: initial tissue relaxed in %ld steps (max force %.2g, %lld tiny cells "
+                    "extruded)\n",
+                    rsteps, s->fmax, s->t2_count);
     }
 
     long nsteps = steps_of(p.t_end - t0, p.dt);
