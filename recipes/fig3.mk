@@ -71,7 +71,7 @@
 #   libm may change the trajectories (the dynamics are chaotic above ab = 1);
 #   regenerate the reference there (make update-reference FIGS=fig3).
 
-include recipes/runs.mk
+include recipes/sweep.mk
 
 FIGURES += fig3
 PAPER_SECTIONS += paper/src/fig3.md
@@ -95,19 +95,24 @@ else
   FIG3_AB := 0 0.6 1.2 1.6 2.4 3
 endif
 FIG3_SEED := 1
-FIG3_RUNS := $(foreach ab,$(FIG3_AB),$(RUN_DIR)/fig3/ab$(ab)_s$(FIG3_SEED).h5)
 
-.PHONY: fig3-runs
-fig3-runs: $(FIG3_RUNS)
-
-$(RUN_DIR)/fig3/ab%_s$(FIG3_SEED).h5: $(VM_FORCE) | $(RUN_DIR)/relaxed_N$(FIG3_N)_s$(FIG3_SEED).h5 $(VMSIM)
-	@mkdir -p $(@D)
-	$(call vm_run_or_record_failure,$(VMSIM) init=$(RUN_DIR)/relaxed_N$(FIG3_N)_s$(FIG3_SEED).h5 \
-	    alpha=$(call vm_sqrt_neg,$*) beta=$(call vm_sqrt_neg,$*) P0=-0.5 m=-1 $(VM_MODEL) \
-	    t_end=$(FIG3_TEND) frame_every=$(FIG3_FRAME) series_every=$(FIG3_SERIES) out=$@ quiet=1)
+# ---- the sweep (recipes/sweep.mk): one run per ab, all from the relaxed
+# tissue of seed 1, and one summary row per run
+FIG3_D := $(DATA_DIR)/fig3
+fig3_AXES := ab=$(call vm_join,$(FIG3_AB))
+fig3_NAME := ab seed
+fig3_FIXED := N=$(FIG3_N) seed=$(FIG3_SEED) init=relaxed P0=-0.5 m=-1 $(VM_MODEL) \
+    t_end=$(FIG3_TEND) frame_every=$(FIG3_FRAME) series_every=$(FIG3_SERIES)
+fig3_SUMMARY := from=$(FIG3_FROM) tau=$(FIG3_TAU)
+fig3_COLUMNS := q q_se s s_se shape_index shape_index_se tension tension_se dev_sigma_el \
+    dev_sigma_el_se energy energy_se cells cells_se cells_end v v_se N_T1 k_T1 k_T1_se from to tau N
+fig3_TITLE := Fig. 3(b): activity sweep at P0 = -0.5 (alpha = beta = -sqrt(ab)); steady-state window from t = $(FIG3_FROM) to t_end
+fig3_DIR := $(RUN_DIR)/fig3
+fig3_TSV := $(FIG3_D)/sweep.tsv
+$(call vm_sweep,fig3)
+FIG3_RUNS := $(fig3_RUNS)
 
 # ---- analysis: the TSVs behind the figure (committed at SCALE=paper)
-FIG3_D := $(DATA_DIR)/fig3
 FIG3_SNAP_AB := 0.6 1.6 2.4
 FIG3_SWEEP := $(FIG3_D)/sweep.tsv
 FIG3_SNAPS := $(foreach ab,$(FIG3_SNAP_AB),$(FIG3_D)/snapshot_ab$(ab).tsv)
@@ -115,57 +120,12 @@ FIG3_CENTS := $(foreach ab,$(FIG3_SNAP_AB),$(FIG3_D)/centroids_ab$(ab).tsv)
 fig3_DATA := $(FIG3_SWEEP) $(FIG3_SNAPS) $(FIG3_CENTS) $(FIG3_D)/summary.tsv
 fig3_TOL :=
 
-.PHONY: fig3 fig3-data
+.PHONY: fig3
 fig3-data: $(fig3_DATA)
 fig3: $(FIG_DIR)/fig3.pdf $(FIG_DIR)/fig3.png $(fig3_DATA)
 
 # the run of activity AB
 fig3_run = $(RUN_DIR)/fig3/ab$(1)_s$(FIG3_SEED).h5
-# shell: print the root attribute NAME of the HDF5 file FILE ($(call fig3_attr,NAME,FILE))
-fig3_attr = h5dump -a /$(1) $(2) 2>/dev/null | sed -n 's/^ *(0): //p' | tr -d '"'
-# the run parameters recorded in the provenance lines (read back from the first run)
-FIG3_PARAM_KEYS := N Ka Kp A0 P0 m tau_q nu dt t1_threshold t1_new_len t2_area align align_weight seed init t_end frame_every series_every
-
-# sweep.tsv: one row per ab (recipes/fig3_sweep.awk lists the columns).  A
-# run that failed stands for itself by its RUN.failed, so that the sweep is
-# not re-simulated on every make (delete RUN.failed, or FORCE=1, to retry it).
-FIG3_RUNS_OR_FAILED = $(foreach r,$(FIG3_RUNS),$(if $(and $(wildcard $(r).failed),$(filter-out 1,$(FORCE))),$(r).failed,$(r)))
-$(FIG3_SWEEP): $(call vm_data_deps,$(FIG3_SWEEP),$(FIG3_RUNS_OR_FAILED) $(BIN)/vmanalyze recipes/fig3_sweep.awk)
-	@mkdir -p $(@D)
-	@echo 'fig3: analysing $(words $(FIG3_AB)) runs -> $@'
-	@set -e; t=$@.d; rm -rf $$t; mkdir -p $$t; \
-	for r1 in $(FIG3_RUNS); do [ -f $$r1 ] && break; done; \
-	{ $(call vm_provenance,Fig. 3(b): activity sweep at P0 = -0.5 (alpha = beta = -sqrt(ab)); steady-state window from t = $(FIG3_FROM) to t_end,recipes/fig3.mk); \
-	  printf '# run parameters (root attributes of %s; alpha = beta = -sqrt(ab) per row):' "$$r1"; \
-	  for a in $(FIG3_PARAM_KEYS); do printf ' %s=%s' $$a "$$($(call fig3_attr,$$a,$$r1))"; done; echo; \
-	  printf '# runs: $(RUN_DIR)/fig3/ab<ab>_s$(FIG3_SEED).h5, all from the relaxed tissue of seed $(FIG3_SEED); vmsim git commit(s):'; \
-	  for ab in $(FIG3_AB); do r=$(call fig3_run,$${ab}); [ ! -f $$r ] || echo "$$($(call fig3_attr,git_commit,$$r)) $$ab"; done \
-	    | awk '!($$1 in a) { o[++n] = $$1 } { a[$$1] = a[$$1] ($$1 in a && a[$$1] != "" ? "," : "") $$2 } \
-	           END { for (i = 1; i <= n; i++) printf " %s (ab = %s)", o[i], a[o[i]]; print "" }'; \
-	  echo '# analysis: bin/vmanalyze obs RUN from=$(FIG3_FROM) mean=1 (block standard errors, 10 blocks);' \
-	       'velocity RUN from=$(FIG3_FROM) tau=$(FIG3_TAU) (10 origins; v_se over origins);' \
-	       't1rate RUN from=$(FIG3_FROM) (k_T1_se: 10 blocks of the series=1 rows);' \
-	       'obs RUN from=$(FIG3_TEND) (cells_end: live cells in the last frame)'; \
-	  echo '# units: lengths sqrt(A0), time nu/(Ka A0), stresses Ka A0, energy Ka A0^2 (sum over cells),' \
-	       'v sqrt(A0) Ka A0/nu, k_T1 per cell per unit time; from, to: window; tau: lag of <v>; N: cells'; \
-	  h=1; for ab in $(FIG3_AB); do \
-	    r=$(call fig3_run,$${ab}); \
-	    if [ -f $$r ]; then \
-	      $(BIN)/vmanalyze obs $$r from=$(FIG3_FROM) mean=1 > $$t/obs; \
-	      $(BIN)/vmanalyze velocity $$r from=$(FIG3_FROM) tau=$(FIG3_TAU) > $$t/vel; \
-	      $(BIN)/vmanalyze t1rate $$r from=$(FIG3_FROM) > $$t/t1; \
-	      $(BIN)/vmanalyze t1rate $$r from=$(FIG3_FROM) series=1 > $$t/t1s; \
-	      $(BIN)/vmanalyze obs $$r from=$(FIG3_TEND) > $$t/last; \
-	      awk -v ab=$$ab -v header=$$h -f recipes/fig3_sweep.awk \
-	          $$t/obs $$t/vel $$t/t1 $$t/t1s $$t/last; \
-	    elif [ -f $$r.failed ]; then \
-	      printf '# ab = %s: the run failed (row of NaN, run_ok = 0): %s\n' $$ab "$$(tr '\n' ' ' < $$r.failed)"; \
-	      awk -v ab=$$ab -v header=$$h -v failed=1 -f recipes/fig3_sweep.awk /dev/null; \
-	    else echo "fig3: no run $$r (nor $$r.failed)" >&2; exit 1; fi; \
-	    h=0; \
-	  done; } > $@.tmp
-	@rm -rf $@.d
-	mv $@.tmp $@
 
 # snapshot_abX.tsv: the last frame of the run at ab = X, each cell a closed
 # polygon with its q_J (panel a); centroids_abX.tsv: one row per cell at its

@@ -23,13 +23,19 @@ VMSIM = $(BIN)/vmsim
 # regime (alpha beta >~ 2.2 at N = 1000).
 VM_MODEL := t2_area=0.001
 
-# $(call vm_run_or_record_failure,COMMAND): run a vmsim COMMAND whose out= is
-# $@; when it fails numerically (exit 3) keep its message in $@.failed and go
-# on, so that a sweep finishes and the figure can show the failed point as
-# such.  Any other failure stops make.
-vm_run_or_record_failure = rm -f $@.failed; $(1) 2>$@.log; rc=$$?; \
-    if [ $$rc -eq 3 ]; then mv $@.log $@.failed; echo "run failed: $$(cat $@.failed)" >&2; \
-    elif [ $$rc -ne 0 ]; then cat $@.log >&2; rm -f $@.log; exit $$rc; else rm -f $@.log; fi
+# $(call vm_run_recording_failure,OUT,COMMAND): run a vmsim COMMAND whose
+# out= is OUT; when it fails numerically (exit 3) keep its message in
+# OUT.failed and go on, so that a sweep finishes and the figure can show the
+# failed point as such (a partial trajectory vmsim may leave at OUT is moved
+# to OUT-without-.h5.failed.h5, so that OUT never looks finished).  Any other
+# failure stops make with vmsim's status: an interrupted run (killed, or its
+# time limit) is simply made again, and vmsim resumes it where it can.
+vm_run_recording_failure = rm -f $(1).failed; $(2) 2>$(1).log; rc=$$?; \
+    if [ $$rc -eq 3 ]; then mv $(1).log $(1).failed; echo "run failed: $$(cat $(1).failed)" >&2; \
+      if [ -f $(1) ]; then mv $(1) $(basename $(1)).failed$(suffix $(1)); fi; \
+    elif [ $$rc -ne 0 ]; then cat $(1).log >&2; rm -f $(1).log; exit $$rc; else rm -f $(1).log; fi
+# $(call vm_run_or_record_failure,COMMAND): the same with OUT = $@
+vm_run_or_record_failure = $(call vm_run_recording_failure,$@,$(1))
 
 # $(call vm_sqrt_neg,AB): -sqrt(AB), the alpha = beta of activity AB
 vm_sqrt_neg = $(shell awk 'BEGIN { printf "%.17g", -sqrt($(1)) }')

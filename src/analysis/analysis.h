@@ -20,6 +20,7 @@
  *   defects.h       defects_  the +-1/2 defect detection of Appendix D
  *   snapshot.h      snap_     cells as whole polygons for drawing
  *   synth.h         synth_    synthetic trajectories with known answers
+ *   summary.h       summary_  the one-row steady-state summary of a run (sweeps)
  *   geom.h          geom_     the branch-free minimum image of the pair loops
  *
  * T2 extrusions: an extruded cell (vmsim t2_area; nv = 0, all -1 list)
@@ -45,6 +46,7 @@
 #include "observables.h"
 #include "snapshot.h"
 #include "stats.h"
+#include "summary.h"
 #include "synth.h"
 #include "t1rate.h"
 #include "velocity.h"

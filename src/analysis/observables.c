@@ -1,6 +1,7 @@
 #include "observables.h"
 
 #include "anerr.h"
+#include "obsdef.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -62,30 +63,17 @@ int obs_compute(obs_ws_t *w, const mesh_t *m, const double *Qxx, const double *Q
         return AN_EINPUT;
     }
     mech_elastic_stress(m, w->mw, p, w->sxx, w->sxy, w->syy);
-    int N = 0;
-    double q = 0, s = 0, per = 0, dev = 0, sxy = 0;
-    for (int c = 0; c < m->N; c++) {
-        if (m->nv[c] == 0) continue;  /* extruded (T2) */
-        N++;
-        q += sqrt(2.0 * (Qxx[c] * Qxx[c] + Qxy[c] * Qxy[c]));
-        double Sxx, Sxy;
-        mech_shape_tensor(w->mw, c, m->nv[c], &Sxx, &Sxy);
-        /* Tr S^2 = 2 (Sxx^2 + Sxy^2), so sqrt(2 Tr S^2) = 2 |(Sxx, Sxy)| */
-        s += 2.0 * sqrt(Sxx * Sxx + Sxy * Sxy);
-        per += w->mw->perim[c];
-        double dxx = 0.5 * (w->sxx[c] - w->syy[c]);
-        dev += sqrt(2.0 * (dxx * dxx + w->sxy[c] * w->sxy[c]));
-        sxy += w->sxy[c] + alpha * Qxy[c];
-    }
+    double v[OBSDEF_COUNT];
+    obsdef_tissue(m, w->mw, p, alpha, w->sxx, w->sxy, w->syy, Qxx, Qxy, v);
     o->gamma = m->box.gamma;
-    o->q = q / N;
-    o->s = s / N;
-    o->shape_index = per / N / sqrt(p->A0);
-    o->tension = mech_mean_tension(m, w->mw, p);
-    o->dev_sigma_el = dev / N;
-    o->sigma_xy = sxy / N;
-    o->energy = mech_energy(w->mw, p);
-    o->cells = N;
+    o->q = v[OBSDEF_Q];
+    o->s = v[OBSDEF_S];
+    o->shape_index = v[OBSDEF_SHAPE_INDEX];
+    o->tension = v[OBSDEF_TENSION];
+    o->dev_sigma_el = v[OBSDEF_DEV_SIGMA_EL];
+    o->sigma_xy = v[OBSDEF_SIGMA_XY];
+    o->energy = v[OBSDEF_ENERGY];
+    o->cells = (int)v[OBSDEF_CELLS];
     return AN_OK;
 }
 

@@ -57,6 +57,34 @@ done:
     return rc;
 }
 
+int vel_lag_frames(const frames_t *f, int k0, int k1, int has_tau, double tau, int *L, char *err,
+                   int errlen)
+{
+    if (k1 <= k0) {
+        snprintf(err, (size_t)errlen, "from: the window holds one frame; a lag needs two");
+        return AN_EINPUT;
+    }
+    double step = (f->time[k1] - f->time[k0]) / (k1 - k0);
+    if (!has_tau) {
+        *L = 1;
+        return AN_OK;
+    }
+    double l = tau / step;
+    long Ll = (long)floor(l + 0.5);
+    if (Ll < 1 || fabs(l - (double)Ll) > 0.01) {
+        snprintf(err, (size_t)errlen, "tau: %g is not a whole number of frame intervals (%g)",
+                 tau, step);
+        return AN_EINPUT;
+    }
+    if (Ll > k1 - k0) {
+        snprintf(err, (size_t)errlen, "tau: %g is longer than the window (%g)", tau,
+                 f->time[k1] - f->time[k0]);
+        return AN_EINPUT;
+    }
+    *L = (int)Ll;
+    return AN_OK;
+}
+
 int vel_origins(int k0, int k1, int L, int n_t0, int *o)
 {
     int avail = k1 - L - k0 + 1;

@@ -64,6 +64,13 @@ int vel_mean_speed_cells(frames_t *f, int n, const int *o, int L, double *v, int
  * [n_t0]; returns how many there are (0 when L > k1 - k0). */
 int vel_origins(int k0, int k1, int L, int n_t0, int *o);
 
+/* The lag L in frames for a lag tau over the window k0..k1 (its mean frame
+ * interval); has_tau = 0 means one frame interval.  AN_EINPUT naming "tau"
+ * when tau is not a whole number of frame intervals (to 1%) or longer than
+ * the window, naming "from" when the window holds a single frame. */
+int vel_lag_frames(const frames_t *f, int k0, int k1, int has_tau, double tau, int *L, char *err,
+                   int errlen);
+
 /* Instantaneous velocities, one frame at a time, loading each frame once
  * when called for k, k+1, k+2, ... */
 typedef struct {

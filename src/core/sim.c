@@ -1,25 +1,17 @@
 #include "sim.h"
 
+#include "obsdef.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-const char *const sim_series_names[SIM_NSERIES] = {
-    "time",          /* simulation time */
-    "q",             /* <q_J>, q_J = sqrt(Tr Q_J^2) */
-    "s",             /* <s_J>, s_J = sqrt(2 Tr S_J^2), S the shape tensor (Eq. 8) */
-    "energy",        /* E (Eq. 1) */
-    "tension",       /* <T_e> over edges (Eq. 7) */
-    "dev_sigma_el",  /* <|dev sigma_el_J|> over cells, |X| = sqrt(Tr X^2) */
-    "sigma_xy",      /* <sigma_el_xy + alpha Qxy> over cells (total shear stress) */
-    "shape_index",   /* <P_J> (A0 = 1) */
-    "gamma",         /* Lees-Edwards strain */
-    "t1_count",      /* T1 transitions since t = 0 */
-    "fmax",          /* largest vertex force */
-    "t2_count",      /* T2 extrusions since the start of this run */
-    "cells",         /* cells not extruded */
-};
+/* The /series columns are the observables of obsdef.h, in its order. */
+#define SIM_SERIES_NAME_(id, name, meaning, units, how, where) name,
+const char *const sim_series_names[SIM_NSERIES] = {OBSDEF_TABLE(SIM_SERIES_NAME_)};
+#undef SIM_SERIES_NAME_
+typedef char sim_series_names_match_obsdef[SIM_NSERIES == OBSDEF_COUNT ? 1 : -1];
 
 sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double *Qxy, double t0,
                   long long t1_base)
@@ -306,33 +298,12 @@ int sim_observe(sim_t *s, double *row, char *err, int errlen)
         if (rc) return rc;
     }
     if (!s->stress_fresh) compute_stress(s);
-    const mesh_t *m = s->m;
-    int N = 0;
-    double q = 0, sh = 0, dev = 0, sxy = 0, per = 0;
-    for (int c = 0; c < m->N; c++) {
-        if (m->nv[c] == 0) continue;  /* extruded */
-        N++;
-        q += sqrt(2.0 * (s->Qxx[c] * s->Qxx[c] + s->Qxy[c] * s->Qxy[c]));
-        double Sxx, Sxy;
-        mech_shape_tensor(s->mw, c, m->nv[c], &Sxx, &Sxy);
-        sh += 2.0 * sqrt(Sxx * Sxx + Sxy * Sxy);
-        double dxx = 0.5 * (s->sxx[c] - s->syy[c]);
-        dev += sqrt(2.0 * (dxx * dxx + s->sxy[c] * s->sxy[c]));
-        sxy += s->sxy[c] + s->p.alpha * s->Qxy[c];
-        per += s->mw->perim[c];
-    }
-    row[0] = sim_time(s);
-    row[1] = q / N;
-    row[2] = sh / N;
-    row[3] = mech_energy(s->mw, &s->mp);
-    row[4] = mech_mean_tension(m, s->mw, &s->mp);
-    row[5] = dev / N;
-    row[6] = sxy / N;
-    row[7] = per / N;
-    row[8] = m->box.gamma;
-    row[9] = (double)sim_t1_count(s);
-    row[10] = max_force(s);
-    row[11] = (double)s->t2_count;
-    row[12] = (double)N;
+    /* q .. shape_index and cells: the one definition (obsdef.h) */
+    obsdef_tissue(s->m, s->mw, &s->mp, s->p.alpha, s->sxx, s->sxy, s->syy, s->Qxx, s->Qxy, row);
+    row[OBSDEF_TIME] = sim_time(s);
+    row[OBSDEF_GAMMA] = s->m->box.gamma;
+    row[OBSDEF_T1_COUNT] = (double)sim_t1_count(s);
+    row[OBSDEF_FMAX] = max_force(s);
+    row[OBSDEF_T2_COUNT] = (double)s->t2_count;
     return SIM_OK;
 }

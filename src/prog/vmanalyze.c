@@ -296,29 +296,7 @@ static const key_t_ velocity_keys[] = {
 static int lag_frames(const frames_t *f, int k0, int k1, int has_tau, double tau, int *L,
                       char *err, int errlen)
 {
-    if (k1 <= k0) {
-        snprintf(err, (size_t)errlen, "from: the window holds one frame; a lag needs two");
-        return AN_EINPUT;
-    }
-    double step = (f->time[k1] - f->time[k0]) / (k1 - k0);
-    if (!has_tau) {
-        *L = 1;
-        return AN_OK;
-    }
-    double l = tau / step;
-    long Ll = (long)floor(l + 0.5);
-    if (Ll < 1 || fabs(l - (double)Ll) > 0.01) {
-        snprintf(err, (size_t)errlen, "tau: %g is not a whole number of frame intervals (%g)",
-                 tau, step);
-        return AN_EINPUT;
-    }
-    if (Ll > k1 - k0) {
-        snprintf(err, (size_t)errlen, "tau: %g is longer than the window (%g)", tau,
-                 f->time[k1] - f->time[k0]);
-        return AN_EINPUT;
-    }
-    *L = (int)Ll;
-    return AN_OK;
+    return vel_lag_frames(f, k0, k1, has_tau, tau, L, err, errlen);
 }
 
 static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
@@ -1027,6 +1005,91 @@ static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
     return AN_OK;
 }
 
+/* ---- summary (src/analysis/summary.h) ------------------------------- */
+
+static const key_t_ summary_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"window", "", "FROM:TO, the same window in one key (either side may be empty)"},
+    {"blocks", "10", "contiguous blocks for the standard errors"},
+    {"tau", "one frame interval", "lag of <v>; a whole number of frame intervals"},
+    {"n_t0", "10", "evenly spaced origins of <v>"},
+    {"cv", "0", "1: also <C_v> over R in [Rlo, Rhi] (column Cv)"},
+    {"cv_every", "1", "C_v from every n-th frame of the window"},
+    {"dr", "1", "C_v bin width"},
+    {"Rlo", "2", "C_v range, lower end"},
+    {"Rhi", "4", "C_v range, upper end"},
+    {"vmin", "5e-4", "Cv is 0 when <v> is below this"},
+    {NULL, NULL, NULL},
+};
+
+/* window=FROM:TO into the from/to of o. */
+static int parse_window(const char *w, summary_opts_t *o, char *err, int errlen)
+{
+    const char *c = strchr(w, ':');
+    char part[2][64];
+    if (!c || (size_t)(c - w) >= sizeof part[0] || strlen(c + 1) >= sizeof part[1]) {
+        snprintf(err, (size_t)errlen, "window: '%s' is not FROM:TO", w);
+        return AN_EINPUT;
+    }
+    snprintf(part[0], sizeof part[0], "%.*s", (int)(c - w), w);
+    snprintf(part[1], sizeof part[1], "%s", c + 1);
+    for (int i = 0; i < 2; i++) {
+        if (!part[i][0]) continue;
+        char *end;
+        double d = strtod(part[i], &end);
+        if (*end || !isfinite(d)) {
+            snprintf(err, (size_t)errlen, "window: '%s' is not a finite number", part[i]);
+            return AN_EINPUT;
+        }
+        if (i == 0) o->has_from = 1, o->from = d;
+        else o->has_to = 1, o->to = d;
+    }
+    return AN_OK;
+}
+
+static int run_summary(const args_t *a, FILE *out, char *err, int errlen)
+{
+    summary_opts_t o;
+    int rc;
+    summary_defaults(&o);
+    if ((rc = get_double(a, "from", 0, &o.has_from, &o.from, err, errlen)) ||
+        (rc = get_double(a, "to", 0, &o.has_to, &o.to, err, errlen)) ||
+        (rc = get_int(a, "blocks", 10, 1, 1000, &o.blocks, err, errlen)) ||
+        (rc = get_double(a, "tau", 0, &o.has_tau, &o.tau, err, errlen)) ||
+        (rc = get_int(a, "n_t0", 10, 1, 1000000, &o.n_t0, err, errlen)) ||
+        (rc = get_int(a, "cv", 0, 0, 1, &o.cv, err, errlen)) ||
+        (rc = get_int(a, "cv_every", 1, 1, 1000000000, &o.cv_every, err, errlen)) ||
+        (rc = get_positive(a, "dr", 1.0, &o.dr, err, errlen)) ||
+        (rc = get_double(a, "Rlo", 2.0, NULL, &o.Rlo, err, errlen)) ||
+        (rc = get_double(a, "Rhi", 4.0, NULL, &o.Rhi, err, errlen)) ||
+        (rc = get_double(a, "vmin", 5e-4, NULL, &o.vmin, err, errlen)))
+        return rc;
+    if (o.has_tau && !(o.tau > 0)) {
+        snprintf(err, (size_t)errlen, "tau: must be positive");
+        return AN_EINPUT;
+    }
+    if (raw(a, "window")) {
+        if (o.has_from || o.has_to) {
+            snprintf(err, (size_t)errlen, "window: give either window or from/to, not both");
+            return AN_EINPUT;
+        }
+        if ((rc = parse_window(raw(a, "window"), &o, err, errlen))) return rc;
+    }
+    static summary_row_t row;
+    if ((rc = summary_compute(a->file, &o, &row, err, errlen))) return rc;
+    fprintf(out, "# vmanalyze");
+    for (int i = 1; i < a->argc; i++) fprintf(out, " %s", a->argv[i]);
+    fprintf(out, "  (git_commit %s)\n# input: %s\n", VM_GIT_COMMIT, row.provenance);
+    fprintf(out, "# steady-state summary over the window (vmanalyze summary --help): X, X_se = "
+                 "mean and block standard error; units: lengths sqrt(A0), time nu/(Ka A0), "
+                 "stresses Ka A0, energy Ka A0^2, v sqrt(A0) Ka A0/nu, k_T1 per cell per unit "
+                 "time\n");
+    for (int i = 0; i < row.n; i++) fprintf(out, "%s%c", row.name[i], i + 1 < row.n ? '\t' : '\n');
+    for (int i = 0; i < row.n; i++) pr(out, row.value[i], i + 1 == row.n);
+    return AN_OK;
+}
+
 /* ---- table of commands, help, main ---------------------------------- */
 
 static const cmd_t commands[] = {
@@ -1115,6 +1178,19 @@ static const cmd_t commands[] = {
      "Extruded cells (T2) are skipped: no polygon, no centroid row.  vx, vy, speed\n"
      "are NaN for a cell extruded before the next frame.",
      run_snapshot},
+    {"summary", "one row: the steady-state summary of a run (means, errors, <v>, k_T1, T2s)",
+     summary_keys,
+     "from to frames blocks, X X_se for each observable below, cells_end N_T2,\n"
+     "  v v_se tau n_t0, N_T1 k_T1 k_T1_se N, Y Y_se for fmax and gamma (/series),\n"
+     "  Cv (cv=1)",
+     "One program call per run for a sweep: the same numbers as obs mean=1 (X, X_se),\n"
+     "velocity (v, v_se over the n_t0 origins), t1rate (N_T1, k_T1, N = mean live\n"
+     "cells) and corr summary=1 (Cv) over the same window.  k_T1_se: standard\n"
+     "error of the rates of `blocks` contiguous blocks of frame intervals.\n"
+     "cells_end: live cells in the window's last frame; N_T2: cells extruded\n"
+     "during the window.  fmax, gamma: means over the /series rows inside the\n"
+     "window (NaN without /series).  Observables (the table of src/core/obsdef.h):",
+     run_summary},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
      "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"

@@ -1,0 +1,178 @@
+# recipes/sweep.mk - sweeps: a grid of vmsim runs, one summary row per run,
+# one TSV of the rows in grid order.
+#
+# Declaring a sweep NAME (in a figure recipe, after `include recipes/sweep.mk`):
+#
+#   NAME_AXES    := ab=0,0.6,1.2 seed=1,2      the grid as a Cartesian product
+#                                              (first axis slowest), or
+#   NAME_GRID    := ab=0,dt=0.02 ab=3,dt=0.01  explicit points, or
+#   NAME_GRID_TSV := recipes/NAME.grid.tsv     a TSV: header of keys, a point a line
+#   NAME_FIXED   := N=100 init=relaxed P0=-0.5 t_end=1000 ...   every run's keys
+#   NAME_SUMMARY := from=500 tau=20            vmanalyze summary keys (all rows)
+#   NAME_COLUMNS := q q_se v v_se k_T1         summary columns kept (default all)
+#   NAME_NAME    := ab seed                    keys naming a run (default: the grid's)
+#   NAME_TITLE   := what the TSV is            its first comment line
+#   NAME_DIR, NAME_TSV   default $(RUN_DIR)/NAME/ and $(DATA_DIR)/NAME/sweep.tsv
+#   $(call vm_sweep,NAME)
+#
+# A grid point may set any vmsim key (dt, seed, N, P0, t1_threshold, ...),
+# overriding NAME_FIXED, and two keys of the template's own:
+#   ab=X            alpha = beta = -sqrt(X)  (alpha_beta=X is the same)
+#   init=relaxed    start from the relaxed tissue of N and seed
+#                   ($(RUN_DIR)/relaxed_N<N>_s<seed>.h5, recipes/runs.mk)
+# recipes/sweep_expand.awk turns the declaration into the runs.
+#
+# What it makes, per run (stem: the NAME_NAME values, e.g. ab2.4_dt0.01_s1):
+#   NAME_DIR/STEM.h5         the run: vmsim $(cat STEM.h5.args) out=STEM.h5
+#   NAME_DIR/STEM.h5.args    its arguments, one per line, rewritten only when
+#                            they change: a changed key reruns exactly the runs
+#                            it affects (the run depends on this file)
+#   NAME_DIR/STEM.h5.failed  instead of the run when vmsim failed numerically
+#                            (exit 3, recipes/runs.mk): the row says run_ok = 0
+#   NAME_DIR/STEM.h5.row     its summary row: the grid columns (the point's
+#                            keys, and alpha after ab), run_ok, then
+#                            vmanalyze summary RUN $(NAME_SUMMARY)
+# and NAME_TSV, the rows in grid order (recipes/sweep_cat.awk; failed rows
+# padded with nan).  Targets NAME-runs, NAME-rows, NAME-data (the TSV);
+# variables NAME_RUNS, NAME_ROWS (grid order).  `make -j2` runs and analyses
+# two at a time; a new grid point simulates and analyses one run.
+#
+# The TSV is committed data (common.mk): its prerequisites count only when it
+# is missing, under FORCE=1, or when its '# sweep spec:' line (a checksum of
+# the expanded grid, fixed keys, summary keys and columns) differs from the
+# declaration's, so a changed grid remakes it, reusing every row still valid.
+# A TSV without that line (made before this template) is taken as it is.
+#
+# Runs that stop: exit 3 is recorded (above).  Any other failure stops make;
+# an interrupted run (SIGTERM, time limit) is made again by the same command,
+# and vmsim resumes it from its checkpoint (OUT.ckpt) when it has one.  The
+# template only removes a checkpoint that belongs to other arguments (the
+# arguments of an attempt are kept in STEM.h5.started until it ends) or
+# under FORCE=1.
+#
+# Progress: on a terminal each run prints "NAME: run 5/169 done, 2 running,
+# ETA 1h10m" (recipes/sweep_progress.sh); nothing otherwise.
+#
+# RUNNER=slurm: `make GOALS RUNNER=slurm` submits the runs GOALS need as a
+# SLURM job array and GOALS as a job after it (recipes/slurm.sh).  Inside,
+# RUNNER=list makes every out-of-date run append its path to $(VM_RUN_LIST)
+# and fail with status 99 instead of running.
+
+include recipes/runs.mk
+
+ifndef VM_SWEEP_MK
+VM_SWEEP_MK := 1
+
+VMANALYZE = $(BIN)/vmanalyze
+RUNNER ?= local
+VM_RUN_LIST ?=
+vm_comma := ,
+vm_empty :=
+vm_space := $(vm_empty) $(vm_empty)
+# $(call vm_join,WORDS): the words joined by commas (an axis: ab=$(call vm_join,0 0.6 1.2))
+vm_join = $(subst $(vm_space),$(vm_comma),$(strip $(1)))
+
+# always out of date: the .args files are checked on every make
+.PHONY: vm-sweep-check
+vm-sweep-check: ;
+
+# $(call vm_write_if_changed,FILE,WORDS): FILE gets WORDS one per line, and a
+# new timestamp only when its content changes.
+vm_write_if_changed = @mkdir -p $(dir $(1)); printf '%s\n' $(2) > $(1).tmp; \
+    if cmp -s $(1).tmp $(1); then rm -f $(1).tmp; else mv $(1).tmp $(1); fi
+
+# progress lines only on a terminal; the state of this make in RUN_DIR/.progress/PID
+vm_sweep_tty := $(shell [ -t 2 ] && echo 1)
+ifeq ($(vm_sweep_tty),1)
+  VM_MAKE_ID := $(shell echo $$PPID)
+endif
+vm_sweep_progress = $(if $(vm_sweep_tty),sh recipes/sweep_progress.sh $(2) \
+    $(RUN_DIR)/.progress/$(VM_MAKE_ID) $(1) $($(1)_TODO) $(notdir $(3)) || true;)
+
+# fields of an expanded run (recipes/sweep_expand.awk): stem|cols|values|args
+vm_sw_f = $(subst |, ,$(2))
+vm_sw_run = $($(1)_DIR)/$(firstword $(vm_sw_f)).h5
+vm_sw_args = $(subst @RUN_DIR@,$(RUN_DIR),$(wordlist 4,100000,$(vm_sw_f)))
+vm_sw_init = $(patsubst init=%,%,$(filter init=%,$(vm_sw_args)))
+
+# $(call vm_sweep_simulate,NAME,RUN): the recipe of one run
+vm_sweep_simulate = @mkdir -p $(dir $(2)); \
+    $(if $(filter list,$(RUNNER)),echo '$(2)' >> '$(VM_RUN_LIST)'; exit 99;) \
+    $(if $(filter 1,$(FORCE)),rm -f $(2).ckpt;) \
+    cmp -s $(2).args $(2).started 2>/dev/null || rm -f $(2).ckpt; cp $(2).args $(2).started; \
+    echo "$(1): $(VMSIM) $$(tr '\n' ' ' < $(2).args)out=$(2)"; \
+    $(call vm_sweep_progress,$(1),start,$(2)) \
+    $(call vm_run_recording_failure,$(2),$(VMSIM) $$(cat $(2).args) out=$(2) quiet=1); \
+    rm -f $(2).started; $(call vm_sweep_progress,$(1),done,$(2))
+
+# $(call vm_sweep_analyse,NAME,RUN,COLS,VALS): the recipe of one row
+vm_sweep_analyse = @set -e; \
+    c='$(subst :, ,$(3))'; v='$(subst :, ,$(4))'; \
+    if [ -f $(2).failed ]; then \
+      { printf '\# failed: %s\n' "$$(tr '\n' ' ' < $(2).failed)"; \
+        printf '%s\t' $$c; echo run_ok; printf '%s\t' $$v; echo 0; } > $(2).row.tmp; \
+    else \
+      $(VMANALYZE) summary $(2) $(strip $($(1)_SUMMARY)) > $(2).row.tmp.s; \
+      awk -v c="$$c" -v v="$$v" 'BEGIN { gsub(/ /, "\t", c); gsub(/ /, "\t", v) } \
+          /^\#/ { print; next } !h { print c "\trun_ok\t" $$0; h = 1; next } \
+          { print v "\t1\t" $$0 }' $(2).row.tmp.s > $(2).row.tmp; rm -f $(2).row.tmp.s; \
+    fi; mv $(2).row.tmp $(2).row
+
+# the rules of one run ($1 NAME, $2 its expanded line)
+define vm_sweep_run_rules
+$(1)_RUNS += $(call vm_sw_run,$(1),$(2))
+$(1)_ROWS += $(call vm_sw_run,$(1),$(2)).row
+$(call vm_sw_run,$(1),$(2)).args: vm-sweep-check
+	$$(call vm_write_if_changed,$$@,$(call vm_sw_args,$(1),$(2)))
+$(call vm_sw_run,$(1),$(2)) $(call vm_sw_run,$(1),$(2)).failed: $(call vm_sw_run,$(1),$(2)).args \
+    $$(VM_FORCE) | $$(VMSIM) $(call vm_sw_init,$(1),$(2))
+	$$(call vm_sweep_simulate,$(1),$(call vm_sw_run,$(1),$(2)))
+$(call vm_sw_run,$(1),$(2)).row: $(if $(and $(wildcard $(call vm_sw_run,$(1),$(2)).failed),$(filter-out 1,$(FORCE))),$(call vm_sw_run,$(1),$(2)).failed,$(call vm_sw_run,$(1),$(2))) \
+    $($(1)_DIR)/summary.args $$(VMANALYZE)
+	$$(call vm_sweep_analyse,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)))
+endef
+
+# the sweep's own rules ($1 NAME)
+define vm_sweep_rules
+.PHONY: $(1)-runs $(1)-rows $(1)-data
+$(1)-runs: $($(1)_RUNS)
+$(1)-rows: $($(1)_ROWS)
+$(1)-data: $($(1)_TSV)
+$($(1)_DIR)/summary.args: vm-sweep-check
+	$$(call vm_write_if_changed,$$@,$($(1)_SUMMARY))
+$($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$($(1)_ROWS) recipes/sweep_cat.awk,$(call vm_data_deps,$($(1)_TSV),$($(1)_ROWS) recipes/sweep_cat.awk))
+	@mkdir -p $$(@D)
+	@echo '$(1): $(words $($(1)_ROWS)) rows -> $$@'
+	@{ $$(call vm_provenance,$$($(1)_TITLE),recipes/sweep.mk (sweep $(1))); \
+	   echo '# sweep spec: $($(1)_SPEC) (cksum of the expanded grid, fixed, summary keys and columns; recipes/sweep.mk)'; \
+	   echo '# run parameters (fixed keys of every run; the grid columns vary): $(strip $($(1)_FIXED))'; \
+	   echo '# runs, in grid order: $($(1)_DIR)/<name>.h5 (vmsim arguments in <name>.h5.args)'; \
+	   echo '# analysis: $(VMANALYZE) summary RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze summary --help)'; \
+	   awk -v columns='$(strip $($(1)_COLUMNS))' -f recipes/sweep_cat.awk $($(1)_ROWS); } > $$@.tmp
+	@mv $$@.tmp $$@
+endef
+
+# a committed TSV made from another declaration (its spec line differs)
+vm_sweep_stale = $(if $(wildcard $($(1)_TSV)),$(filter-out $($(1)_SPEC) x,$(or $(shell sed -n 's/^\# sweep spec: \([0-9]*\).*/\1/p' $($(1)_TSV) | head -1),x)))
+
+# $(call vm_sweep,NAME): expand the declaration of NAME into its rules
+vm_sweep = $(eval $(call vm_sweep_expand,$(1)))$(if $(filter VM_SWEEP_ERROR,$($(1)_LINES)),$(error sweep $(1): bad declaration (see above)))$(foreach l,$($(1)_LINES),$(eval $(call vm_sweep_run_rules,$(1),$(l))))$(eval $(call vm_sweep_count,$(1)))$(eval $(call vm_sweep_rules,$(1)))
+
+define vm_sweep_expand
+$(1)_DIR := $(or $($(1)_DIR),$(RUN_DIR)/$(1))
+$(1)_TSV := $(or $($(1)_TSV),$(DATA_DIR)/$(1)/sweep.tsv)
+$(1)_TITLE := $(or $($(1)_TITLE),sweep $(1))
+$(1)_RUNS :=
+$(1)_ROWS :=
+$(1)_LINES := $(shell awk -v sweep='$(1)' -v axes='$(strip $($(1)_AXES))' -v grid='$(strip $($(1)_GRID))' \
+    -v fixed='$(strip $($(1)_FIXED))' -v namekeys='$(strip $($(1)_NAME))' -f recipes/sweep_expand.awk \
+    $($(1)_GRID_TSV) || echo VM_SWEEP_ERROR)
+endef
+
+# the runs still to make (for the progress line) and the declaration's checksum
+define vm_sweep_count
+$(1)_TODO := $(words $(if $(filter 1,$(FORCE)),$($(1)_RUNS),$(foreach r,$($(1)_RUNS),$(if $(wildcard $(r) $(r).failed),,$(r)))))
+$(1)_SPEC := $(firstword $(shell printf '%s\n' $(subst |,/,$($(1)_LINES)) '$(strip $($(1)_SUMMARY))' '$(strip $($(1)_COLUMNS))' | cksum))
+endef
+
+endif
