@@ -103,7 +103,7 @@ vm_sweep_simulate = @mkdir -p $(dir $(2)); \
     echo "$(1): $(VMSIM) $$(tr '\n' ' ' < $(2).args)out=$(2)"; \
     $(call vm_sweep_progress,$(1),start,$(2)) \
     $(call vm_run_recording_failure,$(2),$(VMSIM) $$(cat $(2).args) out=$(2) quiet=1); \
-    rm -f $(2).started; $(call vm_sweep_progress,$(1),done,$(2))
+    rm -f $(2).started $(2).ckpt; $(call vm_sweep_progress,$(1),done,$(2))
 
 # $(call vm_sweep_analyse,NAME,RUN,COLS,VALS): the recipe of one row
 vm_sweep_analyse = @set -e; \

@@ -73,6 +73,11 @@ ARGC > 1 {
 END {
     if (err) exit 1
     if (np < 1) die("the grid has no points")
+    for (r = 2; r <= np; r++) {
+        same = nk[r] == nk[1]
+        for (i = 1; same && i <= nk[1]; i++) same = key[r, i] == key[1, i]
+        if (!same) die("point " r " has other keys than point 1 (every point sets the same keys, in the same order)")
+    }
     nf = split(fixed, fx, " ")
     for (r = 1; r <= np; r++) {
         # effective keys: fixed ones not in the point, then the point's

@@ -15,6 +15,7 @@
  * this file parses keys, runs the library over the frames and prints. */
 #define _POSIX_C_SOURCE 200809L /* isatty, for the progress line */
 #include "analysis.h"
+#include "obsdef.h"
 
 #include <errno.h>
 #include <math.h>
@@ -190,8 +191,9 @@ static const key_t_ obs_keys[] = {
 };
 
 #define NOBS 7
-static const char *const obs_names[NOBS] = {"q",            "s",        "shape_index", "tension",
-                                            "dev_sigma_el", "sigma_xy", "energy"};
+/* the columns of obs, in this order (names and meanings: obsdef.h) */
+static const int obs_ids[NOBS] = {OBSDEF_Q,      OBSDEF_S,        OBSDEF_SHAPE_INDEX, OBSDEF_TENSION,
+                                  OBSDEF_DEV_SIGMA_EL, OBSDEF_SIGMA_XY, OBSDEF_ENERGY};
 
 static void obs_values(const obs_t *o, double *v)
 {
@@ -228,9 +230,11 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
     print_command(a, f, out);
     fprintf(out, "# lengths in sqrt(A0), stresses in Ka A0, energy in Ka A0^2 (sum over cells), "
                  "time in nu/(Ka A0)\n");
-    if (!mean)
-        fprintf(out, "time\tgamma\tq\ts\tshape_index\ttension\tdev_sigma_el\tsigma_xy\tenergy\t"
-                     "t1_count\tcells\n");
+    if (!mean) {
+        fprintf(out, "time\tgamma");
+        for (int i = 0; i < NOBS; i++) fprintf(out, "\t%s", obsdef_table[obs_ids[i]].name);
+        fprintf(out, "\tt1_count\tcells\n");
+    }
     for (int k = k0; k <= k1; k++) {
         obs_t o;
         if ((rc = frames_load(f, k, err, errlen))) goto done;
@@ -267,7 +271,8 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
                      "contiguous block means (NaN for one block)\n",
                 used);
         fprintf(out, "from\tto\tframes\tblocks");
-        for (int i = 0; i < NOBS; i++) fprintf(out, "\t%s\t%s_se", obs_names[i], obs_names[i]);
+        for (int i = 0; i < NOBS; i++)
+            fprintf(out, "\t%s\t%s_se", obsdef_table[obs_ids[i]].name, obsdef_table[obs_ids[i]].name);
         fprintf(out, "\tcells\tcells_se\n");
         fprintf(out, "%.10g\t%.10g\t%d\t%d", f->time[k0], f->time[k1], nf, used);
         for (int i = 0; i < NOBS + 1; i++) fprintf(out, "\t%.10g\t%.10g", m[i], se[i]);
@@ -1097,11 +1102,8 @@ static const cmd_t commands[] = {
             "means",
      obs_keys,
      "time gamma q s shape_index tension dev_sigma_el sigma_xy energy t1_count cells\n"
-     "  q = <sqrt(Tr Q^2)>, s = <sqrt(2 Tr S^2)> (Eq. 8), shape_index = <P_J>/sqrt(A0),\n"
-     "  tension = <T_e> over edges (Eq. 7), dev_sigma_el = <|dev sigma_el|>, sigma_xy =\n"
-     "  <sigma_el_xy + alpha Qxy>, energy = E (Eq. 1), cells = live cells; mean=1: from\n"
-     "  to frames blocks and NAME NAME_se for each of q .. energy and cells (block\n"
-     "  standard errors)",
+     "  (the observables below); mean=1: from to frames blocks and NAME NAME_se for\n"
+     "  each of q .. energy and cells (block standard errors)",
      "Everything is recomputed from the frames (vertices, cell lists, Q) and the model\n"
      "parameters stored as root attributes; /series is not used.  Standard errors:\n"
      "the window's frames are cut into `blocks` contiguous blocks and se is the\n"
@@ -1189,7 +1191,7 @@ static const cmd_t commands[] = {
      "error of the rates of `blocks` contiguous blocks of frame intervals.\n"
      "cells_end: live cells in the window's last frame; N_T2: cells extruded\n"
      "during the window.  fmax, gamma: means over the /series rows inside the\n"
-     "window (NaN without /series).  Observables (the table of src/core/obsdef.h):",
+     "window (NaN without /series).",
      run_summary},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
@@ -1221,6 +1223,17 @@ static void help_cmd(FILE *o, const cmd_t *c)
     for (const key_t_ *k = c->keys; k->key; k++)
         fprintf(o, "  %-13s %-26s %s\n", k->key, k->def[0] ? k->def : "-", k->help);
     fprintf(o, "\ncolumns:\n  %s\n\n%s\n", c->columns, c->notes);
+    if (c->run == run_obs || c->run == run_summary) {
+        /* the observables, from the one table (src/core/obsdef.h) */
+        fprintf(o, "\nobservables (where: frames = recomputed from the frames, series = /series):\n");
+        for (int i = 0; i < OBSDEF_COUNT; i++) {
+            const obsdef_t *d = &obsdef_table[i];
+            fprintf(o, "  %-13s %s [%s; %s%s%s]\n                %s\n", d->name, d->meaning,
+                    d->units, d->where & OBSDEF_FRAME ? "frames" : "",
+                    d->where == (OBSDEF_FRAME | OBSDEF_SERIES) ? ", " : "",
+                    d->where & OBSDEF_SERIES ? "series" : "", d->how);
+        }
+    }
 }
 
 int main(int argc, char **argv)
