@@ -1,5 +1,5 @@
 # recipes/fig3.awk - the numbers of Fig. 3 the report quotes, from the
-# activity sweep (data/fig3/sweep.tsv, made with recipes/fig3_sweep.awk).
+# activity sweep (data/fig3/sweep.tsv, made by the sweep template, recipes/sweep.mk).
 #
 #   awk -f recipes/fig3.awk sweep.tsv > summary.tsv
 #

@@ -25,8 +25,15 @@
 #   window (Appendix D).  k_T1 = N_T1 / (window N), N_T1 counted over the
 #   whole window.
 #   Error bars: standard errors of q, s, ... from 10 contiguous block means
-#   over the window (vmanalyze obs mean=1); of <v> over the 10 origins; of
-#   k_T1 from 10 blocks of frame intervals (recipes/fig3_sweep.awk).
+#   over the window; of <v> over the 10 origins; of k_T1 from 10 blocks of
+#   frame intervals (all from bin/vmanalyze summary, one call per run).
+#
+# The sweep is declared once (fig3_AXES, fig3_FIXED, ... below) and made by
+#   the template of recipes/sweep.mk: one target per run, named by ab and
+#   seed (data/runs/SCALE/fig3/ab2.4_s1.h5, its arguments in .h5.args), one
+#   summary row per run (.h5.row), sweep.tsv the rows in grid order (the
+#   summary columns of fig3_COLUMNS).  `make -j2` runs and analyses two at a
+#   time; a new ab simulates and analyses one run.
 #
 # Right axis of (b): logarithmic.  <v> and k_T1 differ by about two orders of
 #   magnitude where both are finite, and the claim to check is the contrast
@@ -58,7 +65,8 @@
 #   about 5 s in all.
 #
 # Outputs
-#   $(DATA_DIR)/fig3/sweep.tsv            one row per ab (columns in recipes/fig3_sweep.awk)
+#   $(DATA_DIR)/fig3/sweep.tsv            one row per ab: ab alpha run_ok, then fig3_COLUMNS
+#                                         (vmanalyze summary --help says what each is)
 #   $(DATA_DIR)/fig3/snapshot_abX.tsv     cells as closed polygons: cell x y q theta
 #   $(DATA_DIR)/fig3/centroids_abX.tsv    one row per cell: cell x y q theta
 #   $(DATA_DIR)/fig3/summary.tsv          key value (recipes/fig3.awk)

@@ -18,8 +18,9 @@
  * Averages are plain means over the live cells of the frame (or their
  * edges, for tension); cells extruded by a T2 (nv = 0, mesh.h) count in
  * none of them, exactly as in vmsim's /series (they have no area,
- * perimeter, stress or energy).  The column names match vmsim's /series,
- * so the two can be compared. */
+ * perimeter, stress or energy).  The averages are computed by
+ * obsdef_tissue (src/core/obsdef.h), the same function that fills vmsim's
+ * /series, and carry the names of that one table, so the two agree. */
 #ifndef VM_OBSERVABLES_H
 #define VM_OBSERVABLES_H
 
