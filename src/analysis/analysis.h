@@ -17,6 +17,7 @@
  *   correlations.h  corr_     C_v(R), C_Q(R) (block search, exact minimum image),
  *                             <C_v> over a range, first zero crossing
  *   coarse.h        cg_       Gaussian coarse-graining on a grid or at a point
+ *                             (cell bins: O(N) for a grid of fixed spacing)
  *   defects.h       defects_  the +-1/2 defect detection of Appendix D
  *   snapshot.h      snap_     cells as whole polygons for drawing
  *   synth.h         synth_    synthetic trajectories with known answers

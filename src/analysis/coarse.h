@@ -31,9 +31,38 @@ typedef struct {
 double cg_point(const cg_kernel_t *k, const box_t *b, int N, const double *cx, const double *cy,
                 const double *a, const double *bv, double X, double Y, double *A, double *B);
 
-/* The same on the nx x ny grid: A, B [nx ny]. */
-void cg_grid(const cg_kernel_t *k, const box_t *b, int N, const double *cx, const double *cy,
-             const double *a, const double *bv, int nx, int ny, double *A, double *B);
+/* The same on the nx x ny grid: A, B [nx ny] (through the bins below).
+ * Returns 0, or -1 when out of memory. */
+int cg_grid(const cg_kernel_t *k, const box_t *b, int N, const double *cx, const double *cy,
+            const double *a, const double *bv, int nx, int ny, double *A, double *B);
+
+/* Cell bins, so that a point's sum visits the cells of 3 x 3 bins instead
+ * of all N: the box is cut into nbx x nby bins of side at least rcut (a
+ * little more, for rounding), and every centroid within rcut of a point
+ * (through any Lees-Edwards image) lies in the point's bin or one of its 8
+ * neighbours, the rows across the top or bottom taken at the x shifted by
+ * the image's offset.  cg_point_binned then applies cg_point's own test
+ * (the same minimum image, r < rcut) to those cells and sums the ones that
+ * pass in increasing cell index, exactly as cg_point does, so the result
+ * is bit for bit cg_point's.  With fewer than 3 bins along an axis (a box
+ * under 3 rcut) every cell is visited.  The cost of a point is that of the
+ * ~ 9 (rcut + margin)^2 cells around it, so a grid of fixed spacing costs
+ * O(N) instead of O(N^2). */
+typedef struct cg_bins cg_bins_t;
+
+cg_bins_t *cg_bins_alloc(void);
+void cg_bins_free(cg_bins_t *g);
+/* Sort the live centroids (NaN: left out) into bins for kernel k and box b.
+ * The bins keep pointers to cx, cy, which must outlive their use.
+ * Returns 0, or -1 when out of memory. */
+int cg_bins_build(cg_bins_t *g, const cg_kernel_t *k, const box_t *b, int N, const double *cx,
+                  const double *cy);
+/* cg_point over the binned cells (the k, b and centroids of the build). */
+double cg_point_binned(cg_bins_t *g, const double *a, const double *bv, double X, double Y,
+                       double *A, double *B);
+/* cg_grid over the binned cells. */
+void cg_grid_binned(cg_bins_t *g, const double *a, const double *bv, int nx, int ny, double *A,
+                    double *B);
 
 /* Grid element holding the point (x, y) (inside the box). */
 void cg_element(const box_t *b, int nx, int ny, double x, double y, int *i, int *j);

@@ -13,6 +13,7 @@ struct defects_ws {
     double *gx, *gy;        /* coarse-grained Qxx, Qxy [nx ny] */
     unsigned char *cand;    /* [nx ny] */
     defect_t *list, *kept;  /* [nx ny] */
+    cg_bins_t *bins;        /* the frame's centroids, for the coarse-graining */
 };
 
 void defects_params_default(defects_params_t *p)
@@ -38,7 +39,8 @@ defects_ws_t *defects_ws_alloc(int nx, int ny)
     w->cand = malloc(n);
     w->list = malloc(sizeof(defect_t) * n);
     w->kept = malloc(sizeof(defect_t) * n);
-    if (!w->gx || !w->gy || !w->cand || !w->list || !w->kept) {
+    w->bins = cg_bins_alloc();
+    if (!w->gx || !w->gy || !w->cand || !w->list || !w->kept || !w->bins) {
         defects_ws_free(w);
         return NULL;
     }
@@ -53,6 +55,7 @@ void defects_ws_free(defects_ws_t *w)
     free(w->cand);
     free(w->list);
     free(w->kept);
+    cg_bins_free(w->bins);
     free(w);
 }
 
@@ -98,7 +101,8 @@ int defects_find(defects_ws_t *w, const defects_params_t *p, const box_t *b, int
     int nx = p->nx, ny = p->ny;
     if (nx != w->nx || ny != w->ny) return -1;
     double hx = b->Lx / nx, hy = b->Ly / ny;
-    cg_grid(&p->kernel, b, N, cx, cy, Qxx, Qxy, nx, ny, w->gx, w->gy);
+    if (cg_bins_build(w->bins, &p->kernel, b, N, cx, cy)) return -1;
+    cg_grid_binned(w->bins, Qxx, Qxy, nx, ny, w->gx, w->gy);
     memset(w->cand, 0, (size_t)nx * ny);
     double qth2 = p->qth * p->qth;
     for (int c = 0; c < N; c++)
@@ -122,7 +126,7 @@ int defects_find(defects_ws_t *w, const defects_params_t *p, const box_t *b, int
                     /* beyond the top/bottom of a sheared box: not a grid point */
                     double X = (ii + 0.5) * hx, Y = (jj + 0.5) * hy;
                     box_wrap(b, &X, &Y);
-                    cg_point(&p->kernel, b, N, cx, cy, Qxx, Qxy, X, Y, &qx, &qy);
+                    cg_point_binned(w->bins, Qxx, Qxy, X, Y, &qx, &qy);
                 } else {
                     ii = (ii + nx) % nx;
                     jj = (jj + ny) % ny;

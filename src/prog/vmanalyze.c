@@ -765,8 +765,12 @@ static int run_field(const args_t *a, FILE *out, char *err, int errlen)
         cx = f->cx, cy = f->cy, Qxx = f->Qxx, Qxy = f->Qxy, box = f->m->box, t = f->t;
     }
     double *gx = gq, *gy = gq + ng, *gvx = gq + 2 * ng, *gvy = gq + 3 * ng;
-    cg_grid(&p.kernel, &box, f->N, cx, cy, Qxx, Qxy, p.nx, p.ny, gx, gy);
-    if (have_v) cg_grid(&p.kernel, &box, f->N, cx, cy, vw->vx, vw->vy, p.nx, p.ny, gvx, gvy);
+    if (cg_grid(&p.kernel, &box, f->N, cx, cy, Qxx, Qxy, p.nx, p.ny, gx, gy) ||
+        (have_v && cg_grid(&p.kernel, &box, f->N, cx, cy, vw->vx, vw->vy, p.nx, p.ny, gvx, gvy))) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
     print_command(a, f, out);
     fprintf(out, "# frame %d, t = %.10g; Gaussian coarse-graining (lw %g, rcut %g) on a %d x %d "
                  "grid; q = sqrt(Tr Q^2), theta = director angle (rad); v from consecutive "

@@ -66,6 +66,85 @@ static void coarse_graining_is_a_weighted_mean(void)
     CHECK(i == 10 && j == 10, "element %d %d", i, j);
 }
 
+/* small deterministic generator for the test's own inputs */
+static double urand(unsigned long long *st)
+{
+    *st ^= *st << 13;
+    *st ^= *st >> 7;
+    *st ^= *st << 17;
+    return (double)(*st >> 11) / 9007199254740992.0;
+}
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* The binned sums are cg_point's, bit for bit: random centroids (some
+ * NaN: extruded; some exactly on bin edges and on the box edge) in plain,
+ * sheared and small boxes, queried at random points, at points on bin
+ * edges and on the grid; values with NaNs (cells without a velocity). */
+static void binned_coarse_graining_is_cg_point(void)
+{
+    struct {
+        double Lx, Ly, gamma, lw, rcut;
+        int N;
+    } cases[] = {
+        {30, 30, 0.0, 0.8, 2.4, 900},   {30, 30, 0.3, 0.8, 2.4, 900},
+        {31.7, 20.3, -0.45, 0.8, 2.4, 640}, {25, 25, 0.5, 1.3, 3.9, 600},
+        {12, 9, 0.2, 0.8, 2.4, 100},    {6, 6, 0.1, 0.8, 2.4, 36}, /* < 3 bins: every cell */
+        {40, 40, 0.37, 0.3, 0.9, 1600},
+    };
+    unsigned long long st = 88172645463325252ULL;
+    cg_bins_t *g = cg_bins_alloc();
+    for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {
+        box_t b = box_make(cases[t].Lx, cases[t].Ly, cases[t].gamma);
+        cg_kernel_t k = {cases[t].lw, cases[t].rcut};
+        int N = cases[t].N;
+        double *cx = malloc(sizeof(double) * N), *cy = malloc(sizeof(double) * N);
+        double *a = malloc(sizeof(double) * N), *bv = malloc(sizeof(double) * N);
+        for (int c = 0; c < N; c++) {
+            cx[c] = urand(&st) * b.Lx;
+            cy[c] = urand(&st) * b.Ly;
+            if (c % 7 == 3) cx[c] = floor(cx[c] / k.rcut) * k.rcut; /* on a bin edge */
+            if (c % 11 == 5) cy[c] = floor(cy[c] / k.rcut) * k.rcut;
+            if (c % 53 == 1) cx[c] = 0.0;
+            if (c % 59 == 2) cy[c] = nextafter(b.Ly, 0.0);
+            a[c] = urand(&st) - 0.5;
+            bv[c] = urand(&st) - 0.5;
+            if (c % 37 == 9) cx[c] = cy[c] = NAN;  /* extruded */
+            if (c % 41 == 7) a[c] = NAN;          /* no value */
+        }
+        CHECK(cg_bins_build(g, &k, &b, N, cx, cy) == 0, "build");
+        int bad = 0, npts = 0;
+        for (int q = 0; q < 3000; q++) {
+            double X = urand(&st) * b.Lx, Y = urand(&st) * b.Ly;
+            if (q % 5 == 1) X = floor(X / k.rcut) * k.rcut;
+            if (q % 5 == 2) Y = floor(Y / k.rcut) * k.rcut;
+            if (q % 97 == 3) Y = 0.0;
+            if (q % 89 == 4) X = nextafter(b.Lx, 0.0);
+            double A0, B0, A1, B1;
+            double w0 = cg_point(&k, &b, N, cx, cy, a, bv, X, Y, &A0, &B0);
+            double w1 = cg_point_binned(g, a, bv, X, Y, &A1, &B1);
+            bad += !same_bits(w0, w1) || !same_bits(A0, A1) || !same_bits(B0, B1);
+            npts++;
+        }
+        int nx = 23, ny = 17;
+        double *G0 = malloc(sizeof(double) * 2 * nx * ny), *G1 = malloc(sizeof(double) * 2 * nx * ny);
+        CHECK(cg_grid(&k, &b, N, cx, cy, a, bv, nx, ny, G1, G1 + nx * ny) == 0, "grid");
+        for (int j = 0; j < ny; j++)
+            for (int i = 0; i < nx; i++)
+                cg_point(&k, &b, N, cx, cy, a, bv, (i + 0.5) * (b.Lx / nx), (j + 0.5) * (b.Ly / ny),
+                         &G0[j * nx + i], &G0[nx * ny + j * nx + i]);
+        CHECK(memcmp(G0, G1, sizeof(double) * 2 * nx * ny) == 0, "case %zu: grid differs", t);
+        CHECK(bad == 0, "case %zu: %d of %d points differ from cg_point", t, bad, npts);
+        free(G0);
+        free(G1);
+        free(cx);
+        free(cy);
+        free(a);
+        free(bv);
+    }
+    cg_bins_free(g);
+}
+
 typedef struct {
     int n, np, nm;
     double x[16], y[16], k[16];
@@ -216,6 +295,7 @@ int main(void)
     }
     RUN(winding_numbers);
     RUN(coarse_graining_is_a_weighted_mean);
+    RUN(binned_coarse_graining_is_cg_point);
     RUN(planted_defects);
     RUN(uniform_field_has_none);
     rmdir(dir);
