@@ -26,8 +26,8 @@ else
   BIN := bin
   OPT := -O2 -g
 endif
-CFLAGS := $(CSTD) $(OPT) $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
-LDFLAGS := $(SANFLAGS)
+CFLAGS := $(CSTD) $(OPT) -fopenmp $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
+LDFLAGS := $(SANFLAGS) -fopenmp
 
 # provenance stamped into the programs (the commit they were built from)
 GIT_COMMIT := $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell \

@@ -14,7 +14,8 @@
  *   velocity.h      vel_      minimum-image displacements, unwrapped centroid
  *                             trajectories, <v>, instantaneous velocities
  *   t1rate.h        t1rate_   k_T1 = N_T1/(tau N); new cell contacts as a check
- *   correlations.h  corr_     C_v(R), C_Q(R) (block search, exact minimum image),
+ *   correlations.h  corr_     C_v(R), C_Q(R) (block search, exact minimum image,
+ *                             threads with results independent of their number),
  *                             <C_v> over a range, first zero crossing
  *   coarse.h        cg_       Gaussian coarse-graining on a grid or at a point
  *                             (cell bins: O(N) for a grid of fixed spacing)

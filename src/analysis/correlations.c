@@ -6,19 +6,46 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define NACC 4   /* interleaved histograms: consecutive pairs rarely wait on one another */
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
+#define NACC 4      /* interleaved histograms: consecutive pairs rarely wait on one another */
+#define NCHUNK 64   /* most work units of a frame (independent of the thread count) */
+#define RUN 256     /* partners whose bins are computed in one pass */
+/* A histogram bin: sum v.v, sum (Q:Q)/2, the pair count (exact in a double
+ * up to 2^53 pairs), padding (so that the first two are one aligned pair).
+ * Bin nbins collects the pairs beyond rmax, so that the loops need no branch. */
+#define HW 4
 
 struct corr_ws {
     int N, nbins;
     double dr, rmax;
-    double *acc;    /* [NACC][nbins + 1][2]: sum v.v, sum (Q:Q)/2; bin nbins collects
-                       the pairs beyond rmax (so that the loop needs no branch) */
-    long long *cnt; /* [NACC][nbins + 1]: pairs */
-    double *X, *Y, *VX, *VY, *QX, *QY;   /* [N] in block order */
+    int threads;    /* corr_set_threads (default 1) */
+    double *part;   /* [NCHUNK][nbins + 1][HW]: each work unit's sums */
+    double *tot;    /* [nbins + 1][HW]: their sum in unit order */
+    double *scr;    /* [threads][NACC][nbins + 1][HW]: one scratch per thread */
+    int scr_threads;
+    double *X, *Y;  /* [N] positions in block order */
+    double *VQX, *VQY;  /* [2N] (vx, Qxx) and (vy, Qxy) pairs in block order */
     int *blk;       /* [N] block of each cell */
     int *start;     /* [nblk + 1] */
     int nblk_cap;
+    /* the bin of a squared distance without a sqrt (see build_bin_table) */
+    double *thr;    /* [nbins + 2]: thr[k], k = 1..nbins, smallest r^2 of bin >= k;
+                       thr[nbins + 1] = inf */
+    int *tab;       /* [ntab]: thresholds at or below the first r^2 of each cell */
+    double *nxt;    /* [ntab]: the next threshold */
+    int ntab;       /* 0: no table, bin from sqrt */
+    int tshift;     /* cell = (bits of clamped r^2 >> tshift) - tbase */
+    long long tbase;
+    double r2lo, r2hi;  /* the clamp */
 };
+
+static int build_bin_table(corr_ws_t *w);
 
 corr_ws_t *corr_ws_alloc(int N, double dr, double rmax)
 {
@@ -29,13 +56,17 @@ corr_ws_t *corr_ws_alloc(int N, double dr, double rmax)
     w->dr = dr;
     w->nbins = (int)floor(rmax / dr + 1e-9);
     w->rmax = w->nbins * dr;
-    w->acc = malloc(sizeof(double) * NACC * 2 * (size_t)(w->nbins + 1));
-    w->cnt = malloc(sizeof(long long) * NACC * (size_t)(w->nbins + 1));
-    double **arr[6] = {&w->X, &w->Y, &w->VX, &w->VY, &w->QX, &w->QY};
-    int ok = w->acc != NULL && w->cnt != NULL;
-    for (int i = 0; i < 6; i++) ok &= (*arr[i] = malloc(sizeof(double) * (size_t)N)) != NULL;
+    w->threads = 1;
+    size_t h = (size_t)HW * (size_t)(w->nbins + 1);
+    w->part = malloc(sizeof(double) * NCHUNK * h);
+    w->tot = malloc(sizeof(double) * h);
+    w->X = malloc(sizeof(double) * (size_t)N);
+    w->Y = malloc(sizeof(double) * (size_t)N);
+    w->VQX = malloc(sizeof(double) * 2 * (size_t)N);
+    w->VQY = malloc(sizeof(double) * 2 * (size_t)N);
     w->blk = malloc(sizeof(int) * (size_t)N);
-    if (!ok || !w->blk) {
+    if (!w->part || !w->tot || !w->X || !w->Y || !w->VQX || !w->VQY || !w->blk ||
+        build_bin_table(w)) {
         corr_ws_free(w);
         return NULL;
     }
@@ -45,20 +76,36 @@ corr_ws_t *corr_ws_alloc(int N, double dr, double rmax)
 void corr_ws_free(corr_ws_t *w)
 {
     if (!w) return;
-    free(w->acc);
-    free(w->cnt);
+    free(w->part);
+    free(w->tot);
+    free(w->scr);
     free(w->X);
     free(w->Y);
-    free(w->VX);
-    free(w->VY);
-    free(w->QX);
-    free(w->QY);
+    free(w->VQX);
+    free(w->VQY);
     free(w->blk);
     free(w->start);
+    free(w->thr);
+    free(w->tab);
+    free(w->nxt);
     free(w);
 }
 
 int corr_nbins(const corr_ws_t *w) { return w->nbins; }
+
+int corr_cores(void)
+{
+#ifdef _OPENMP
+    return omp_get_num_procs();
+#else
+    return 1;
+#endif
+}
+
+void corr_set_threads(corr_ws_t *w, int threads)
+{
+    w->threads = threads >= 1 ? threads : corr_cores();
+}
 
 /* The images of rectangle b (offsets ox, oy: b's points are used as
  * p + (ox, oy)) that come within sqrt(r2max) of rectangle a, among the
@@ -82,56 +129,233 @@ static int near_images(const box_t *b, double ax0, double ay0, double ax1, doubl
     return n;
 }
 
-/* Bin of a pair at distance r, as t = r/dr: bin k holds (k dr, (k+1) dr],
- * i.e. k = ceil(t) - 1; everything outside [0, nb) (r > rmax, and r = 0,
- * which gives -1) goes to the overflow bin nb.  Branch-free: an
- * unpredictable branch would cost more than the rest of the pair. */
-static inline int bin_of(double t, int nb)
+/* The binning rule: bin k holds (k dr, (k+1) dr], i.e. k = ceil(t) - 1
+ * with t = r * (1/dr) and r = sqrt(r^2); everything outside [0, nb) (r >
+ * rmax, and r = 0, which gives -1) goes to the overflow bin nb. */
+static int bin_sqrt(double r2, double inv, int nb)
 {
-    int k = (int)t;      /* t >= 0: truncation is floor, and (double)k <= t */
-    k -= t <= (double)k; /* t an integer: the bin below */
+    double t = sqrt(r2) * inv;
+    t = t < nb + 1.0 ? t : nb + 1.0; /* same bin; the conversion cannot overflow */
+    int k = (int)t;                  /* t >= 0: truncation is floor, and (double)k <= t */
+    k -= t <= (double)k;             /* t an integer: the bin below */
     return (unsigned)k < (unsigned)nb ? k : nb;
 }
 
-/* Pairs (i in [i0, i1), j in [j0, j1), j > i when same) into the
- * histograms.  With fixed = 1 every pair uses the offset (ox, oy), valid
+/* The same rule without the sqrt, which dominated the pair loop.  For
+ * r^2 > 0, bin_sqrt is a non-decreasing function of r^2 (sqrt, the product
+ * and ceil are monotonic), so it is the number of thresholds T_k (k = 1..nb,
+ * T_k the smallest double r^2 with bin_sqrt >= k, found by bisection on the
+ * bit patterns, which positive doubles order as their values) at or below
+ * r^2.  A table over r^2 clamped to [lo, hi] (lo < T_1 and hi >= T_nb, so
+ * that the clamp keeps the bin) in cells read off the bit pattern (the
+ * exponent and the top m bits of the mantissa, so a cell's bounds are
+ * exact) holds for each cell the count of thresholds at or below its
+ * first double, tab[g], and the next threshold, nxt[g]; m is the smallest
+ * for which no cell holds two thresholds, so
+ *   bin = tab[g] + (r^2 >= nxt[g])   (r^2 = 0: overflow),
+ * the same integer as bin_sqrt for every r^2.  About 2 log2(2 nb) 2^m
+ * cells, 2^m ~ 2 nb; with more than 2^22, bin_sqrt is used. */
+static int build_bin_table(corr_ws_t *w)
+{
+    int nb = w->nbins;
+    double inv = 1.0 / w->dr;
+    w->thr = malloc(sizeof(double) * (size_t)(nb + 2));
+    if (!w->thr) return -1;
+    unsigned long long tb[2];
+    for (int k = 1; k <= nb; k++) {
+        double r2 = (k + 1.0) * w->dr;
+        r2 = 4.0 * r2 * r2; /* bin >= k + 1 */
+        unsigned long long lo = 1, hi;
+        memcpy(&hi, &r2, sizeof hi);
+        while (hi - lo > 1) {
+            unsigned long long mid = lo + (hi - lo) / 2;
+            double m;
+            memcpy(&m, &mid, sizeof m);
+            if (bin_sqrt(m, inv, nb) >= k) hi = mid;
+            else lo = mid;
+        }
+        memcpy(&w->thr[k], &hi, sizeof hi);
+    }
+    w->thr[0] = 0.0;
+    w->thr[nb + 1] = INFINITY;
+    w->r2lo = 0.5 * w->thr[1];
+    w->r2hi = 2.0 * w->thr[nb];
+    memcpy(&tb[0], &w->r2lo, sizeof tb[0]);
+    memcpy(&tb[1], &w->r2hi, sizeof tb[1]);
+    for (int m = 1; m <= 30; m++) {
+        int sh = 52 - m;
+        unsigned long long base = tb[0] >> sh, top = tb[1] >> sh;
+        if (top - base + 1 > (1ull << 22)) return 0; /* no table: bin_sqrt */
+        int n = (int)(top - base + 1), ok = 1, k = 0;
+        int *tab = malloc(sizeof(int) * (size_t)n);
+        double *nxt = malloc(sizeof(double) * (size_t)n);
+        if (!tab || !nxt) {
+            free(tab);
+            free(nxt);
+            return -1;
+        }
+        for (int g = 0; g < n && ok; g++) {
+            unsigned long long first = (base + (unsigned long long)g) << sh, last = first +
+                                       ((1ull << sh) - 1);
+            double f, l;
+            memcpy(&f, &first, sizeof f);
+            memcpy(&l, &last, sizeof l);
+            while (k < nb && w->thr[k + 1] <= f) k++;
+            tab[g] = k;
+            nxt[g] = w->thr[k + 1];
+            ok = !(k + 2 <= nb && w->thr[k + 2] <= l); /* a second threshold in the cell */
+        }
+        if (ok) {
+            w->tab = tab;
+            w->nxt = nxt;
+            w->ntab = n;
+            w->tshift = sh;
+            w->tbase = (long long)base;
+            return 0;
+        }
+        free(tab);
+        free(nxt);
+    }
+    return 0;
+}
+
+/* Table cell of r^2 (any r^2 >= 0). */
+static inline int cell_of(const corr_ws_t *w, double r2)
+{
+    double c = r2 < w->r2lo ? w->r2lo : r2 > w->r2hi ? w->r2hi : r2;
+    unsigned long long u;
+    memcpy(&u, &c, sizeof u);
+    return (int)((long long)(u >> w->tshift) - w->tbase);
+}
+
+int corr_bin(const corr_ws_t *w, double r2)
+{
+    if (!w->ntab) return bin_sqrt(r2, 1.0 / w->dr, w->nbins);
+    int g = cell_of(w, r2);
+    int b = w->tab[g] + (r2 >= w->nxt[g]);
+    return r2 > 0.0 ? b : w->nbins;
+}
+
+/* r^2 and table cells of the run of partners j = 0..n-1 (positions Xj, Yj)
+ * of one cell at (xi, yi): the minimum image of each difference when mi
+ * (geom_min_image_wrapped, two lanes at a time with the same IEEE
+ * operations), else the plain difference. */
+static void run_r2(const corr_ws_t *w, const box_t *b, int mi, const double *Xj,
+                   const double *Yj, double xi, double yi, int n, double *r2, int *gc)
+{
+    int t = 0;
+    const int tabbed = w->ntab > 0;
+#ifdef __SSE2__
+    const __m128d vxi = _mm_set1_pd(xi), vyi = _mm_set1_pd(yi), one = _mm_set1_pd(1.0);
+    const __m128d hx = _mm_set1_pd(0.5 * b->Lx), hy = _mm_set1_pd(0.5 * b->Ly);
+    const __m128d mhx = _mm_set1_pd(-(0.5 * b->Lx)), mhy = _mm_set1_pd(-(0.5 * b->Ly));
+    const __m128d Lx = _mm_set1_pd(b->Lx), Ly = _mm_set1_pd(b->Ly), sh = _mm_set1_pd(b->shift);
+    const __m128d lo = _mm_set1_pd(w->r2lo), hi = _mm_set1_pd(w->r2hi);
+    const __m128i base = _mm_set1_epi64x(w->tbase);
+    const int tsh = w->tshift;
+    for (; tabbed && t + 2 <= n; t += 2) {
+        __m128d dx = _mm_sub_pd(_mm_loadu_pd(Xj + t), vxi);
+        __m128d dy = _mm_sub_pd(_mm_loadu_pd(Yj + t), vyi);
+        if (mi) {
+            __m128d ny = _mm_sub_pd(_mm_and_pd(_mm_cmpgt_pd(dy, hy), one),
+                                    _mm_and_pd(_mm_cmplt_pd(dy, mhy), one));
+            dy = _mm_sub_pd(dy, _mm_mul_pd(ny, Ly));
+            dx = _mm_sub_pd(dx, _mm_mul_pd(ny, sh));
+            __m128d nx = _mm_sub_pd(_mm_and_pd(_mm_cmpgt_pd(dx, hx), one),
+                                    _mm_and_pd(_mm_cmplt_pd(dx, mhx), one));
+            dx = _mm_sub_pd(dx, _mm_mul_pd(nx, Lx));
+        }
+        __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+        _mm_storeu_pd(r2 + t, d2);
+        __m128i u = _mm_castpd_si128(_mm_min_pd(_mm_max_pd(d2, lo), hi));
+        u = _mm_sub_epi64(_mm_srli_epi64(u, tsh), base);
+        _mm_storel_epi64((__m128i *)(void *)(gc + t), _mm_shuffle_epi32(u, _MM_SHUFFLE(2, 0, 2, 0)));
+    }
+#endif
+    for (; t < n; t++) {
+        double dx = Xj[t] - xi, dy = Yj[t] - yi;
+        if (mi) geom_min_image_wrapped(b, &dx, &dy);
+        r2[t] = dx * dx + dy * dy;
+        gc[t] = tabbed ? cell_of(w, r2[t]) : 0;
+    }
+}
+
+/* Pair t of a run into histogram copy a, bin k: v.v = vxi vxj + vyi vyj and
+ * Q:Q/2 = Qxxi Qxxj + Qxyi Qxyj side by side in the two lanes (the same
+ * IEEE operations as the scalar form), and the count. */
+#ifdef __SSE2__
+#define ADD_PAIR(a, t, k)                                                              \
+    do {                                                                               \
+        double *p_ = (a) + HW * (k);                                                   \
+        __m128d d_ = _mm_add_pd(_mm_mul_pd(ci1, _mm_loadu_pd(P1 + 2 * (t))),           \
+                                _mm_mul_pd(ci2, _mm_loadu_pd(P2 + 2 * (t))));          \
+        _mm_storeu_pd(p_, _mm_add_pd(_mm_loadu_pd(p_), d_));                           \
+        p_[2] += 1.0;                                                                  \
+    } while (0)
+#else
+#define ADD_PAIR(a, t, k)                                                              \
+    do {                                                                               \
+        double *p_ = (a) + HW * (k);                                                   \
+        p_[0] += cc[0] * P1[2 * (t)] + cc[2] * P2[2 * (t)];                            \
+        p_[1] += cc[1] * P1[2 * (t) + 1] + cc[3] * P2[2 * (t) + 1];                    \
+        p_[2] += 1.0;                                                                  \
+    } while (0)
+#endif
+
+/* Pairs (i in [i0, i1), j in [j0, j1), j > i when same) into the scratch
+ * histograms h.  With fixed = 1 every pair uses the offset (ox, oy), valid
  * when that is the only image of block B within rmax of block A (a pair
  * within rmax is then within it only through that image, which is
  * therefore its minimum image); else each pair takes its own minimum
- * image.  NACC interleaved histograms (pair j goes to copy j mod NACC),
- * so that consecutive pairs in one bin do not wait on each other. */
-static void pairs(corr_ws_t *w, const box_t *b, int i0, int i1, int j0, int j1, int same,
-                  int fixed, double ox, double oy)
+ * image.  For each i, r^2 of a run of up to RUN partners is computed
+ * first, two at a time, then the run is binned and added in order, pair t
+ * of the run to histogram copy t mod NACC (so that consecutive pairs in
+ * one bin do not wait on each other). */
+static void pairs(const corr_ws_t *w, double *h, const box_t *b, int i0, int i1, int j0, int j1,
+                  int same, int fixed, double ox, double oy)
 {
-    const double *X = w->X, *Y = w->Y, *VX = w->VX, *VY = w->VY, *QX = w->QX, *QY = w->QY;
+    /* locals: the SIMD stores may alias anything, so fields would be reloaded */
+    const double *X = w->X, *Y = w->Y, *VQX = w->VQX, *VQY = w->VQY, *nxt = w->nxt;
+    const int *tab = w->tab;
     const double inv = 1.0 / w->dr;
-    const int nb = w->nbins, stride = 2 * (nb + 1);
-    double *acc = w->acc;
-    long long *cnt = w->cnt;
+    const int nb = w->nbins, tabbed = w->ntab > 0;
+    const size_t stride = (size_t)HW * (size_t)(nb + 1);
+    double *const hc[NACC] = {h, h + stride, h + 2 * stride, h + 3 * stride};
+    double r2[RUN];
+    int gc[RUN];
     for (int i = i0; i < i1; i++) {
-        double xi = X[i] - ox, yi = Y[i] - oy, vxi = VX[i], vyi = VY[i], qxi = QX[i], qyi = QY[i];
-        int j = same ? i + 1 : j0;
-        /* the same body twice, so that the test of fixed stays out of the loop */
-#define PAIR_BODY                                                              \
-    int k = bin_of(sqrt(dx * dx + dy * dy) * inv, nb);                         \
-    double *a = acc + (size_t)(j & (NACC - 1)) * stride + 2 * k;               \
-    a[0] += vxi * VX[j] + vyi * VY[j];                                         \
-    a[1] += qxi * QX[j] + qyi * QY[j];                                         \
-    cnt[(size_t)(j & (NACC - 1)) * (nb + 1) + k]++;
-        if (fixed)
-            for (; j < j1; j++) {
-                double dx = X[j] - xi, dy = Y[j] - yi;
-                PAIR_BODY
-            }
-        else
-            for (; j < j1; j++) {
-                double dx = X[j] - X[i], dy = Y[j] - Y[i];
-                geom_min_image_wrapped(b, &dx, &dy);
-                PAIR_BODY
-            }
-#undef PAIR_BODY
+        const double cc[4] = {VQX[2 * (size_t)i], VQX[2 * (size_t)i + 1], VQY[2 * (size_t)i],
+                              VQY[2 * (size_t)i + 1]};
+#ifdef __SSE2__
+        const __m128d ci1 = _mm_loadu_pd(cc), ci2 = _mm_loadu_pd(cc + 2);
+#endif
+        for (int js = same ? i + 1 : j0; js < j1; js += RUN) {
+            const int n = j1 - js < RUN ? j1 - js : RUN;
+            if (fixed) run_r2(w, b, 0, X + js, Y + js, X[i] - ox, Y[i] - oy, n, r2, gc);
+            else run_r2(w, b, 1, X + js, Y + js, X[i], Y[i], n, r2, gc);
+            const double *P1 = VQX + 2 * (size_t)js, *P2 = VQY + 2 * (size_t)js;
+            if (tabbed) {
+#define TAB_PAIR(c, t)                                                   \
+    do {                                                                 \
+        const int g_ = gc[t];                                            \
+        int k_ = tab[g_] + (r2[t] >= nxt[g_]);                           \
+        ADD_PAIR(hc[c], t, r2[t] > 0.0 ? k_ : nb);                       \
+    } while (0)
+                int t = 0;
+                for (; t + NACC <= n; t += NACC) {
+                    TAB_PAIR(0, t);
+                    TAB_PAIR(1, t + 1);
+                    TAB_PAIR(2, t + 2);
+                    TAB_PAIR(3, t + 3);
+                }
+                for (; t < n; t++) TAB_PAIR(t & (NACC - 1), t);
+#undef TAB_PAIR
+            } else
+                for (int t = 0; t < n; t++) ADD_PAIR(hc[t & (NACC - 1)], t, bin_sqrt(r2[t], inv, nb));
+        }
     }
 }
+#undef ADD_PAIR
 
 /* A cell takes part: its position is known (not extruded) and, with
  * need_v, its velocity too (alive in both frames of the difference). */
@@ -142,8 +366,26 @@ static inline int takes_part(int c, const double *x, const double *y, const doub
     return !need_v || (isfinite(vx[c]) && isfinite(vy[c]));
 }
 
-/* Sort the cells that take part into blocks and fill the histograms.
- * Returns 0, or -2 when out of memory. */
+/* Per-thread scratch for the current thread count.  0, or -2. */
+static int ensure_scratch(corr_ws_t *w)
+{
+    if (w->scr && w->scr_threads >= w->threads) return 0;
+    size_t n = (size_t)w->threads * NACC * HW * (size_t)(w->nbins + 1);
+    double *s = realloc(w->scr, sizeof(double) * n);
+    if (!s) return -2;
+    w->scr = s;
+    w->scr_threads = w->threads;
+    return 0;
+}
+
+/* Sort the cells that take part into blocks and fill the histograms
+ * (w->tot).  The work is cut into at most NCHUNK units, runs of
+ * consecutive blocks A (each with its pairs of blocks B >= A); a thread
+ * takes whole units, sums a unit's pairs in its scratch in a fixed order,
+ * and stores the unit's histogram; the units are then added in unit
+ * order.  Nothing depends on which thread did what, so the result is the
+ * same bit for bit for every thread count.  Returns 0, or -2 when out of
+ * memory. */
 static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const double *y,
                       const double *vx, const double *vy, const double *Qxx, const double *Qxy,
                       int need_v)
@@ -163,6 +405,7 @@ static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const doubl
         w->start = s;
         w->nblk_cap = nblk + 1;
     }
+    if (ensure_scratch(w)) return -2;
     double wx = b->Lx / nbx, wy = b->Ly / nby;
     memset(w->start, 0, sizeof(int) * (size_t)(nblk + 1));
     for (int c = 0; c < N; c++) {
@@ -183,29 +426,53 @@ static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const doubl
         int slot = w->start[w->blk[c]]++;
         w->X[slot] = x[c];
         w->Y[slot] = y[c];
-        w->VX[slot] = vx ? vx[c] : 0.0;
-        w->VY[slot] = vy ? vy[c] : 0.0;
-        w->QX[slot] = Qxx ? Qxx[c] : 0.0;
-        w->QY[slot] = Qxy ? Qxy[c] : 0.0;
+        w->VQX[2 * slot] = vx ? vx[c] : 0.0;
+        w->VQX[2 * slot + 1] = Qxx ? Qxx[c] : 0.0;
+        w->VQY[2 * slot] = vy ? vy[c] : 0.0;
+        w->VQY[2 * slot + 1] = Qxy ? Qxy[c] : 0.0;
     }
     for (int k = nblk; k > 0; k--) w->start[k] = w->start[k - 1];
     w->start[0] = 0;
 
-    memset(w->acc, 0, sizeof(double) * NACC * 2 * (size_t)(nb + 1));
-    memset(w->cnt, 0, sizeof(long long) * NACC * (size_t)(nb + 1));
-    double r2max = w->rmax * w->rmax;
-    for (int A = 0; A < nblk; A++) {
-        double ax0 = (A % nbx) * wx, ay0 = (A / nbx) * wy;
-        if (w->start[A] == w->start[A + 1]) continue;
-        for (int B = A; B < nblk; B++) {
-            if (w->start[B] == w->start[B + 1]) continue;
-            double bx0 = (B % nbx) * wx, by0 = (B / nbx) * wy, ox[9], oy[9];
-            int ni = near_images(b, ax0, ay0, ax0 + wx, ay0 + wy, bx0, by0, bx0 + wx, by0 + wy,
-                                 r2max, ox, oy);
-            if (ni == 0) continue;
-            pairs(w, b, w->start[A], w->start[A + 1], w->start[B], w->start[B + 1], A == B,
-                  ni == 1, ni == 1 ? ox[0] : 0.0, ni == 1 ? oy[0] : 0.0);
+    const size_t hsz = (size_t)HW * (size_t)(nb + 1);
+    const int nunit = nblk < NCHUNK ? nblk : NCHUNK;
+    const double r2max = w->rmax * w->rmax;
+    const corr_ws_t *cw = w;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(w->threads)
+    for (int u = 0; u < nunit; u++) {
+        int tid = 0;
+#ifdef _OPENMP
+        tid = omp_get_thread_num();
+#endif
+        double *h = cw->scr + (size_t)tid * NACC * hsz;
+        memset(h, 0, sizeof(double) * NACC * hsz);
+        /* blocks A of unit u: an even split of 0..nblk-1 */
+        int a0 = (int)((long long)u * nblk / nunit), a1 = (int)((long long)(u + 1) * nblk / nunit);
+        for (int A = a0; A < a1; A++) {
+            if (cw->start[A] == cw->start[A + 1]) continue;
+            double ax0 = (A % nbx) * wx, ay0 = (A / nbx) * wy;
+            for (int B = A; B < nblk; B++) {
+                if (cw->start[B] == cw->start[B + 1]) continue;
+                double bx0 = (B % nbx) * wx, by0 = (B / nbx) * wy, ox[9], oy[9];
+                int ni = near_images(b, ax0, ay0, ax0 + wx, ay0 + wy, bx0, by0, bx0 + wx,
+                                     by0 + wy, r2max, ox, oy);
+                if (ni == 0) continue;
+                pairs(cw, h, b, cw->start[A], cw->start[A + 1], cw->start[B], cw->start[B + 1],
+                      A == B, ni == 1, ni == 1 ? ox[0] : 0.0, ni == 1 ? oy[0] : 0.0);
+            }
         }
+        /* the unit's histogram: its NACC copies added in copy order */
+        double *p = cw->part + (size_t)u * hsz;
+        for (size_t e = 0; e < hsz; e++) {
+            double s = 0.0;
+            for (int c = 0; c < NACC; c++) s += h[(size_t)c * hsz + e];
+            p[e] = s;
+        }
+    }
+    for (size_t e = 0; e < hsz; e++) {
+        double s = 0.0;
+        for (int u = 0; u < nunit; u++) s += w->part[(size_t)u * hsz + e];
+        w->tot[e] = s;
     }
     return 0;
 }
@@ -213,18 +480,9 @@ static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const doubl
 /* Bin k of the histograms: sums of v.v, Q:Q/2 and the pair count. */
 static void bin_sums(const corr_ws_t *w, int k, double *sv, double *sq, double *n)
 {
-    int nb = w->nbins;
-    double a = 0.0, q = 0.0;
-    long long nn = 0;
-    for (int h = 0; h < NACC; h++) {
-        const double *acc = w->acc + (size_t)h * 2 * (nb + 1);
-        a += acc[2 * k];
-        q += acc[2 * k + 1];
-        nn += w->cnt[(size_t)h * (nb + 1) + k];
-    }
-    *sv = a;
-    *sq = q;
-    *n = (double)nn;
+    *sv = w->tot[HW * k];
+    *sq = w->tot[HW * k + 1];
+    *n = w->tot[HW * k + 2];
 }
 
 int corr_frame(corr_ws_t *w, const box_t *b, const double *x, const double *y,

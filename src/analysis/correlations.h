@@ -21,14 +21,23 @@
  * (vmanalyze averages the per-frame C(R) over the window's frames).
  *
  * Speed: the cells are sorted into a grid of blocks.  A pair of blocks is
- * skipped when no image of one comes within rmax of the other (the pairs
- * beyond rmax in the corners of the box are never looked at); when exactly
- * one image does, all its pairs use that one offset (it is their minimum
- * image whenever they are within rmax); otherwise every pair takes its own
- * minimum image.  The pair loop has no branch: a pair beyond rmax falls into
- * an overflow bin.  With rmax = L/2 that is still ~ (pi/4) N^2/2 pairs
- * (N = 10^4: about 0.25 s a frame on one core).  A pair belongs to bin k
- * when ceil(r/dr) - 1 = k, r/dr computed as r * (1/dr), exact for dr = 1.
+ * skipped when no image of one comes within rmax of the other (so with
+ * rmax < L/2 only the blocks near each other are visited, ~ N rmax^2
+ * pairs); when exactly one image does, all its pairs use that one offset
+ * (it is their minimum image whenever they are within rmax); otherwise
+ * every pair takes its own minimum image.  Every pair is still looked at
+ * exactly (no sampling): with rmax = L/2 that is ~ (pi/4) N^2/2 pairs.  The
+ * pair loop has no branch: a pair beyond rmax falls into an overflow bin,
+ * and the bins of a run of pairs are computed in one vectorised pass.  A
+ * pair belongs to bin k when ceil(r/dr) - 1 = k, r/dr computed as
+ * r * (1/dr), exact for dr = 1.
+ *
+ * Threads (OpenMP): the block pairs are cut into at most 64 work units
+ * (runs of blocks A with their blocks B >= A), a number that does not
+ * depend on the thread count; each unit is summed by one thread in a fixed
+ * order into its own histogram, and the units' histograms are added in
+ * unit order.  C(R) is therefore the same bit for bit for every thread
+ * count.
  *
  * Summaries: corr_mean_range averages C over the bins whose label lies in
  * [Rlo, Rhi] (paper: <C_v> over R in [2, 4], i.e. the bins labelled 2, 3, 4);
@@ -46,6 +55,15 @@ typedef struct corr_ws corr_ws_t;
 corr_ws_t *corr_ws_alloc(int N, double dr, double rmax);
 void corr_ws_free(corr_ws_t *w);
 int corr_nbins(const corr_ws_t *w);
+/* The bin of a pair at squared distance r2 (0..nbins-1, or nbins: beyond
+ * rmax or r2 = 0), exactly ceil(sqrt(r2) * (1/dr)) - 1 as above; computed
+ * from a table of thresholds on r2, without the sqrt. */
+int corr_bin(const corr_ws_t *w, double r2);
+/* Threads for corr_frame: threads >= 1, or 0 for every core (corr_cores).
+ * The default is 1. */
+void corr_set_threads(corr_ws_t *w, int threads);
+/* Cores available (1 without OpenMP). */
+int corr_cores(void);
 
 /* Correlations of one frame: positions x, y [N] (wrapped into box b),
  * velocities vx, vy and Q (Qxx, Qxy); either pair may be NULL, and then

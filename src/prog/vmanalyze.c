@@ -483,15 +483,17 @@ static const key_t_ corr_keys[] = {
     {"Rhi", "4", "upper end of that range"},
     {"vmin", "5e-4", "<C_v> is set to 0 when <v> is below this"},
     {"summary", "0", "1: one row (<v>, <C_v>, l_v, l_Q) instead of the table C(R)"},
+    {"threads", "1", "threads for the pair sums (0: every core); output identical for any"},
     {NULL, NULL, NULL},
 };
 
 static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
 {
-    int every, summary, k0, k1, rc, hrmax;
+    int every, summary, k0, k1, rc, hrmax, threads;
     double dr, rmax, Rlo, Rhi, vmin;
     frames_t *f = NULL;
-    if ((rc = get_int(a, "every", 1, 1, 1000000000, &every, err, errlen)) ||
+    if ((rc = get_int(a, "threads", 1, 0, 1024, &threads, err, errlen)) ||
+        (rc = get_int(a, "every", 1, 1, 1000000000, &every, err, errlen)) ||
         (rc = get_int(a, "summary", 0, 0, 1, &summary, err, errlen)) ||
         (rc = get_positive(a, "dr", 1.0, &dr, err, errlen)) ||
         (rc = get_double(a, "rmax", 0, &hrmax, &rmax, err, errlen)) ||
@@ -520,6 +522,7 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
         rc = AN_EFAIL;
         goto done;
     }
+    corr_set_threads(cw, threads);
     int nb = corr_nbins(cw);
     cv = malloc(sizeof(double) * (size_t)nb);
     cq = malloc(sizeof(double) * (size_t)nb);
@@ -1084,7 +1087,9 @@ static const cmd_t commands[] = {
      "v < vmin; l_v is the first zero crossing of C_v, linear interpolation from\n"
      "C(0) = 1 (NaN if C_v stays positive up to rmax).  T2 extrusions: only live\n"
      "cells count (pairs, <Q:Q>); C_v, <v.v> and v only over the cells alive in\n"
-     "both frames of their velocity.",
+     "both frames of their velocity.  Every pair within rmax is counted exactly\n"
+     "(rmax = L/2: all pairs); threads=T shares the pairs of a frame among T\n"
+     "threads in a fixed split, so the output is the same bit for bit for any T.",
      run_corr},
     {"defects", "+-1/2 topological defects of the coarse-grained Q field (Appendix D)",
      defects_keys, "time N_plus N_minus N_dp   (list=1: time x y charge)",

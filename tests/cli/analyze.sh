@@ -108,6 +108,14 @@ awk -F'\t' '/^#/||/^R/{next} { if ($2 - 1 > 1e-9 || 1 - $2 > 1e-9 || $3 - 1 > 1e
 "$A" corr "$T/move.h5" rmax=5 dr=0.5 every=5 >"$T/c" && [ "$(grep -vc '^#' "$T/c")" -eq 11 ] \
     && grep -q 'averaged over 5 frames' "$T/c" && pass corr_keys || fail corr_keys
 bad corr_rmax "rmax" corr "$T/move.h5" rmax=15
+# threads: the same output (after the command line) bit for bit
+"$A" synth "$T/rnd.h5" N=900 frames=3 q=random gamma=0.2 t1_per_frame=20 || fail synth_rnd
+"$A" corr "$T/rnd.h5" threads=1 | tail -n +2 >"$T/c1" && "$A" corr "$T/rnd.h5" threads=2 \
+    | tail -n +2 >"$T/c2" && "$A" corr "$T/rnd.h5" threads=0 rmax=6 | tail -n +2 >"$T/c3" \
+    && "$A" corr "$T/rnd.h5" threads=3 rmax=6 | tail -n +2 >"$T/c4" && cmp -s "$T/c1" "$T/c2" \
+    && cmp -s "$T/c3" "$T/c4" && [ "$(grep -vc '^#' "$T/c1")" -eq 16 ] \
+    && pass corr_threads_identical || fail corr_threads_identical
+bad corr_threads "threads" corr "$T/move.h5" threads=-1
 
 # ---- defects ----
 "$A" defects "$T/def.h5" >"$T/d" && [ "$(col "$T/d" N_plus)" = 1 ] && [ "$(col "$T/d" N_minus)" = 1 ] \

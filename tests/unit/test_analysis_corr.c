@@ -101,6 +101,99 @@ static void block_search_equals_brute_force(void)
     gsl_rng_free(r);
 }
 
+/* The sqrt-free bin of r^2 (threshold table) is the rule's own
+ * ceil(sqrt(r2) * (1/dr)) - 1, computed here the plain way, for r^2 on
+ * and next to every bin edge (a few ulps either side) and at random. */
+static int rule_bin(double r2, double dr, int nb)
+{
+    double t = sqrt(r2) * (1.0 / dr);
+    double k = ceil(t) - 1.0;
+    return k >= 0 && k < nb ? (int)k : nb;
+}
+
+static void bin_table_is_the_rule(void)
+{
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    double drs[] = {1.0, 0.5, 2.0, 0.3, 0.1, 1.0 / 3.0, 0.7, 0.05, 0.01};
+    double rmaxs[] = {50.0, 8.5, 20.0, 15.0, 7.0, 5.0, 33.0, 12.0, 20.0};
+    for (size_t c = 0; c < sizeof drs / sizeof drs[0]; c++) {
+        corr_ws_t *w = corr_ws_alloc(10, drs[c], rmaxs[c]);
+        int nb = corr_nbins(w), bad = 0, n = 0;
+        for (int k = 0; k <= nb + 2; k++) {
+            double e = k * drs[c], e2 = e * e;
+            double probes[4] = {e2, e * e * (1 + 1e-15), (e * (1 + 1e-15)) * (e * (1 + 1e-15)),
+                                (k + 0.5) * drs[c] * (k + 0.5) * drs[c]};
+            for (int p = 0; p < 4; p++) {
+                double v = probes[p];
+                for (int u = 0; u < 6; u++) v = nextafter(v, 0.0);
+                for (int u = 0; u < 13; u++, v = nextafter(v, INFINITY)) {
+                    bad += corr_bin(w, v) != rule_bin(v, drs[c], nb);
+                    n++;
+                }
+            }
+        }
+        for (int i = 0; i < 20000; i++) {
+            double v = gsl_rng_uniform(r) * 1.2 * rmaxs[c];
+            v = v * v;
+            bad += corr_bin(w, v) != rule_bin(v, drs[c], nb);
+            n++;
+        }
+        CHECK(corr_bin(w, 0.0) == nb, "r = 0 goes to the overflow bin");
+        CHECK(corr_bin(w, 1e300) == nb, "far beyond rmax");
+        CHECK(bad == 0, "dr %g: %d of %d squared distances binned differently", drs[c], bad, n);
+        corr_ws_free(w);
+    }
+    gsl_rng_free(r);
+}
+
+/* C(R) is the same bit for bit for 1, 2, 3 and 5 threads: random
+ * positions in plain and sheared boxes, rmax = L/2 and less, some cells
+ * extruded (NaN position) and some without a velocity (NaN). */
+static void threads_give_identical_results(void)
+{
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    struct {
+        double L, gamma, dr, rmax;
+        int N;
+    } cases[] = {{40, 0.0, 1.0, 20.0, 1600}, {30, 0.31, 0.5, 15.0, 900}, {45, -0.2, 1.0, 6.0, 2000}};
+    for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {
+        int N = cases[t].N;
+        box_t b = box_make(cases[t].L, cases[t].L, cases[t].gamma);
+        double *d = malloc(sizeof(double) * 6 * (size_t)N);
+        double *x = d, *y = d + N, *vx = d + 2 * N, *vy = d + 3 * N, *qx = d + 4 * N, *qy = d + 5 * N;
+        for (int i = 0; i < N; i++) {
+            x[i] = b.Lx * gsl_rng_uniform(r);
+            y[i] = b.Ly * gsl_rng_uniform(r);
+            vx[i] = gsl_rng_uniform(r) - 0.5;
+            vy[i] = gsl_rng_uniform(r) - 0.5;
+            qx[i] = gsl_rng_uniform(r) - 0.5;
+            qy[i] = gsl_rng_uniform(r) - 0.5;
+            if (i % 97 == 5) x[i] = y[i] = NAN;
+            if (i % 89 == 7) vx[i] = vy[i] = NAN;
+        }
+        double ref[3][64], out[3][64];
+        memset(ref, 0, sizeof ref);
+        memset(out, 0, sizeof out);
+        int nb = 0;
+        int threads[4] = {1, 2, 3, 5};
+        for (int h = 0; h < 4; h++) {
+            corr_ws_t *w = corr_ws_alloc(N, cases[t].dr, cases[t].rmax);
+            corr_set_threads(w, threads[h]);
+            nb = corr_nbins(w);
+            double(*o)[64] = h ? out : ref;
+            CHECK(corr_frame(w, &b, x, y, vx, vy, qx, qy, o[0], o[1], o[2]) == 0, "corr_frame");
+            if (h) CHECK(memcmp(ref, out, sizeof ref) == 0, "case %zu: %d threads differ from 1",
+                         t, threads[h]);
+            corr_ws_free(w);
+        }
+        double pairs = 0;
+        for (int k = 0; k < nb; k++) pairs += ref[2][k];
+        CHECK(pairs > 0 && !isnan(ref[0][nb - 1]), "case %zu: %g pairs", t, pairs);
+        free(d);
+    }
+    gsl_rng_free(r);
+}
+
 static void summaries(void)
 {
     double c[6] = {0.8, 0.6, 0.2, -0.2, -0.1, 0.3};
@@ -193,6 +286,8 @@ int main(void)
         return 1;
     }
     RUN(block_search_equals_brute_force);
+    RUN(bin_table_is_the_rule);
+    RUN(threads_give_identical_results);
     RUN(summaries);
     RUN(known_answers);
     rmdir(dir);
