@@ -19,6 +19,7 @@ struct defects_ws {
 void defects_params_default(defects_params_t *p)
 {
     p->nx = p->ny = 25;
+    p->method = DEFECTS_PAPER;
     p->kernel.lw = 0.8;
     p->kernel.rcut = 3.0 * 0.8;
     p->qth = 0.2;
@@ -94,6 +95,76 @@ static int by_quality(const void *pa, const void *pb)
     return by_index(pa, pb);
 }
 
+/* Director angle at grid point (i, j) for i, j possibly one beyond the
+ * grid: x periodic; beyond the top or bottom of a sheared box the point
+ * is not a grid point of the sheared image, and Q^ is evaluated there. */
+static double grid_angle(defects_ws_t *w, const defects_params_t *p, const box_t *b,
+                         const double *Qxx, const double *Qxy, int ii, int jj)
+{
+    int nx = p->nx, ny = p->ny;
+    double qx, qy;
+    if ((jj < 0 || jj >= ny) && b->shift != 0.0) {
+        double X = (ii + 0.5) * (b->Lx / nx), Y = (jj + 0.5) * (b->Ly / ny);
+        box_wrap(b, &X, &Y);
+        cg_point_binned(w->bins, Qxx, Qxy, X, Y, &qx, &qy);
+    } else {
+        ii = (ii + nx) % nx;
+        jj = (jj + ny) % ny;
+        qx = w->gx[jj * nx + ii];
+        qy = w->gy[jj * nx + ii];
+    }
+    return 0.5 * atan2(qy, qx);
+}
+
+/* Method DEFECTS_PLAQUETTE (defects.h, P2 and P3) on the coarse-grained
+ * grid and candidates already in w.  Returns the number of defects in
+ * w->kept, in plaquette order. */
+static int plaquettes(defects_ws_t *w, const defects_params_t *p, const box_t *b,
+                      const double *Qxx, const double *Qxy, int *nplus, int *nminus)
+{
+    const double hp = 0.5 * DEF_PI;
+    int nx = p->nx, ny = p->ny, n = 0, np = 0, nm = 0;
+    double hx = b->Lx / nx, hy = b->Ly / ny;
+    static const int ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx; i++) {
+            double th[4];
+            for (int c = 0; c < 4; c++) th[c] = grid_angle(w, p, b, Qxx, Qxy, i + ci[c], j + cj[c]);
+            int m = 0;
+            for (int c = 0; c < 4; c++) {
+                double d = th[(c + 1) % 4] - th[c];
+                m += (d < -hp) - (d > hp);
+            }
+            if (m == 0) continue;
+            /* the core: a candidate corner first, then the smallest |Q^| */
+            int best = -1, bcand = 0;
+            double bamp = 0.0;
+            for (int c = 0; c < 4; c++) {
+                int ii = (i + ci[c]) % nx, jj = (j + cj[c]) % ny;
+                int cand = w->cand[jj * nx + ii];
+                double gx = w->gx[jj * nx + ii], gy = w->gy[jj * nx + ii];
+                double amp = sqrt(2.0 * (gx * gx + gy * gy));
+                if (best < 0 || cand > bcand || (cand == bcand && amp < bamp)) {
+                    best = c;
+                    bcand = cand;
+                    bamp = amp;
+                }
+            }
+            defect_t *d = &w->kept[n++];
+            d->i = (i + ci[best]) % nx;
+            d->j = (j + cj[best]) % ny;
+            d->x = (d->i + 0.5) * hx;
+            d->y = (d->j + 0.5) * hy;
+            d->k = 0.5 * m;
+            d->amp = bamp;
+            if (m > 0) np += m;
+            else nm -= m;
+        }
+    *nplus = np;
+    *nminus = nm;
+    return n;
+}
+
 int defects_find(defects_ws_t *w, const defects_params_t *p, const box_t *b, int N,
                  const double *cx, const double *cy, const double *Qxx, const double *Qxy,
                  const defect_t **out, int *nplus, int *nminus)
@@ -112,6 +183,11 @@ int defects_find(defects_ws_t *w, const defects_params_t *p, const box_t *b, int
             cg_element(b, nx, ny, cx[c], cy[c], &i, &j);
             w->cand[j * nx + i] = 1;
         }
+    if (p->method == DEFECTS_PLAQUETTE) {
+        int n = plaquettes(w, p, b, Qxx, Qxy, nplus, nminus);
+        *out = w->kept;
+        return n;
+    }
     static const int di[8] = {1, 1, 0, -1, -1, -1, 0, 1};
     static const int dj[8] = {0, 1, 1, 1, 0, -1, -1, -1};
     int n = 0;
@@ -119,22 +195,7 @@ int defects_find(defects_ws_t *w, const defects_params_t *p, const box_t *b, int
         for (int i = 0; i < nx; i++) {
             if (!w->cand[j * nx + i]) continue;
             double th[8];
-            for (int r = 0; r < 8; r++) {
-                int ii = i + di[r], jj = j + dj[r];
-                double qx, qy;
-                if ((jj < 0 || jj >= ny) && b->shift != 0.0) {
-                    /* beyond the top/bottom of a sheared box: not a grid point */
-                    double X = (ii + 0.5) * hx, Y = (jj + 0.5) * hy;
-                    box_wrap(b, &X, &Y);
-                    cg_point_binned(w->bins, Qxx, Qxy, X, Y, &qx, &qy);
-                } else {
-                    ii = (ii + nx) % nx;
-                    jj = (jj + ny) % ny;
-                    qx = w->gx[jj * nx + ii];
-                    qy = w->gy[jj * nx + ii];
-                }
-                th[r] = 0.5 * atan2(qy, qx);
-            }
+            for (int r = 0; r < 8; r++) th[r] = grid_angle(w, p, b, Qxx, Qxy, i + di[r], j + dj[r]);
             double k = defects_winding(th);
             if (fabs(k - 0.5) < p->ktol || fabs(k + 0.5) < p->ktol) {
                 defect_t *d = &w->list[n++];

@@ -632,6 +632,7 @@ static const key_t_ defects_keys[] = {
     {"ktol", "0.05", "|k -+ 1/2| below this is a +-1/2 defect"},
     {"dmin", "1.5", "same-sign defects closer than this many grid spacings are one"},
     {"list", "0", "1: every defect (time, x, y, charge) instead of counts per frame"},
+    {"method", "paper", "paper (candidates, Appendix D) or plaquette (every plaquette; neutral)"},
     {NULL, NULL, NULL},
 };
 
@@ -685,6 +686,13 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
         (rc = get_double(a, "dmin", 1.5, NULL, &p.dmin, err, errlen)) ||
         (rc = get_int(a, "list", 0, 0, 1, &list, err, errlen)))
         return rc;
+    const char *method = raw(a, "method") ? raw(a, "method") : "paper";
+    if (!strcmp(method, "paper")) p.method = DEFECTS_PAPER;
+    else if (!strcmp(method, "plaquette")) p.method = DEFECTS_PLAQUETTE;
+    else {
+        snprintf(err, (size_t)errlen, "method: '%s' is not paper or plaquette", method);
+        return AN_EINPUT;
+    }
     if ((rc = frames_or_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
     defects_ws_t *w = defects_ws_alloc(p.nx, p.ny);
     if (!w) {
@@ -693,10 +701,11 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
         goto done;
     }
     print_command(a, f, out);
-    fprintf(out, "# grid %d x %d, lw %g, rcut %g, qth %g; N_dp = min(N_plus, N_minus); lengths "
-                 "in sqrt(A0)\n",
-            p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
-    fprintf(out, list ? "time\tx\ty\tcharge\n" : "time\tN_plus\tN_minus\tN_dp\n");
+    fprintf(out, "# method %s, grid %d x %d, lw %g, rcut %g, qth %g; N_dp = min(N_plus, "
+                 "N_minus); net_charge = (N_plus - N_minus)/2 (0 on a torus unless defects are "
+                 "missed); lengths in sqrt(A0)\n",
+            method, p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
+    fprintf(out, list ? "time\tx\ty\tcharge\n" : "time\tN_plus\tN_minus\tN_dp\tnet_charge\n");
     progress("defects", 0, k1 - k0 + 1);
     for (int k = k0; k <= k1; k++) {
         progress("defects", k - k0, k1 - k0 + 1);
@@ -717,7 +726,8 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
                 pr(out, d[i].k, 1);
             }
         else
-            fprintf(out, "%.10g\t%d\t%d\t%d\n", f->t, np, nm, np < nm ? np : nm);
+            fprintf(out, "%.10g\t%d\t%d\t%d\t%.10g\n", f->t, np, nm, np < nm ? np : nm,
+                    0.5 * (np - nm));
     }
     progress("defects", k1 - k0 + 1, k1 - k0 + 1);
     rc = AN_OK;
@@ -1092,7 +1102,7 @@ static const cmd_t commands[] = {
      "threads in a fixed split, so the output is the same bit for bit for any T.",
      run_corr},
     {"defects", "+-1/2 topological defects of the coarse-grained Q field (Appendix D)",
-     defects_keys, "time N_plus N_minus N_dp   (list=1: time x y charge)",
+     defects_keys, "time N_plus N_minus N_dp net_charge   (list=1: time x y charge)",
      "1. Q coarse-grained on the nx x ny grid points (element centres) with a\n"
      "   Gaussian of width lw cut at rcut, minimum-image distances;\n"
      "2. candidate elements: those holding the centroid of a cell with q_J < qth;\n"
@@ -1102,8 +1112,16 @@ static const cmd_t commands[] = {
      "4. |k -+ 1/2| < ktol: a +-1/2 defect at the grid point;\n"
      "5. same-sign defects closer than dmin grid spacings are one: the k closest\n"
      "   to +-1/2 is kept (ties, the rule as k is a half-integer: smaller |Q^|).\n"
-     "N_dp = min(N_plus, N_minus).  T2 extrusions: extruded cells (no centroid)\n"
-     "take part in neither the coarse-graining nor the candidates.",
+     "N_dp = min(N_plus, N_minus); net_charge = (N_plus - N_minus)/2, which is 0 on\n"
+     "a torus unless defects are missed (a core whose cells all have q_J >= qth).\n"
+     "method=plaquette: steps 2-5 replaced by the charge of every plaquette (the\n"
+     "square of 4 neighbouring grid points, CCW, the same step rule; an exact\n"
+     "count of half-turns, no ktol); each charged plaquette is a defect, placed at\n"
+     "its corner holding a candidate (step 2), else at its corner of smallest\n"
+     "|Q^|; no duplicate removal.  Without strain its charges add up to exactly\n"
+     "zero (each grid step is in two plaquettes, once each way), so N_plus =\n"
+     "N_minus.  T2 extrusions: extruded cells (no centroid) take part in neither\n"
+     "the coarse-graining nor the candidates.",
      run_defects},
     {"field", "coarse-grained Q and velocity on the grid (for sticks and arrows)", field_keys,
      "x y Qxx Qxy q theta vx vy   (a blank line after each grid row)",

@@ -127,6 +127,16 @@ awk -F'\t' '/^#/||/^time/{next} $4 == 0.5 && ($2-9)^2 + ($3-14)^2 < 4 {p++}
     && pass defects_positions || fail defects_positions "$(cat "$T/d")"
 "$A" defects "$T/hex.h5" >"$T/d" && [ "$(col "$T/d" N_dp)" = 0 ] && pass defects_none || fail defects_none
 bad defects_frame_and_window "frame" defects "$T/def.h5" frame=0 from=0
+"$A" defects "$T/def.h5" method=plaquette >"$T/d" && [ "$(col "$T/d" N_plus 2)" = 1 ] \
+    && [ "$(col "$T/d" N_minus 2)" = 1 ] && [ "$(col "$T/d" net_charge 2)" = 0 ] \
+    && grep -q '^# method plaquette' "$T/d" && pass defects_plaquette || fail defects_plaquette "$(cat "$T/d")"
+# random directors: the plaquette charges balance in every frame; net_charge is (N+ - N-)/2
+"$A" defects "$T/rnd.h5" method=plaquette >"$T/d" && awk -F'\t' '/^#/||/^time/{next}
+    {n++; if ($5 != 0 || $2 != $3 || $2 == 0) bad = 1} END {exit bad || n != 3}' "$T/d" \
+    && "$A" defects "$T/rnd.h5" qth=0.6 >"$T/d" && awk -F'\t' '/^#/||/^time/{next}
+    {n++; if ($5 != ($2 - $3) / 2) bad = 1} END {exit bad || n != 3}' "$T/d" \
+    && pass defects_net_charge || fail defects_net_charge "$(cat "$T/d")"
+bad defects_method "method" defects "$T/def.h5" method=neutral
 
 # ---- field ----
 "$A" field "$T/move.h5" nx=10 ny=8 >"$T/f" || fail field_runs

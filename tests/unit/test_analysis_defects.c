@@ -1,7 +1,9 @@
 /* Defect detection: the winding number, planted +-1/2 pairs found where
- * and as they were planted (plain and sheared boxes, moving tissue, a
- * rotated field, finer grids), none in a uniform field; the coarse-
- * graining against a direct sum. */
+ * and as they were planted by both methods (plain and sheared boxes,
+ * moving tissue, a rotated field, finer grids), none in a uniform field;
+ * a shallow -1/2 core that the paper's rule misses and the plaquette rule
+ * finds; plaquette charges balancing on random fields; the coarse-
+ * graining against a direct sum, and its binned form bit for bit. */
 #define _POSIX_C_SOURCE 200809L
 #include "testlib.h"
 
@@ -215,7 +217,10 @@ static void planted_defects(void)
         defects_params_t p;
         defects_params_default(&p);
         p.nx = p.ny = cases[t].nx;
-        for (int k = 0; k < 3; k += 2) {
+        for (int run = 0; run < 4; run++) {
+            /* frames 0 and 2 with each method */
+            int k = 2 * (run % 2);
+            p.method = run < 2 ? DEFECTS_PAPER : DEFECTS_PLAQUETTE;
             found_t r = detect(path, k, &p);
             box_t b = box_make(30.0, 30.0, s.gamma);
             double tm = k * s.dt, h = 30.0 / p.nx;
@@ -224,8 +229,9 @@ static void planted_defects(void)
             double x2 = s.p2x + s.vx * tm, y2 = s.p2y + s.vy * tm;
             box_wrap(&b, &x1, &y1);
             box_wrap(&b, &x2, &y2);
-            CHECK(r.n == 2 && r.np == 1 && r.nm == 1, "case %zu frame %d: %d defects (+%d, -%d)",
-                  t, k, r.n, r.np, r.nm);
+            CHECK(r.n == 2 && r.np == 1 && r.nm == 1,
+                  "case %zu frame %d method %d: %d defects (+%d, -%d)", t, k, p.method, r.n, r.np,
+                  r.nm);
             /* within one and a half grid spacings of the planted core */
             CHECK(has(&r, &b, x1, y1, 0.5, 1.5 * h * sqrt(2.0)),
                   "case %zu frame %d: no +1/2 near (%g, %g)", t, k, x1, y1);
@@ -281,7 +287,106 @@ static void uniform_field_has_none(void)
             defects_params_default(&p);
             found_t r = detect(path, 0, &p);
             CHECK(r.n == 0, "q0 %g gamma %g: %d defects", q0[i], s.gamma, r.n);
+            p.method = DEFECTS_PLAQUETTE;
+            r = detect(path, 0, &p);
+            CHECK(r.n == 0, "plaquettes, q0 %g gamma %g: %d defects", q0[i], s.gamma, r.n);
         }
+    remove(path);
+}
+
+/* A planted pair whose -1/2 core is shallow: the cells there keep q_J >=
+ * 0.25 > qth (as the issue found for real -1/2 cores), the +1/2 core goes
+ * down to q = 0.  The paper's rule finds only the +1/2 (net charge +1/2,
+ * which a torus cannot have); the plaquette rule finds both where they
+ * were planted. */
+static void shallow_minus_core(void)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/shallow.h5", dir);
+    double gammas[2] = {0.0, 0.25};
+    for (int g = 0; g < 2; g++) {
+        synth_t s;
+        synth_defaults(&s);
+        s.N = 900;
+        s.frames = 1;
+        s.gamma = gammas[g];
+        CHECK(synth_write(path, &s, err, sizeof err) == AN_OK, "%s", err);
+        frames_t *f;
+        CHECK(frames_open(path, 0, &f, err, sizeof err) == AN_OK, "%s", err);
+        CHECK(frames_load(f, 0, err, sizeof err) == AN_OK, "%s", err);
+        int N = f->N;
+        double *qx = malloc(sizeof(double) * N), *qy = malloc(sizeof(double) * N);
+        const double p1x = 9, p1y = 14, p2x = 21, p2y = 16, q0 = 0.6, core = 4;
+        int shallow_min = 1;
+        for (int c = 0; c < N; c++) {
+            double d1 = hypot(f->cx[c] - p1x, f->cy[c] - p1y), d2 = hypot(f->cx[c] - p2x, f->cy[c] - p2y);
+            double th = 0.5 * (atan2(f->cy[c] - p1y, f->cx[c] - p1x) - atan2(f->cy[c] - p2y, f->cx[c] - p2x));
+            double q = d1 < d2 ? q0 * fmin(1.0, d1 / core) : fmax(0.25, q0 * fmin(1.0, d2 / core));
+            if (d2 < d1 && q < 0.25) shallow_min = 0;
+            qx[c] = q / sqrt(2.0) * cos(2 * th);
+            qy[c] = q / sqrt(2.0) * sin(2 * th);
+        }
+        CHECK(shallow_min, "the -1/2 core's cells keep q >= 0.25");
+        defects_params_t p;
+        defects_params_default(&p);
+        defects_ws_t *w = defects_ws_alloc(p.nx, p.ny);
+        const defect_t *d;
+        int np, nm;
+        int n = defects_find(w, &p, &f->m->box, N, f->cx, f->cy, qx, qy, &d, &np, &nm);
+        found_t r;
+        memset(&r, 0, sizeof r);
+        r.n = n;
+        for (int i = 0; i < n && i < 16; i++) r.x[i] = d[i].x, r.y[i] = d[i].y, r.k[i] = d[i].k;
+        double tol = 1.5 * 1.2 * sqrt(2.0);
+        CHECK(n == 1 && np == 1 && nm == 0 && has(&r, &f->m->box, p1x, p1y, 0.5, tol),
+              "gamma %g, paper: %d defects (+%d, -%d), want only the +1/2", gammas[g], n, np, nm);
+        p.method = DEFECTS_PLAQUETTE;
+        n = defects_find(w, &p, &f->m->box, N, f->cx, f->cy, qx, qy, &d, &np, &nm);
+        r.n = n;
+        for (int i = 0; i < n && i < 16; i++) r.x[i] = d[i].x, r.y[i] = d[i].y, r.k[i] = d[i].k;
+        CHECK(n == 2 && np == 1 && nm == 1 && has(&r, &f->m->box, p1x, p1y, 0.5, tol) &&
+                  has(&r, &f->m->box, p2x, p2y, -0.5, tol),
+              "gamma %g, plaquette: %d defects (+%d, -%d)", gammas[g], n, np, nm);
+        defects_ws_free(w);
+        free(qx);
+        free(qy);
+        frames_close(f);
+    }
+    remove(path);
+}
+
+/* Random directors (many defects, many of them in pairs one grid step
+ * apart): the plaquette charges add up to zero on an unsheared torus, for
+ * every seed and grid; the paper's counts carry no such guarantee (they
+ * are printed for information). */
+static void plaquette_charges_balance(void)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/rnd.h5", dir);
+    int grids[3] = {25, 19, 40}, unbalanced = 0;
+    for (unsigned long seed = 1; seed <= 4; seed++) {
+        synth_t s;
+        synth_defaults(&s);
+        s.N = 625;
+        s.frames = 1;
+        s.seed = seed;
+        s.qmode = SYNTH_Q_RANDOM;
+        s.q0 = 0.15;
+        CHECK(synth_write(path, &s, err, sizeof err) == AN_OK, "%s", err);
+        for (int g = 0; g < 3; g++) {
+            defects_params_t p;
+            defects_params_default(&p);
+            p.nx = grids[g];
+            p.ny = grids[(g + 1) % 3];
+            found_t r = detect(path, 0, &p);
+            unbalanced += r.np != r.nm;
+            p.method = DEFECTS_PLAQUETTE;
+            found_t q = detect(path, 0, &p);
+            CHECK(q.np == q.nm && q.np > 0, "seed %lu grid %d x %d: +%d, -%d", seed, p.nx, p.ny,
+                  q.np, q.nm);
+        }
+    }
+    printf("  (paper's rule: %d of 12 random fields unbalanced)\n", unbalanced);
     remove(path);
 }
 
@@ -298,6 +403,8 @@ int main(void)
     RUN(binned_coarse_graining_is_cg_point);
     RUN(planted_defects);
     RUN(uniform_field_has_none);
+    RUN(shallow_minus_core);
+    RUN(plaquette_charges_balance);
     rmdir(dir);
     TESTS_DONE();
 }
