@@ -21,6 +21,7 @@
  *                             (cell bins: O(N) for a grid of fixed spacing)
  *   defects.h       defects_  the +-1/2 defect detection of Appendix D
  *   snapshot.h      snap_     cells as whole polygons for drawing
+ *   edges.h         edges_    edge lengths, their histogram over frames
  *   synth.h         synth_    synthetic trajectories with known answers
  *   geom.h          geom_     the branch-free minimum image of the pair loops
  *
@@ -42,6 +43,7 @@
 #include "coarse.h"
 #include "correlations.h"
 #include "defects.h"
+#include "edges.h"
 #include "frames.h"
 #include "geom.h"
 #include "observables.h"

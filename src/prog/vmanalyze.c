@@ -3,7 +3,7 @@
  *   bin/vmanalyze COMMAND FILE.h5 [key=value ...]
  *   bin/vmanalyze --help | COMMAND --help
  *
- * Commands: obs, velocity, t1rate, corr, defects, field, snapshot (and
+ * Commands: obs, velocity, t1rate, corr, defects, field, snapshot, edges (and
  * synth, which writes a synthetic trajectory with known answers).  Each
  * writes TSV to stdout: '#' comment lines (the command, units), one header
  * line naming every column, then rows.  The whole output is produced
@@ -954,6 +954,65 @@ done:
     return rc;
 }
 
+/* ---- edges --------------------------------------------------------- */
+
+static const key_t_ edges_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"bin", "0.005", "bin width"},
+    {NULL, NULL, NULL},
+};
+
+static int run_edges(const args_t *a, FILE *out, char *err, int errlen)
+{
+    double bin;
+    int k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = get_positive(a, "bin", 0.005, &bin, err, errlen))) return rc;
+    if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    edges_hist_t h;
+    double *len = malloc(sizeof(double) * (3 * (size_t)f->V / 2 + 1));
+    if (edges_hist_init(&h, bin) || !len) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    progress("edges", 0, k1 - k0 + 1);
+    for (int k = k0; k <= k1; k++) {
+        progress("edges", k - k0, k1 - k0 + 1);
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        int hr = edges_hist_add(&h, len, edges_lengths(f->m, len));
+        if (hr) {
+            snprintf(err, (size_t)errlen, hr == -1 ? "out of memory"
+                                                   : "bin: %g is too fine for the edges of frame %d",
+                     bin, k);
+            rc = hr == -1 ? AN_EFAIL : AN_EINPUT;
+            goto done;
+        }
+    }
+    progress("edges", k1 - k0 + 1, k1 - k0 + 1);
+    print_command(a, f, out);
+    fprintf(out, "# edge lengths (minimum-image distance of the two vertices), each edge once per "
+                 "frame, %d frames, t in [%.10g, %.10g]; bins [l - bin/2, l + bin/2) labelled by "
+                 "their centre l; density = count / (total_edges bin); lengths in sqrt(A0)\n",
+            k1 - k0 + 1, f->time[k0], f->time[k1]);
+    fprintf(out, "# total_edges %lld\n", h.total);
+    for (int s = 0; s < EDGES_NSHORT; s++)
+        fprintf(out, "# below_%g %lld\n", EDGES_SHORT[s], h.below[s]);
+    fprintf(out, "l\tcount\tdensity\n");
+    for (int b = 0; b < h.nbins; b++) {
+        pr(out, (b + 0.5) * bin, 0);
+        fprintf(out, "%lld\t", h.count[b]);
+        pr(out, h.total ? (double)h.count[b] / ((double)h.total * bin) : 0.0, 1);
+    }
+    rc = AN_OK;
+done:
+    free(len);
+    edges_hist_free(&h);
+    frames_close(f);
+    return rc;
+}
+
 /* ---- synth --------------------------------------------------------- */
 
 static const key_t_ synth_keys[] = {
@@ -1142,6 +1201,15 @@ static const cmd_t commands[] = {
      "Extruded cells (T2) are skipped: no polygon, no centroid row.  vx, vy, speed\n"
      "are NaN for a cell extruded before the next frame.",
      run_snapshot},
+    {"edges", "histogram of edge lengths over the window's frames", edges_keys,
+     "l count density   (header: total_edges, below_0.01, below_0.03)",
+     "Every edge of every frame in the window counts once (from its lower vertex\n"
+     "index to the higher), its length the minimum-image distance of its vertices\n"
+     "as the T1 test measures it.  Bin k holds floor(length / bin) = k, from 0 to\n"
+     "the longest edge; density integrates to 1.  below_X counts the edges shorter\n"
+     "than X = 0.01 (vmsim's default t1_threshold) and 0.03.  T2 extrusions: an\n"
+     "extruded cell's two freed vertices have no edges (3 edges per live cell).",
+     run_edges},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
      "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"

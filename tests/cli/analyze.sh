@@ -146,6 +146,23 @@ awk -F'\t' '/^#/||/^x/{next} NF==0 {blank++; next} {n++; if (($7-3.1)^2 + ($8+4.
 "$A" synth "$T/one.h5" N=50 frames=1 || fail synth_one
 "$A" field "$T/one.h5" >"$T/f" && [ "$(col "$T/f" vx)" = nan ] && pass field_one_frame || fail field_one_frame
 
+# ---- edges ----
+# hexagons: one length, sqrt(2/(3 sqrt 3)) = 0.6204, 3 edges per cell per frame
+"$A" edges "$T/hex.h5" bin=0.01 >"$T/e" && [ "$(col "$T/e" count 63)" = 216 ] \
+    && [ "$(col "$T/e" density 63)" = 100 ] && [ "$(grep -vc '^#' "$T/e")" -eq 64 ] \
+    && grep -q '^# total_edges 216$' "$T/e" && grep -q '^# below_0.01 0$' "$T/e" \
+    && grep -q '^# below_0.03 0$' "$T/e" && awk -F'\t' '/^#/||/^l/{next} {s += $2} END {exit s != 216}' "$T/e" \
+    && pass edges_hexagons || fail edges_hexagons "$(cat "$T/e")"
+"$A" edges "$T/hex.h5" from=1 to=2 >"$T/e" && grep -q '^# total_edges 144$' "$T/e" \
+    && grep -q '2 frames' "$T/e" && pass edges_window || fail edges_window
+"$A" edges --help | grep -q 'below_0.03' && pass help_edges || fail help_edges
+"$A" synth "$T/t2e.h5" N=300 frames=3 t2=3 || fail synth_t2e
+"$A" edges "$T/t2e.h5" from=1 to=1 >"$T/e" && grep -q '^# total_edges 891$' "$T/e" \
+    && pass edges_t2 || fail edges_t2 "$(grep total "$T/e")"
+bad edges_bin "bin" edges "$T/hex.h5" bin=0
+bad edges_unknown_key "bogus" edges "$T/hex.h5" bogus=1
+bad edges_from_outside "from:" edges "$T/hex.h5" from=100
+
 # ---- T2 extrusions: 3 of 300 cells extruded between frames 0 and 1 ----
 # (t = 0, 2, ..., 10; t2.h5 moves rigidly, t2t1.h5 has 4 T1s per interval)
 "$A" synth "$T/t2.h5" N=300 frames=6 dt=2 vx=0.3 vy=-0.4 t2=3 q0=0.4 || fail synth_t2
