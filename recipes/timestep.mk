@@ -107,3 +107,96 @@ timestep-runs: $(call ts_pick,fig3,$(TS_AB)) $(call ts_pick,fig3c,$(TS_AB)) \
     $(filter %t1_threshold0.03_align_weightarea.h5,$(dtconv_RUNS)) \
     $(filter %dt0.005_t1_threshold0.01_align_weightarea.h5,$(dtconv_RUNS)) \
     $(fig3_RUNS) $(fig3c_RUNS) $(dtconv_RUNS) $(fig3s_RUNS)
+
+# ---- dtconv: the data behind the figure (committed at SCALE=paper)
+#
+#   data/dtconv/summary.tsv           one row per (ab, dt, variant): window means
+#                                     (recipes/dtconv_row.sh lists the columns)
+#   data/dtconv/series_abX_L.tsv      k_T1(t) and <v>(t) in blocks (recipes/dtconv_series.sh)
+#   data/dtconv/edges_abX_L.tsv       edge-length histogram over the window
+#                                     (vmanalyze edges, bin 1e-3)
+#   data/dtconv/stability.tsv         l_c against dt (bin/vmstability)
+# L labels a point: dt0.02, dt0.01, dt0.005 (the paper's model at that step),
+# raised (dt = 0.02 with the T1 lengths 0.03 / 0.045), equal (dt = 0.01,
+# align_weight=equal).
+FIGURES += dtconv
+PAPER_SECTIONS += paper/src/timestep.md
+PAPER_VALUES += $(DATA_DIR)/dtconv/values.tsv
+DTC_D := $(DATA_DIR)/dtconv
+DTC_BLOCK := $(if $(filter paper,$(SCALE)),10,5)
+DTC_EDGE_AB := $(if $(filter paper,$(SCALE)),1.6 2.4,1.6 3)
+DTC_POINTS := $(foreach ab,$(TS_AB),$(foreach l,dt0.02 dt0.01 dt0.005 raised,$(ab):$(l))) \
+    $(foreach ab,$(TS_EQUAL_AB),$(ab):equal)
+# the run behind point AB:L, and its step and variant
+dtc_run = $(strip \
+    $(if $(filter dt0.02,$(2)),$(RUN_DIR)/fig3/ab$(1)_s1.h5) \
+    $(if $(filter dt0.01,$(2)),$(RUN_DIR)/fig3c/ab$(1)_s1.h5) \
+    $(if $(filter dt0.005,$(2)),$(RUN_DIR)/dtconv/ab$(1)_dt0.005_t1_threshold0.01_align_weightarea.h5) \
+    $(if $(filter raised,$(2)),$(RUN_DIR)/dtconv/ab$(1)_dt0.02_t1_threshold0.03_align_weightarea.h5) \
+    $(if $(filter equal,$(2)),$(RUN_DIR)/dtconv/ab$(1)_dt0.01_t1_threshold0.01_align_weightequal.h5))
+dtc_dt = $(if $(filter dt0.02 raised,$(1)),0.02,$(if $(filter dt0.01 equal,$(1)),0.01,0.005))
+dtc_variant = $(if $(filter raised,$(1)),t1_raised,$(if $(filter equal,$(1)),equal_weights,paper))
+# the run, or RUN.failed when it failed numerically
+dtc_run_or_failed = $(if $(and $(wildcard $(1).failed),$(filter-out 1,$(FORCE))),$(1).failed,$(1))
+dtc_ab = $(word 1,$(subst :, ,$(1)))
+dtc_l = $(word 2,$(subst :, ,$(1)))
+
+DTC_ROWS := $(foreach p,$(DTC_POINTS),$(RUN_DIR)/dtconv-rows/ab$(call dtc_ab,$(p))_$(call dtc_l,$(p)).row)
+DTC_SERIES := $(foreach p,$(DTC_POINTS),$(DTC_D)/series_ab$(call dtc_ab,$(p))_$(call dtc_l,$(p)).tsv)
+DTC_EDGES := $(foreach ab,$(DTC_EDGE_AB),$(foreach l,dt0.02 dt0.01 dt0.005,$(DTC_D)/edges_ab$(ab)_$(l).tsv))
+dtconv_DATA := $(DTC_D)/summary.tsv $(DTC_SERIES) $(DTC_EDGES) $(DTC_D)/stability.tsv $(DTC_D)/values.tsv
+# the sweeps' runs are chaotic above ab = 1: exact only on the reference's machine
+dtconv_TOL :=
+
+define dtc_point_rules
+$(RUN_DIR)/dtconv-rows/ab$(1)_$(2).row: $(call dtc_run_or_failed,$(call dtc_run,$(1),$(2))) recipes/dtconv_row.sh $$(VMANALYZE)
+	@mkdir -p $$(@D)
+	sh recipes/dtconv_row.sh $$(VMANALYZE) $(call dtc_run,$(1),$(2)) $(1) $(call dtc_dt,$(2)) $(call dtc_variant,$(2)) $(TS_FROM) $(TS_TAU) > $$@.tmp
+	@mv $$@.tmp $$@
+$(DTC_D)/series_ab$(1)_$(2).tsv: $$(call vm_data_deps,$(DTC_D)/series_ab$(1)_$(2).tsv,$(call dtc_run_or_failed,$(call dtc_run,$(1),$(2))) recipes/dtconv_series.sh $$(VMANALYZE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,time-step study: k_T1(t) and <v>(t) at ab = $(1); dt = $(call dtc_dt,$(2)); $(call dtc_variant,$(2)); N = $(TS_N),recipes/timestep.mk) \
+	  && sh recipes/dtconv_series.sh $$(VMANALYZE) $(call dtc_run,$(1),$(2)) $(TS_TAU) $(DTC_BLOCK); } > $$@.tmp
+	@mv $$@.tmp $$@
+endef
+comma := ,
+$(foreach p,$(DTC_POINTS),$(eval $(call dtc_point_rules,$(call dtc_ab,$(p)),$(call dtc_l,$(p)))))
+
+define dtc_edges_rule
+$(DTC_D)/edges_ab$(1)_$(2).tsv: $$(call vm_data_deps,$(DTC_D)/edges_ab$(1)_$(2).tsv,$(call dtc_run,$(1),$(2)) $$(VMANALYZE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,time-step study: edge lengths over [$(TS_FROM); $(TS_TEND)] at ab = $(1); dt = $(call dtc_dt,$(2)); N = $(TS_N),recipes/timestep.mk) \
+	  && $$(VMANALYZE) edges $(call dtc_run,$(1),$(2)) from=$(TS_FROM) bin=0.001; } > $$@.tmp
+	@mv $$@.tmp $$@
+endef
+$(foreach ab,$(DTC_EDGE_AB),$(foreach l,dt0.02 dt0.01 dt0.005,$(eval $(call dtc_edges_rule,$(ab),$(l)))))
+
+$(DTC_D)/summary.tsv: $(call vm_data_deps,$(DTC_D)/summary.tsv,$(DTC_ROWS) recipes/dtconv_row.sh)
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,time-step study: the Fig. 3 protocol at dt = 0.02; 0.01; 0.005 and two variants; N = $(TS_N),recipes/timestep.mk) \
+	  && echo '# runs: dt0.02 = $(RUN_DIR)/fig3/ab<ab>_s1.h5, dt0.01 = $(RUN_DIR)/fig3c/ab<ab>_s1.h5, the rest $(RUN_DIR)/dtconv/; seed 1, N = $(TS_N), t_end = $(TS_TEND)' \
+	  && echo '# window [$(TS_FROM), $(TS_TEND)] (vmanalyze summary from=$(TS_FROM) tau=$(TS_TAU)); t2_count: extrusions over the whole run, t2_rate per unit time' \
+	  && sh recipes/dtconv_row.sh true /nonexistent 0 0 paper 0 0 header | head -1 \
+	  && cat $(DTC_ROWS); } > $@.tmp
+	mv $@.tmp $@
+
+$(DTC_D)/stability.tsv: $(call vm_data_deps,$(DTC_D)/stability.tsv,$(BIN)/vmstability)
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,time-step study: the critical edge length of the Euler step,recipes/timestep.mk) \
+	  && $(BIN)/vmstability P0=-0.5,1,2 dt=0.0025,0.005,0.01,0.02,0.04; } > $@.tmp
+	mv $@.tmp $@
+
+# values.tsv: the numbers the report quotes (recipes/dtconv.awk)
+$(DTC_D)/values.tsv: $(call vm_data_deps,$(DTC_D)/values.tsv,$(DTC_D)/summary.tsv $(DTC_D)/stability.tsv $(DTC_EDGES) recipes/dtconv.awk)
+	{ $(call vm_provenance,time-step study: numbers quoted by the report (recipes/dtconv.awk),recipes/timestep.mk) \
+	  && awk -f recipes/dtconv.awk $(DTC_D)/summary.tsv $(DTC_D)/stability.tsv $(DTC_EDGES) | LC_ALL=C sort; } > $@.tmp
+	mv $@.tmp $@
+
+.PHONY: dtconv dtconv-data
+dtconv-data: $(dtconv_DATA)
+dtconv: $(FIG_DIR)/dtconv.pdf $(FIG_DIR)/dtconv.png $(dtconv_DATA)
+DTC_PLOT_DEPS := $(dtconv_DATA) recipes/dtconv.gp recipes/style.gp
+$(FIG_DIR)/dtconv.pdf: $(DTC_PLOT_DEPS)
+	$(call vm_plot,recipes/dtconv.gp,$(basename $@),pdf,$(DTC_D))
+$(FIG_DIR)/dtconv.png: $(DTC_PLOT_DEPS)
+	$(call vm_plot,recipes/dtconv.gp,$(basename $@),png,$(DTC_D))
