@@ -1,7 +1,7 @@
 # recipes/fig3.awk - the numbers of Fig. 3 the report quotes, from the
 # activity sweep (data/fig3/sweep.tsv, made by the sweep template, recipes/sweep.mk).
 #
-#   awk -f recipes/fig3.awk sweep.tsv > summary.tsv
+#   awk [-v prefix=fig3c_] -f recipes/fig3.awk sweep.tsv > summary.tsv   (keys prefixed fig3_ by default)
 #
 # Thresholds (used by the *_above / *_below keys):
 #   v_thr   = 5e-4   the paper's own "negligible cell motion" cut (Appendix D,
@@ -39,6 +39,7 @@
 BEGIN {
     FS = "\t"; OFS = "\t"
     v_thr = 5e-4; kT1_thr = 1e-5
+    if (prefix == "") prefix = "fig3_"
     at = "0.6 1.2 1.6 2 2.2 2.4 2.8 3"
     nat = split(at, xs, " ")
 }
@@ -69,21 +70,21 @@ END {
     if (err) exit 1
     if (n < 2) fail("fewer than two rows")
     print "key", "value"
-    print "fig3_rows", n
-    print "fig3_failed_runs", (failed == "" ? "none" : failed)
-    print "fig3_N", N0; print "fig3_from", d[1, "from"]; print "fig3_to", d[1, "to"]
-    print "fig3_tau", d[1, "tau"]
-    print "fig3_v_thr", v_thr; print "fig3_kT1_thr", kT1_thr
+    print prefix "rows", n
+    print prefix "failed_runs", (failed == "" ? "none" : failed)
+    print prefix "N", N0; print prefix "from", d[1, "from"]; print prefix "to", d[1, "to"]
+    print prefix "tau", d[1, "tau"]
+    print prefix "v_thr", v_thr; print prefix "kT1_thr", kT1_thr
 
     mq = -1
     for (i = 1; i <= n; i++) if (ab[i] < 1 && d[i, "q"] + 0 > mq) { mq = d[i, "q"] + 0; mqab = d[i, "ab"] }
     if (mq < 0) fail("no row with ab < 1")
-    print "fig3_max_q_below1", f3(mq); print "fig3_max_q_below1_ab", mqab
+    print prefix "max_q_below1", f3(mq); print prefix "max_q_below1_ab", mqab
 
     for (k = 1; k <= nat; k++) {
         r = 0
         for (i = 1; i <= n; i++) if (ab[i] == xs[k] + 0) r = i
-        p = "fig3_ab" xs[k]
+        p = prefix "ab" xs[k]
         if (!r && (xs[k] + 0) in fab) {
             split("q q_se s s_se v v_se kT1 NT1 tension dev_sigma_el extruded", fkeys, " ")
             for (j = 1; j <= 11; j++) print p "_" fkeys[j], "failed"
@@ -107,7 +108,7 @@ END {
         if (x > 0 && fx == "none") fx = d[i, "ab"]
         if (x > mx) { mx = x; mxab = d[i, "ab"] }
     }
-    print "fig3_max_extruded", mx; print "fig3_max_extruded_ab", mxab; print "fig3_first_ab_extruded", fx
+    print prefix "max_extruded", mx; print prefix "max_extruded_ab", mxab; print prefix "first_ab_extruded", fx
 
     # soft nematic solid, 1 < ab < 2: maxima; plastic, ab >= 2.2: minima
     sv = -1; sk = -1; ns = 0; nsv = 0; nsk = 0
@@ -127,23 +128,23 @@ END {
     }
     if (!ns) fail("no row with 1 < ab < 2")
     if (!np) fail("no row with ab >= 2.2")
-    print "fig3_soft_rows", ns; print "fig3_soft_rows_v_above", nsv; print "fig3_soft_rows_kT1_above", nsk
-    print "fig3_soft_max_v", g(sv); print "fig3_soft_max_v_ab", svab
-    print "fig3_soft_max_kT1", g(sk); print "fig3_soft_max_kT1_ab", skab; print "fig3_soft_max_kT1_NT1", skn
-    print "fig3_plastic_rows", np; print "fig3_plastic_rows_v_below", npv; print "fig3_plastic_rows_kT1_below", npk
-    print "fig3_plastic_min_v", g(pv); print "fig3_plastic_min_v_ab", pvab
-    print "fig3_plastic_min_kT1", g(pk); print "fig3_plastic_min_kT1_ab", pkab; print "fig3_plastic_min_kT1_NT1", pkn
+    print prefix "soft_rows", ns; print prefix "soft_rows_v_above", nsv; print prefix "soft_rows_kT1_above", nsk
+    print prefix "soft_max_v", g(sv); print prefix "soft_max_v_ab", svab
+    print prefix "soft_max_kT1", g(sk); print prefix "soft_max_kT1_ab", skab; print prefix "soft_max_kT1_NT1", skn
+    print prefix "plastic_rows", np; print prefix "plastic_rows_v_below", npv; print prefix "plastic_rows_kT1_below", npk
+    print prefix "plastic_min_v", g(pv); print prefix "plastic_min_v_ab", pvab
+    print prefix "plastic_min_kT1", g(pk); print prefix "plastic_min_kT1_ab", pkab; print prefix "plastic_min_kT1_NT1", pkn
 
     # onset: the smallest ab from which every grid point is above the threshold
     fv = "none"; fk = "none"
     for (i = n; i >= 1 && d[i, "v"] + 0 > v_thr; i--) fv = d[i, "ab"]
     for (i = n; i >= 1 && d[i, "k_T1"] + 0 > kT1_thr; i--) fk = d[i, "ab"]
-    print "fig3_first_ab_v_above", fv; print "fig3_first_ab_kT1_above", fk
+    print prefix "first_ab_v_above", fv; print prefix "first_ab_kT1_above", fk
 
     rq = 1; rs = 1
     for (i = 1; i < n; i++) if (ab[i] >= 1) {
         if (d[i + 1, "q"] + 0 <= d[i, "q"] + 0) rq = 0
         if (d[i + 1, "s"] + 0 <= d[i, "s"] + 0) rs = 0
     }
-    print "fig3_q_rises_above1", rq; print "fig3_s_rises_above1", rs
+    print prefix "q_rises_above1", rq; print prefix "s_rises_above1", rs
 }

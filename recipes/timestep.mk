@@ -23,12 +23,14 @@
 #   (VM_MODEL), from the relaxed tissue of its seed (relaxed at dt = 0.02,
 #   the same tissue for every dt), t_end = 4e4, frames every 100, series
 #   every 10; steady-state window [2e4, 4e4]; <v> with tau = 100.
+#   Exception: the dt = 0.005 runs stop at t = 2e4 (window [1e4, 2e4]),
+#   for want of compute (8e6 steps to t = 4e4).
 #   SCALE=quick: N = 100, t_end = 1000, frames every 20, window [500, 1000],
 #   tau = 20, ab = 1.6 and 3.0 only, one seed.
 #
 # Cost at SCALE=paper, one core (make bench (a): about 40-50 us per step at
 #   N = 1000 on a quiet machine): a dt = 0.02 run 2e6 steps, ~1.5 min; 0.01:
-#   4e6 steps, ~3 min; 0.005: 8e6 steps, ~6 min.  fig3c: 16 + 10 runs at
+#   4e6 steps, ~3 min; 0.005: 4e6 steps to t = 2e4, ~3 min.  fig3c: 16 + 10 runs at
 #   dt = 0.01 (~80 min); fig3s: 10 runs at 0.02 (~15 min); dtconv: 5 at
 #   0.005, 5 at 0.02, 3 at 0.01 (~50 min).  `make -j2 timestep-runs` makes
 #   them in order of importance (the dtconv points first).
@@ -46,6 +48,9 @@ ifeq ($(SCALE),paper)
   TS_SEEDS_AB := 1.8 2 2.2 2.4 2.6
   TS_SEEDS := 2 3
   TS_EQUAL_AB := 1.6 2.4 3
+  # dt = 0.005 costs 8e6 steps to t = 4e4: its runs stop at 2e4, window [1e4, 2e4]
+  TS_TEND_005 := 20000
+  TS_FROM_005 := 10000
 else
   TS_N := 100
   TS_TEND := 1000
@@ -57,6 +62,8 @@ else
   TS_SEEDS_AB :=
   TS_SEEDS :=
   TS_EQUAL_AB := 3
+  TS_TEND_005 := $(TS_TEND)
+  TS_FROM_005 := $(TS_FROM)
 endif
 TS_SERIES := 10
 # the Fig. 3 protocol, dt and the seed aside
@@ -88,11 +95,11 @@ endif
 
 # ---- sweep dtconv: dt = 0.005, the mechanism check, the weighting
 dtconv_GRID := \
-    $(foreach ab,$(TS_AB),ab=$(ab),dt=0.005,$(TS_T1_PAPER),align_weight=area) \
-    $(foreach ab,$(TS_AB),ab=$(ab),dt=0.02,$(TS_T1_RAISED),align_weight=area) \
-    $(foreach ab,$(TS_EQUAL_AB),ab=$(ab),dt=0.01,$(TS_T1_PAPER),align_weight=equal)
+    $(foreach ab,$(TS_AB),ab=$(ab),dt=0.005,$(TS_T1_PAPER),align_weight=area,t_end=$(TS_TEND_005)) \
+    $(foreach ab,$(TS_AB),ab=$(ab),dt=0.02,$(TS_T1_RAISED),align_weight=area,t_end=$(TS_TEND)) \
+    $(foreach ab,$(TS_EQUAL_AB),ab=$(ab),dt=0.01,$(TS_T1_PAPER),align_weight=equal,t_end=$(TS_TEND))
 dtconv_NAME := ab dt t1_threshold align_weight
-dtconv_FIXED := $(TS_FIXED) seed=1
+dtconv_FIXED := $(filter-out t_end=%,$(TS_FIXED)) seed=1
 dtconv_SUMMARY := $(TS_SUMMARY)
 dtconv_TITLE := time-step study: dt = 0.005, raised T1 lengths at dt = 0.02, equal weights at dt = 0.01; N = $(TS_N); window [$(TS_FROM), $(TS_TEND)]
 $(call vm_sweep,dtconv)
@@ -135,6 +142,7 @@ dtc_run = $(strip \
     $(if $(filter raised,$(2)),$(RUN_DIR)/dtconv/ab$(1)_dt0.02_t1_threshold0.03_align_weightarea.h5) \
     $(if $(filter equal,$(2)),$(RUN_DIR)/dtconv/ab$(1)_dt0.01_t1_threshold0.01_align_weightequal.h5))
 dtc_dt = $(if $(filter dt0.02 raised,$(1)),0.02,$(if $(filter dt0.01 equal,$(1)),0.01,0.005))
+dtc_from = $(if $(filter dt0.005,$(1)),$(TS_FROM_005),$(TS_FROM))
 dtc_variant = $(if $(filter raised,$(1)),t1_raised,$(if $(filter equal,$(1)),equal_weights,paper))
 # the run, or RUN.failed when it failed numerically
 dtc_run_or_failed = $(if $(and $(wildcard $(1).failed),$(filter-out 1,$(FORCE))),$(1).failed,$(1))
@@ -151,7 +159,7 @@ dtconv_TOL :=
 define dtc_point_rules
 $(RUN_DIR)/dtconv-rows/ab$(1)_$(2).row: $(call dtc_run_or_failed,$(call dtc_run,$(1),$(2))) recipes/dtconv_row.sh $$(VMANALYZE)
 	@mkdir -p $$(@D)
-	sh recipes/dtconv_row.sh $$(VMANALYZE) $(call dtc_run,$(1),$(2)) $(1) $(call dtc_dt,$(2)) $(call dtc_variant,$(2)) $(TS_FROM) $(TS_TAU) > $$@.tmp
+	sh recipes/dtconv_row.sh $$(VMANALYZE) $(call dtc_run,$(1),$(2)) $(1) $(call dtc_dt,$(2)) $(call dtc_variant,$(2)) $(call dtc_from,$(2)) $(TS_TAU) > $$@.tmp
 	@mv $$@.tmp $$@
 $(DTC_D)/series_ab$(1)_$(2).tsv: $$(call vm_data_deps,$(DTC_D)/series_ab$(1)_$(2).tsv,$(call dtc_run_or_failed,$(call dtc_run,$(1),$(2))) recipes/dtconv_series.sh $$(VMANALYZE))
 	@mkdir -p $$(@D)
@@ -165,8 +173,8 @@ $(foreach p,$(DTC_POINTS),$(eval $(call dtc_point_rules,$(call dtc_ab,$(p)),$(ca
 define dtc_edges_rule
 $(DTC_D)/edges_ab$(1)_$(2).tsv: $$(call vm_data_deps,$(DTC_D)/edges_ab$(1)_$(2).tsv,$(call dtc_run,$(1),$(2)) $$(VMANALYZE))
 	@mkdir -p $$(@D)
-	{ $$(call vm_provenance,time-step study: edge lengths over [$(TS_FROM); $(TS_TEND)] at ab = $(1); dt = $(call dtc_dt,$(2)); N = $(TS_N),recipes/timestep.mk) \
-	  && $$(VMANALYZE) edges $(call dtc_run,$(1),$(2)) from=$(TS_FROM) bin=0.001; } > $$@.tmp
+	{ $$(call vm_provenance,time-step study: edge lengths from t = $(call dtc_from,$(2)) to the end at ab = $(1); dt = $(call dtc_dt,$(2)); N = $(TS_N),recipes/timestep.mk) \
+	  && $$(VMANALYZE) edges $(call dtc_run,$(1),$(2)) from=$(call dtc_from,$(2)) bin=0.001; } > $$@.tmp
 	@mv $$@.tmp $$@
 endef
 $(foreach ab,$(DTC_EDGE_AB),$(foreach l,dt0.02 dt0.01 dt0.005,$(eval $(call dtc_edges_rule,$(ab),$(l)))))
@@ -175,7 +183,7 @@ $(DTC_D)/summary.tsv: $(call vm_data_deps,$(DTC_D)/summary.tsv,$(DTC_ROWS) recip
 	@mkdir -p $(@D)
 	{ $(call vm_provenance,time-step study: the Fig. 3 protocol at dt = 0.02; 0.01; 0.005 and two variants; N = $(TS_N),recipes/timestep.mk) \
 	  && echo '# runs: dt0.02 = $(RUN_DIR)/fig3/ab<ab>_s1.h5, dt0.01 = $(RUN_DIR)/fig3c/ab<ab>_s1.h5, the rest $(RUN_DIR)/dtconv/; seed 1, N = $(TS_N), t_end = $(TS_TEND)' \
-	  && echo '# window [$(TS_FROM), $(TS_TEND)] (vmanalyze summary from=$(TS_FROM) tau=$(TS_TAU)); t2_count: extrusions over the whole run, t2_rate per unit time' \
+	  && echo '# window [$(TS_FROM), $(TS_TEND)] (vmanalyze summary from=$(TS_FROM) tau=$(TS_TAU)), for dt = 0.005 [$(TS_FROM_005), $(TS_TEND_005)]; t2_count: extrusions over the whole run, t2_rate per unit time' \
 	  && sh recipes/dtconv_row.sh true /nonexistent 0 0 paper 0 0 header | head -1 \
 	  && cat $(DTC_ROWS); } > $@.tmp
 	mv $@.tmp $@
@@ -200,3 +208,38 @@ $(FIG_DIR)/dtconv.pdf: $(DTC_PLOT_DEPS)
 	$(call vm_plot,recipes/dtconv.gp,$(basename $@),pdf,$(DTC_D))
 $(FIG_DIR)/dtconv.png: $(DTC_PLOT_DEPS)
 	$(call vm_plot,recipes/dtconv.gp,$(basename $@),png,$(DTC_D))
+
+# ---- fig3c: Fig. 3(b) at dt = 0.01 beside dt = 0.02 (committed at SCALE=paper)
+#   data/fig3c/sweep.tsv     the dt = 0.01 sweep (template), seeds as rows
+#   data/fig3s/sweep.tsv     seeds 2 and 3 at dt = 0.02 (SCALE=paper only)
+#   data/fig3c/overlay.tsv   per dt and ab: seeds, mean, lo, hi of q s v k_T1
+#                            (recipes/fig3c_overlay.awk)
+#   data/fig3c/summary.tsv   recipes/fig3.awk on the seed-1 rows at dt = 0.01
+#                            (keys prefixed fig3c_)
+FIGURES += fig3c
+PAPER_VALUES += $(DATA_DIR)/fig3c/summary.tsv
+F3C_D := $(DATA_DIR)/fig3c
+F3C_SEEDS_TSV := $(if $(TS_SEEDS_AB),$(fig3s_TSV))
+fig3c_DATA := $(fig3c_TSV) $(F3C_SEEDS_TSV) $(F3C_D)/overlay.tsv $(F3C_D)/summary.tsv
+fig3c_TOL :=
+
+$(F3C_D)/overlay.tsv: $(call vm_data_deps,$(F3C_D)/overlay.tsv,$(fig3_TSV) $(F3C_SEEDS_TSV) $(fig3c_TSV) recipes/fig3c_overlay.awk)
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,Fig. 3(b) at dt = 0.02 and 0.01: seeds pooled (mean; lo and hi over the seeds); N = $(TS_N),recipes/timestep.mk) \
+	  && echo '# sources: dt = 0.02 $(fig3_TSV) $(F3C_SEEDS_TSV); dt = 0.01 $(fig3c_TSV); window [$(TS_FROM), $(TS_TEND)]' \
+	  && awk -f recipes/fig3c_overlay.awk dt=0.02 $(fig3_TSV) $(if $(F3C_SEEDS_TSV),dt=0.02 $(F3C_SEEDS_TSV)) dt=0.01 $(fig3c_TSV); } > $@.tmp
+	mv $@.tmp $@
+
+$(F3C_D)/summary.tsv: $(call vm_data_deps,$(F3C_D)/summary.tsv,$(fig3c_TSV) recipes/fig3.awk)
+	{ $(call vm_provenance,Fig. 3 at dt = 0.01: numbers quoted by the report (recipes/fig3.awk on the seed-1 rows),recipes/timestep.mk) \
+	  && awk -F'\t' '/^#/ { print; next } !h { for (i = 1; i <= NF; i++) if ($$i == "seed") c = i; h = 1; print; next } $$c == 1' $(fig3c_TSV) \
+	     | awk -v prefix=fig3c_ -f recipes/fig3.awk; } > $@.tmp
+	mv $@.tmp $@
+
+.PHONY: fig3c
+fig3c: $(FIG_DIR)/fig3c.pdf $(FIG_DIR)/fig3c.png $(fig3c_DATA)
+F3C_PLOT_DEPS := $(F3C_D)/overlay.tsv recipes/fig3c.gp recipes/style.gp
+$(FIG_DIR)/fig3c.pdf: $(F3C_PLOT_DEPS)
+	$(call vm_plot,recipes/fig3c.gp,$(basename $@),pdf,$(F3C_D))
+$(FIG_DIR)/fig3c.png: $(F3C_PLOT_DEPS)
+	$(call vm_plot,recipes/fig3c.gp,$(basename $@),png,$(F3C_D))
