@@ -3,8 +3,9 @@
 #
 #   sh recipes/dtconv_row.sh VMANALYZE RUN AB DT VARIANT FROM TAU [header]
 #
-# RUN is a vmsim trajectory, or RUN.failed when the run failed numerically
-# (then the row is NaN with run_ok = 0).  VARIANT names the point: paper
+# RUN is a vmsim trajectory; when it is missing the row is NaN with
+# run_ok = 0 if RUN.failed says it failed numerically, and run_ok = -1 if
+# the run was not made yet (a partial study, see recipes/timestep.mk).  VARIANT names the point: paper
 # (the paper's T1 lengths, area weights), t1_raised, equal_weights.
 # Columns: alpha_beta dt variant t1_threshold align_weight run_ok, then from
 # `vmanalyze summary RUN from=FROM tau=TAU`: q q_se s s_se v v_se N_T1 k_T1
@@ -23,7 +24,8 @@ case $VAR in
     *) th=0.01 wt=area ;;
 esac
 if [ ! -f "$RUN" ]; then
-    printf '%s\t%s\t%s\t%s\t%s\t0' "$AB" "$DT" "$VAR" $th $wt
+    ok=-1; [ -f "$RUN.failed" ] && ok=0
+    printf '%s\t%s\t%s\t%s\t%s\t%s' "$AB" "$DT" "$VAR" $th $wt $ok
     for c in $COLS t2_count t2_rate; do printf '\tnan'; done; echo
     exit 0
 fi

@@ -11,7 +11,10 @@
 set -eu
 A=$1 RUN=$2 TAU=$3 BLOCK=$4
 echo "# k_T1(t), <v>(t) of $RUN in blocks of $BLOCK frame intervals; <v>: lag tau = $TAU (recipes/dtconv_series.sh)"
-if [ ! -f "$RUN" ]; then echo "# the run failed numerically: no rows"; printf 't\tk_T1\tv\tN_T1\n'; exit 0; fi
+if [ ! -f "$RUN" ]; then
+    if [ -f "$RUN.failed" ]; then echo "# the run failed numerically: no rows"; else echo "# the run was not made yet: no rows"; fi
+    printf 't\tk_T1\tv\tN_T1\n'; exit 0
+fi
 t1=$(mktemp); vv=$(mktemp)
 trap 'rm -f "$t1" "$vv"' EXIT
 "$A" t1rate "$RUN" series=1 > "$t1"

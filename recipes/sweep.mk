@@ -50,6 +50,13 @@
 # arguments of an attempt are kept in STEM.h5.started until it ends) or
 # under FORCE=1.
 #
+# Partial sweeps: `make NAME-partial` writes NAME_TSV from the runs made so
+# far (it analyses those without a row) and a row of nan with run_ok = -1
+# for every run not made yet, under the declaration's own spec line, so the
+# TSV can be committed and re-plotted while the sweep is being finished over
+# several sessions.  To finish: `make NAME-runs`, then `rm NAME_TSV` and make
+# the figure (or `make NAME-partial` again).
+#
 # Progress: on a terminal each run prints "NAME: run 5/169 done, 2 running,
 # ETA 1h10m" (recipes/sweep_progress.sh); nothing otherwise.
 #
@@ -152,11 +159,32 @@ $($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$($(1)_ROWS) recipes/sweep_cat.awk
 	@mv $$@.tmp $$@
 endef
 
+# $(call vm_sweep_partial_rules,NAME): NAME-partial (see the header)
+define vm_sweep_partial_rules
+.PHONY: $(1)-partial
+$(1)-partial: $(foreach l,$($(1)_LINES),$(if $(wildcard $(call vm_sw_run,$(1),$(l)) $(call vm_sw_run,$(1),$(l)).failed),$(call vm_sw_run,$(1),$(l)).row)) recipes/sweep_cat.awk
+	@mkdir -p $$(dir $($(1)_TSV))
+	@set -e; t=$$$$(mktemp -d); rows=; \
+	for l in $(foreach l,$($(1)_LINES),$(word 1,$(subst |, ,$(l)))@$(word 2,$(subst |, ,$(l)))@$(word 3,$(subst |, ,$(l)))); do \
+	  stem=$$$${l%%@*}; rest=$$$${l#*@}; c=$$$${rest%%@*}; v=$$$${rest#*@}; r=$($(1)_DIR)/$$$$stem.h5.row; \
+	  if [ ! -f $$$$r ]; then r=$$$$t/$$$$stem.h5.row; \
+	    { echo '# failed: not made yet'; echo "$$$$c:run_ok" | tr ':' '\t'; echo "$$$$v:-1" | tr ':' '\t'; } > $$$$r; fi; \
+	  rows="$$$$rows $$$$r"; done; \
+	{ $$(call vm_provenance,$$($(1)_TITLE),recipes/sweep.mk (sweep $(1); partial: make $(1)-partial)); \
+	  echo '# sweep spec: $($(1)_SPEC) (cksum of the expanded grid, fixed, summary keys and columns; recipes/sweep.mk)'; \
+	  echo '# partial: rows with run_ok = -1 are runs not made yet (make $(1)-runs, then rm this file and remake it)'; \
+	  echo '# run parameters (fixed keys of every run; the grid columns vary): $(strip $($(1)_FIXED))'; \
+	  echo '# runs, in grid order: $($(1)_DIR)/<name>.h5 (vmsim arguments in <name>.h5.args)'; \
+	  echo '# analysis: $$(VMANALYZE) summary RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze summary --help)'; \
+	  awk -v columns='$(strip $($(1)_COLUMNS))' -f recipes/sweep_cat.awk $$$$rows; } > $($(1)_TSV).tmp; \
+	rm -rf $$$$t; mv $($(1)_TSV).tmp $($(1)_TSV); echo '$(1): partial sweep -> $($(1)_TSV)'
+endef
+
 # a committed TSV made from another declaration (its spec line differs)
 vm_sweep_stale = $(if $(wildcard $($(1)_TSV)),$(filter-out $($(1)_SPEC) x,$(or $(shell sed -n 's/^\# sweep spec: \([0-9]*\).*/\1/p' $($(1)_TSV) | head -1),x)))
 
 # $(call vm_sweep,NAME): expand the declaration of NAME into its rules
-vm_sweep = $(eval $(call vm_sweep_expand,$(1)))$(if $(filter VM_SWEEP_ERROR,$($(1)_LINES)),$(error sweep $(1): bad declaration (see above)))$(foreach l,$($(1)_LINES),$(eval $(call vm_sweep_run_rules,$(1),$(l))))$(eval $(call vm_sweep_count,$(1)))$(eval $(call vm_sweep_rules,$(1)))
+vm_sweep = $(eval $(call vm_sweep_expand,$(1)))$(if $(filter VM_SWEEP_ERROR,$($(1)_LINES)),$(error sweep $(1): bad declaration (see above)))$(foreach l,$($(1)_LINES),$(eval $(call vm_sweep_run_rules,$(1),$(l))))$(eval $(call vm_sweep_count,$(1)))$(eval $(call vm_sweep_rules,$(1)))$(eval $(call vm_sweep_partial_rules,$(1)))
 
 define vm_sweep_expand
 $(1)_DIR := $(or $($(1)_DIR),$(RUN_DIR)/$(1))
