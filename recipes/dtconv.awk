@@ -55,9 +55,9 @@ END {
             put(p "kT1", g(k[ab, L])); put(p "NT1", n[ab, L] == "" ? "n/a" : n[ab, L])
             put(p "t2", t2[ab, L] == "" ? "n/a" : t2[ab, L]); put(p "t2rate", g(t2r[ab, L]))
         }
-        a = k[ab, "dt0.02"]; b = k[ab, "dt0.01"]; c = k[ab, "dt0.005"]
-        put("ab" ab "_kT1ratio_01_02", (a > 0 && b != "") ? sprintf("%.3g", b / a) : "n/a")
-        put("ab" ab "_kT1ratio_005_01", (b > 0 && c != "") ? sprintf("%.3g", c / b) : "n/a")
+        k2 = k[ab, "dt0.02"]; k1 = k[ab, "dt0.01"]; k5 = k[ab, "dt0.005"]
+        put("ab" ab "_kT1ratio_01_02", (k2 > 0 && k1 != "") ? sprintf("%.3g", k1 / k2) : "n/a")
+        put("ab" ab "_kT1ratio_005_01", (k1 > 0 && k5 != "") ? sprintf("%.3g", k5 / k1) : "n/a")
     }
     for (key in ecount) {
         split(key, kk, SUBSEP); e = kk[1]

@@ -127,7 +127,7 @@ timestep-runs: $(call ts_pick,fig3,$(TS_AB)) $(call ts_pick,fig3c,$(TS_AB)) \
 # raised (dt = 0.02 with the T1 lengths 0.03 / 0.045), equal (dt = 0.01,
 # align_weight=equal).
 FIGURES += dtconv
-PAPER_SECTIONS += paper/src/timestep.md
+PAPER_SECTIONS += $(wildcard paper/src/timestep.md)
 PAPER_VALUES += $(DATA_DIR)/dtconv/values.tsv
 DTC_D := $(DATA_DIR)/dtconv
 DTC_BLOCK := $(if $(filter paper,$(SCALE)),10,5)
