@@ -135,7 +135,8 @@ static int check_layout(const char *path, unsigned need, frames_t *f, char *err,
             rc = AN_EINPUT;
             goto done;
         }
-    int has_t1 = shape_of(file, "/frames/t1_count", d1) != 0;
+    hsize_t t1dims[3];  /* not d1: that holds the shape the rows must have */
+    int has_t1 = shape_of(file, "/frames/t1_count", t1dims) != 0;
     if ((need & FRAMES_NEED_T1) || has_t1) {
         int r1 = expect(file, "/frames/t1_count", 1, d1, "T1 count per frame", err, errlen);
         if (r1 && (need & FRAMES_NEED_T1)) {

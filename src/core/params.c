@@ -1,5 +1,6 @@
 #include "params.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -39,12 +40,14 @@ const param_info_t params_table[] = {
     {"t_end", PT_DOUBLE, "100", "absolute end time (0: write the relaxed tissue only)"},
     {"frame_every", PT_DOUBLE, "10", "time between frames (dt: every step)"},
     {"series_every", PT_DOUBLE, "1", "time between rows of /series"},
-    {"out", PT_STRING, "run.h5", "output file (written as OUT.tmp, renamed when complete)"},
+    {"checkpoint_every", PT_DOUBLE, "1000",
+     "time between checkpoints OUT.ckpt (0: none); rerunning the same command resumes from it"},
+    {"out", PT_STRING, "run.h5",
+     "output file (written as OUT.tmp, renamed when complete; see --help's file list)"},
     {"init", PT_STRING, "",
-     "start from the last frame of this vmsim file (its tissue, Q, time, strain) "
-     "instead of a new relaxed Voronoi tissue"},
+     "continue this vmsim file's run from its last frame (tissue, Q, time, strain); every "
+     "model parameter comes from the file unless given here"},
     {"quiet", PT_INT, "0", "1: no progress line on stderr"},
-    {"inject_nan_step", PT_LONG, "-1", "testing only: make vertex 0 NaN at this step"},
     {NULL, PT_INT, NULL, NULL},
 };
 
@@ -62,7 +65,7 @@ static void *field(params_t *p, const char *key)
     F(N); F(Ka); F(A0); F(Kp); F(P0); F(alpha); F(beta); F(m); F(tau_q); F(nu);
     F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(seed);
     F(shear_dgamma); F(shear_every); F(t_end); F(frame_every); F(series_every);
-    F(out); F(init); F(quiet); F(inject_nan_step); F(init_lloyd);
+    F(checkpoint_every); F(out); F(init); F(quiet); F(init_lloyd);
 #undef F
     if (strcmp(key, "align") == 0) return &p->align;
     if (strcmp(key, "align_weight") == 0) return &p->align_area_weights;
@@ -79,6 +82,7 @@ void params_defaults(params_t *p)
             fprintf(stderr, "internal error: %s\n", err);
             abort();
         }
+    p->inject_nan_step = -1;  /* a testing hook, not a key (vmsim reads it from the environment) */
 }
 
 static int parse_double(const char *s, double *v)
@@ -105,7 +109,16 @@ int params_set(params_t *p, const char *key, const char *value, char *err, int e
 {
     const param_info_t *q = find(key);
     if (!q) {
-        snprintf(err, (size_t)errlen, "%s: unknown key (see --help)", key);
+        const char *names[64];
+        int n = 0;
+        for (const param_info_t *t = params_table; t->key && n < 63; t++) names[n++] = t->key;
+        names[n] = NULL;
+        const char *near = params_closest(key, names);
+        if (near)
+            snprintf(err, (size_t)errlen, "%s: unknown key, did you mean %s? (see --help)", key,
+                     near);
+        else
+            snprintf(err, (size_t)errlen, "%s: unknown key (see --help)", key);
         return -1;
     }
     void *f = field(p, key);
@@ -168,6 +181,70 @@ int params_set(params_t *p, const char *key, const char *value, char *err, int e
     return -1;
 }
 
+/* Edit distance (insertions, deletions, substitutions; case ignored) of
+ * two short strings, or a large number when they are long. */
+static int edit_distance(const char *a, const char *b)
+{
+    int la = (int)strlen(a), lb = (int)strlen(b);
+    if (la > 62 || lb > 62) return 1000;
+    int row[64];
+    for (int j = 0; j <= lb; j++) row[j] = j;
+    for (int i = 1; i <= la; i++) {
+        int diag = row[0];
+        row[0] = i;
+        for (int j = 1; j <= lb; j++) {
+            int up = row[j];
+            int sub = diag + (tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]));
+            int best = up + 1 < row[j - 1] + 1 ? up + 1 : row[j - 1] + 1;
+            row[j] = sub < best ? sub : best;
+            diag = up;
+        }
+    }
+    return row[lb];
+}
+
+const char *params_closest(const char *key, const char *const *names)
+{
+    const char *best = NULL;
+    int bd = 1000, kl = (int)strlen(key);
+    /* a typo, not a different word: at most 2 edits, and fewer than the length */
+    int limit = kl <= 3 ? 1 : 2;
+    for (int i = 0; names[i]; i++) {
+        int d = edit_distance(key, names[i]);
+        if (d < bd) {
+            bd = d;
+            best = names[i];
+        }
+    }
+    return bd <= limit && bd < kl ? best : NULL;
+}
+
+int params_find_duplicate(int argc, char **argv, int *first, int *second)
+{
+    for (int i = 0; i < argc; i++) {
+        const char *ei = strchr(argv[i], '=');
+        size_t li = ei ? (size_t)(ei - argv[i]) : strlen(argv[i]);
+        for (int j = i + 1; j < argc; j++) {
+            const char *ej = strchr(argv[j], '=');
+            size_t lj = ej ? (size_t)(ej - argv[j]) : strlen(argv[j]);
+            if (ei && ej && li == lj && strncmp(argv[i], argv[j], li) == 0) {
+                *first = i;
+                *second = j;
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+int params_given(int argc, char **argv, const char *key)
+{
+    size_t kl = strlen(key);
+    for (int i = 0; i < argc; i++)
+        if (strncmp(argv[i], key, kl) == 0 && argv[i][kl] == '=') return 1;
+    return 0;
+}
+
 int params_parse(params_t *p, int argc, char **argv, char *err, int errlen)
 {
     for (int i = 0; i < argc; i++) {
@@ -185,6 +262,13 @@ int params_parse(params_t *p, int argc, char **argv, char *err, int errlen)
         memcpy(key, argv[i], kl);
         key[kl] = '\0';
         if (params_set(p, key, eq + 1, err, errlen) != 0) return -1;
+    }
+    int a, b;
+    if (params_find_duplicate(argc, argv, &a, &b)) {
+        int kl = (int)(strchr(argv[a], '=') - argv[a]);
+        snprintf(err, (size_t)errlen, "%.*s: given twice ('%s' and '%s'); give it once", kl,
+                 argv[a], argv[a], argv[b]);
+        return -1;
     }
     return 0;
 }
@@ -209,6 +293,19 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (!(p->frame_every > 0)) BAD("frame_every", "must be positive");
     if (!(p->series_every > 0)) BAD("series_every", "must be positive");
     if (!(p->shear_every > 0)) BAD("shear_every", "must be positive");
+    if (!(p->checkpoint_every >= 0)) BAD("checkpoint_every", "must not be negative (0: none)");
+    /* every clock of the run counts steps in a long: keep them far from
+     * overflow (and from the 2^53 where t0 + k dt stops being exact) */
+    const char *clocks[5] = {"t_end", "frame_every", "series_every", "shear_every",
+                             "checkpoint_every"};
+    const double tv[5] = {p->t_end, p->frame_every, p->series_every, p->shear_every,
+                          p->checkpoint_every};
+    for (int i = 0; i < 5; i++)
+        if (!(tv[i] / p->dt <= PARAMS_MAX_STEPS)) {
+            snprintf(err, (size_t)errlen, "%s: %g is %.3g steps of dt = %g; at most %.0e",
+                     clocks[i], tv[i], tv[i] / p->dt, p->dt, PARAMS_MAX_STEPS);
+            return -1;
+        }
     if (p->out[0] == '\0') BAD("out", "must name a file");
     if (p->quiet != 0 && p->quiet != 1) BAD("quiet", "must be 0 or 1");
     if (p->init_lloyd < 0 || p->init_lloyd > 1000) BAD("init_lloyd", "must be 0..1000");

@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #define PARAMS_PATH_MAX 1024
+#define PARAMS_MAX_STEPS 1e15  /* largest step count of any clock (t_end/dt, ...) */
 #define R0_HEX 1.075   /* centroid distance of the regular hexagonal tissue (Appendix B) */
 
 typedef enum { ALIGN_NEIGHBOURS = 0, ALIGN_RADIUS = 1 } align_mode_t;
@@ -30,9 +31,12 @@ typedef struct {
     double shear_dgamma, shear_every;
     /* run control and output */
     double t_end, frame_every, series_every;
+    double checkpoint_every;   /* time between checkpoints (0: none) */
     char out[PARAMS_PATH_MAX], init[PARAMS_PATH_MAX];
     int quiet;
-    long inject_nan_step;      /* testing: poison a vertex at this step (-1: never) */
+    long inject_nan_step;      /* testing hook, not in the key table: poison vertex 0 at
+                                  this step (-1: never); vmsim takes it from the
+                                  environment variable VMSIM_INJECT_NAN_STEP */
 } params_t;
 
 typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN, PT_WEIGHT } param_type_t;
@@ -54,8 +58,21 @@ void params_defaults(params_t *p);
  * key and what is wrong (unknown key, malformed or non-finite number). */
 int params_set(params_t *p, const char *key, const char *value, char *err, int errlen);
 
-/* Parse "key=value" arguments.  Returns 0 or -1 with err. */
+/* Parse "key=value" arguments.  Returns 0 or -1 with err: an unknown key
+ * (with "did you mean" when one is close), a bad value, or a key given
+ * twice. */
 int params_parse(params_t *p, int argc, char **argv, char *err, int errlen);
+
+/* 1 when some argument is "key=...". */
+int params_given(int argc, char **argv, const char *key);
+
+/* The first key given twice among key=value arguments: 1 with the two
+ * argument indices, else 0.  For every program's command line. */
+int params_find_duplicate(int argc, char **argv, int *first, int *second);
+
+/* The name in the NULL-terminated list closest to key, if it is a likely
+ * typo of it (at most two edits, case ignored), else NULL. */
+const char *params_closest(const char *key, const char *const *names);
 
 /* Check ranges and combinations (N >= 2, dt > 0, ...). 0 or -1 with err. */
 int params_validate(const params_t *p, char *err, int errlen);

@@ -1,6 +1,8 @@
 #include "trajio.h"
 
 #include <hdf5.h>
+#include <limits.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -265,6 +267,11 @@ static int dims_of(hid_t file, const char *name, hsize_t *dims, int maxrank)
     return r;
 }
 
+/* Largest sizes a reader accepts: vmsim's own limit on N, and the vertex
+ * count of a torus tessellation of that many cells (V = 2N). */
+#define READ_N_MAX 10000000ULL
+#define READ_V_MAX (2ULL * READ_N_MAX)
+
 traj_reader_t *traj_open(const char *path, char *err, int errlen)
 {
     quiet_hdf5();
@@ -285,14 +292,34 @@ traj_reader_t *traj_open(const char *path, char *err, int errlen)
         free(r);
         return NULL;
     }
-    hsize_t dv[3], dc[3], dq[3], dt[3], db[3];
-    if (dims_of(r->file, "/frames/vertices", dv, 3) != 3 ||
+    hsize_t dv[3], dc[3], dq[3], dt[3], db[3], d1[3];
+    if (H5Lexists(r->file, "/frames", H5P_DEFAULT) <= 0 ||
+        dims_of(r->file, "/frames/vertices", dv, 3) != 3 ||
         dims_of(r->file, "/frames/cell_vertices", dc, 3) != 3 ||
         dims_of(r->file, "/frames/Q", dq, 3) != 3 || dims_of(r->file, "/frames/time", dt, 1) != 1 ||
         dims_of(r->file, "/frames/box", db, 2) != 2 || dc[0] != dv[0] || dt[0] != dv[0] ||
-        dq[0] != dv[0] || dq[1] != dc[1] || db[0] != dv[0] ||
+        dq[0] != dv[0] || dq[1] != dc[1] || dq[2] != 2 || db[0] != dv[0] || db[1] != 3 ||
         dc[2] != MESH_KMAX || dv[2] != 2) {
         snprintf(err, (size_t)errlen, "%s: not a vmsim trajectory (missing or malformed /frames)",
+                 path);
+        traj_reader_close(r);
+        return NULL;
+    }
+    /* sizes are checked before they are narrowed to int */
+    if (dc[1] < 1 || dc[1] > READ_N_MAX || dv[1] < 3 || dv[1] > READ_V_MAX ||
+        dt[0] > (hsize_t)INT_MAX) {
+        snprintf(err, (size_t)errlen,
+                 "%s: /frames declares %llu frames, %llu cells and %llu vertices (at most %llu "
+                 "cells, %llu vertices)",
+                 path, (unsigned long long)dt[0], (unsigned long long)dc[1],
+                 (unsigned long long)dv[1], READ_N_MAX, READ_V_MAX);
+        traj_reader_close(r);
+        return NULL;
+    }
+    /* the T1 counts are optional, but when present they cover every frame */
+    if (H5Lexists(r->file, "/frames/t1_count", H5P_DEFAULT) > 0 &&
+        (dims_of(r->file, "/frames/t1_count", d1, 1) != 1 || d1[0] != dt[0])) {
+        snprintf(err, (size_t)errlen, "%s: /frames/t1_count does not have one row per frame",
                  path);
         traj_reader_close(r);
         return NULL;
@@ -304,11 +331,30 @@ traj_reader_t *traj_open(const char *path, char *err, int errlen)
     r->cellbuf = malloc(sizeof(int) * (size_t)r->N * MESH_KMAX);
     r->vbuf = malloc(sizeof(double) * 2 * (size_t)r->V);
     r->qbuf = malloc(sizeof(double) * 2 * (size_t)r->N);
-    if (!r->cellbuf || !r->vbuf || !r->qbuf) {
+    double *times = malloc(sizeof(double) * ((size_t)r->F + 1));
+    if (!r->cellbuf || !r->vbuf || !r->qbuf || !times) {
         snprintf(err, (size_t)errlen, "out of memory");
+        free(times);
         traj_reader_close(r);
         return NULL;
     }
+    /* frame times: finite and increasing, so "the last frame" means something */
+    char e2[128];
+    if (r->F > 0 && traj_read_times(r, times, e2, sizeof e2) != 0) {
+        snprintf(err, (size_t)errlen, "%s: %s", path, e2);
+        free(times);
+        traj_reader_close(r);
+        return NULL;
+    }
+    for (int k = 0; k < r->F; k++)
+        if (!isfinite(times[k]) || (k > 0 && !(times[k] > times[k - 1]))) {
+            snprintf(err, (size_t)errlen,
+                     "%s: /frames/time is not finite and increasing at frame %d", path, k);
+            free(times);
+            traj_reader_close(r);
+            return NULL;
+        }
+    free(times);
     return r;
 }
 
@@ -343,6 +389,55 @@ static int read_rec(hid_t file, const char *name, hid_t memt, int rank, hsize_t 
     return e < 0 ? -1 : 0;
 }
 
+/* What a frame must be to be a tissue (after its topology has been checked
+ * by mesh_build_vertex_view): some cell not extruded, every vertex of a
+ * cell and every Q finite, every cell CCW with positive area, and the areas
+ * tiling the box.  Twisted (self-intersecting) cells are not refused here:
+ * the dynamics can make them (mesh_simple.h finds them). */
+static int check_geometry(const mesh_t *m, const double *Qxx, const double *Qxy, char *err,
+                          int errlen)
+{
+    int alive = 0;
+    for (int c = 0; c < m->N; c++) alive += m->nv[c] > 0;
+    if (alive == 0) {
+        snprintf(err, (size_t)errlen, "every cell is extruded (no tissue)");
+        return -1;
+    }
+    for (int v = 0; v < m->V; v++)
+        if (m->vn[3 * v] >= 0 && (!isfinite(m->x[v]) || !isfinite(m->y[v]) ||
+                                  fabs(m->x[v]) > 1e12 || fabs(m->y[v]) > 1e12)) {
+            snprintf(err, (size_t)errlen, "vertex %d is not finite (%g, %g)", v, m->x[v], m->y[v]);
+            return -1;
+        }
+    if (Qxx)
+        for (int c = 0; c < m->N; c++)
+            if (!isfinite(Qxx[c]) || !isfinite(Qxy[c])) {
+                snprintf(err, (size_t)errlen, "Q of cell %d is not finite", c);
+                return -1;
+            }
+    double total = 0.0;
+    for (int c = 0; c < m->N; c++) {
+        if (m->nv[c] == 0) continue;
+        double a, per;
+        mesh_cell_area_perimeter(m, c, &a, &per);
+        if (!(a > 0.0)) {
+            snprintf(err, (size_t)errlen, "cell %d has area %g (clockwise, degenerate or tangled)",
+                     c, a);
+            return -1;
+        }
+        total += a;
+    }
+    double boxa = m->box.Lx * m->box.Ly;
+    if (!(fabs(total - boxa) <= 1e-6 * boxa)) {
+        snprintf(err, (size_t)errlen,
+                 "cell areas sum to %.10g, not the box area %.10g (cells overlap or the box is "
+                 "wrong)",
+                 total, boxa);
+        return -1;
+    }
+    return 0;
+}
+
 int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy,
                     double *time, long long *t1_count, char *err, int errlen)
 {
@@ -369,10 +464,26 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
         snprintf(err, (size_t)errlen, "cannot read frame %d", k);
         return TRAJ_EREAD;
     }
-    /* t1_count is optional for readers of foreign files */
-    if (read_rec(r->file, "/frames/t1_count", H5T_NATIVE_LLONG, 1, hk, 0, 0, &t1) < 0) t1 = 0;
-    if (!(box[0] > 0) || !(box[1] > 0)) {
-        snprintf(err, (size_t)errlen, "frame %d: bad box", k);
+    /* t1_count is optional for readers of foreign files (traj_open checked
+     * that, when present, it has a row for every frame) */
+    if (H5Lexists(r->file, "/frames/t1_count", H5P_DEFAULT) > 0) {
+        if (read_rec(r->file, "/frames/t1_count", H5T_NATIVE_LLONG, 1, hk, 0, 0, &t1) < 0) {
+            snprintf(err, (size_t)errlen, "cannot read frame %d of /frames/t1_count", k);
+            return TRAJ_EREAD;
+        }
+        if (t1 < 0) {
+            snprintf(err, (size_t)errlen, "frame %d: negative T1 count %lld", k, t1);
+            return TRAJ_EBADFRAME;
+        }
+    }
+    if (!isfinite(t)) {
+        snprintf(err, (size_t)errlen, "frame %d: time is not finite", k);
+        return TRAJ_EBADFRAME;
+    }
+    if (!(box[0] > 0) || !(box[1] > 0) || !isfinite(box[0]) || !isfinite(box[1]) ||
+        !isfinite(box[2]) || box[0] > 1e12 || box[1] > 1e12 || fabs(box[2]) > 1e12) {
+        snprintf(err, (size_t)errlen, "frame %d: bad box (Lx %g, Ly %g, gamma %g)", k, box[0],
+                 box[1], box[2]);
         return TRAJ_EBADFRAME;
     }
     m->box = box_make(box[0], box[1], box[2]);
@@ -397,7 +508,8 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
     if (time) *time = t;
     if (t1_count) *t1_count = t1;
     char e2[200];
-    if (mesh_build_vertex_view(m, e2, sizeof e2) != 0) {
+    if (mesh_build_vertex_view(m, e2, sizeof e2) != 0 ||
+        check_geometry(m, Qxx, Qxy, e2, sizeof e2) != 0) {
         snprintf(err, (size_t)errlen, "frame %d: %s", k, e2);
         return TRAJ_EBADFRAME;
     }
@@ -416,13 +528,28 @@ int traj_read_times(traj_reader_t *r, double *times, char *err, int errlen)
     return 0;
 }
 
+/* 1 when attribute a holds exactly one element (a scalar, or an array of
+ * one): reading anything larger into one value would overrun it. */
+static int attr_is_single(hid_t a)
+{
+    hid_t sp = H5Aget_space(a);
+    if (sp < 0) return 0;
+    H5S_class_t cl = H5Sget_simple_extent_type(sp);
+    hssize_t n = H5Sget_simple_extent_npoints(sp);
+    H5Sclose(sp);
+    return (cl == H5S_SCALAR || cl == H5S_SIMPLE) && n == 1;
+}
+
 int traj_attr_double(traj_reader_t *r, const char *name, double *v)
 {
     if (H5Aexists(r->file, name) <= 0) return -1;
     hid_t a = H5Aopen(r->file, name, H5P_DEFAULT);
     if (a < 0) return -1;
     hid_t t = H5Aget_type(a);
-    herr_t e = H5Tget_class(t) == H5T_STRING ? -1 : H5Aread(a, H5T_NATIVE_DOUBLE, v);
+    H5T_class_t tc = H5Tget_class(t);
+    herr_t e = (tc != H5T_INTEGER && tc != H5T_FLOAT) || !attr_is_single(a)
+                   ? -1
+                   : H5Aread(a, H5T_NATIVE_DOUBLE, v);
     H5Tclose(t);
     H5Aclose(a);
     return e < 0 ? -1 : 0;
@@ -435,7 +562,8 @@ int traj_attr_string(traj_reader_t *r, const char *name, char *buf, int buflen)
     if (a < 0) return -1;
     hid_t t = H5Aget_type(a);
     int rc = -1;
-    if (H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t)) {
+    if (H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t) && attr_is_single(a) &&
+        H5Tget_size(t) < (1u << 20)) {
         size_t n = H5Tget_size(t);
         char *tmp = malloc(n + 1);
         if (tmp && H5Aread(a, t, tmp) >= 0) {
@@ -477,4 +605,94 @@ int traj_read_series(traj_reader_t *r, const char *name, double *buf, char *err,
         return -1;
     }
     return 0;
+}
+
+/* ---- continuing a file ---- */
+
+/* Open dataset name of an existing file when its shape is [n, d1, d2]
+ * (rank as given, n free); *n receives its length.  -1 otherwise. */
+static hid_t open_ext(hid_t file, const char *name, int rank, hsize_t d1, hsize_t d2, hsize_t *n)
+{
+    hsize_t dims[3];
+    if (H5Lexists(file, name, H5P_DEFAULT) <= 0 || dims_of(file, name, dims, 3) != rank ||
+        (rank > 1 && dims[1] != d1) || (rank > 2 && dims[2] != d2))
+        return -1;
+    *n = dims[0];
+    return H5Dopen2(file, name, H5P_DEFAULT);
+}
+
+traj_writer_t *traj_reopen(const char *path, int N, int V, int nseries,
+                           const char *const *series_names, char *err, int errlen)
+{
+    quiet_hdf5();
+    if (nseries > MAX_SERIES) {
+        snprintf(err, (size_t)errlen, "too many series columns");
+        return NULL;
+    }
+    traj_writer_t *w = calloc(1, sizeof *w);
+    if (!w) goto oom;
+    w->N = N;
+    w->V = V;
+    w->file = w->d_time = w->d_box = w->d_vert = w->d_cells = w->d_Q = w->d_t1 = -1;
+    w->cellbuf = malloc(sizeof(int) * (size_t)N * MESH_KMAX);
+    w->vbuf = malloc(sizeof(double) * 2 * (size_t)V);
+    w->qbuf = malloc(sizeof(double) * 2 * (size_t)N);
+    if (!w->cellbuf || !w->vbuf || !w->qbuf) goto oom;
+    w->nseries = nseries;
+    for (int i = 0; i < nseries; i++) w->d_series[i] = -1;
+    w->file = H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT);
+    int bad = w->file < 0;
+    hsize_t n[6] = {0}, rows = 0;
+    if (!bad) {
+        w->d_time = open_ext(w->file, "/frames/time", 1, 0, 0, &n[0]);
+        w->d_box = open_ext(w->file, "/frames/box", 2, 3, 0, &n[1]);
+        w->d_vert = open_ext(w->file, "/frames/vertices", 3, (hsize_t)V, 2, &n[2]);
+        w->d_cells = open_ext(w->file, "/frames/cell_vertices", 3, (hsize_t)N, MESH_KMAX, &n[3]);
+        w->d_Q = open_ext(w->file, "/frames/Q", 3, (hsize_t)N, 2, &n[4]);
+        w->d_t1 = open_ext(w->file, "/frames/t1_count", 1, 0, 0, &n[5]);
+        bad = w->d_time < 0 || w->d_box < 0 || w->d_vert < 0 || w->d_cells < 0 || w->d_Q < 0 ||
+              w->d_t1 < 0;
+        for (int i = 1; i < 6; i++) bad |= n[i] != n[0];
+        for (int i = 0; i < nseries && !bad; i++) {
+            char name[128];
+            hsize_t r;
+            snprintf(name, sizeof name, "/series/%s", series_names[i]);
+            w->d_series[i] = open_ext(w->file, name, 1, 0, 0, &r);
+            bad = w->d_series[i] < 0 || (i > 0 && r != rows);
+            rows = r;
+        }
+    }
+    if (bad) {
+        snprintf(err, (size_t)errlen, "%s: cannot be continued (not a complete vmsim trajectory "
+                 "of %d cells)", path, N);
+        traj_close(w, err, 0);
+        return NULL;
+    }
+    w->nframes = n[0];
+    w->nrows = rows;
+    return w;
+oom:
+    snprintf(err, (size_t)errlen, "out of memory");
+    if (w) {
+        free(w->cellbuf);
+        free(w->vbuf);
+        free(w->qbuf);
+        free(w);
+    }
+    return NULL;
+}
+
+long traj_nframes_written(const traj_writer_t *w) { return (long)w->nframes; }
+long traj_nrows_written(const traj_writer_t *w) { return (long)w->nrows; }
+
+int traj_set_attr_string(traj_writer_t *w, const char *name, const char *value)
+{
+    if (H5Aexists(w->file, name) > 0 && H5Adelete(w->file, name) < 0) return -1;
+    return attr_string(w->file, name, value);
+}
+
+int traj_set_attr_long(traj_writer_t *w, const char *name, long long value)
+{
+    if (H5Aexists(w->file, name) > 0 && H5Adelete(w->file, name) < 0) return -1;
+    return attr_long(w->file, name, value);
 }

@@ -43,7 +43,11 @@ int traj_write_series(traj_writer_t *w, const double *row, char *err, int errlen
 /* Flush and close; returns 0 or -1 with err.  w is freed either way. */
 int traj_close(traj_writer_t *w, char *err, int errlen);
 
-/* Reading. */
+/* Reading.  traj_open refuses (NULL with err) a file whose /frames are
+ * missing or of the wrong rank or shape, that declares more than 10^7
+ * cells (sizes are checked before they are narrowed to int), whose
+ * /frames/t1_count (optional) does not have one row per frame, or whose
+ * frame times are not finite and strictly increasing. */
 traj_reader_t *traj_open(const char *path, char *err, int errlen);
 void traj_reader_close(traj_reader_t *r);
 int traj_nframes(const traj_reader_t *r);
@@ -52,18 +56,36 @@ int traj_nvertices(const traj_reader_t *r);
 /* Frame k (negative: from the end, -1 the last) into a mesh allocated by
  * the caller with traj_ncells/traj_nvertices; rebuilds the vertex view.
  * Qxx, Qxy may be NULL.  0; TRAJ_EREAD when the file cannot be read;
- * TRAJ_EBADFRAME when what it holds is not a valid tissue (no such frame,
- * wrong size, bad box, cell lists that do not tessellate); err says which. */
+ * TRAJ_EBADFRAME when what it holds is not a valid tissue, err says which:
+ * no such frame, wrong size, a box not finite and positive, cell lists that
+ * do not tessellate, every cell extruded, a vertex of a cell or a Q not
+ * finite, a cell not CCW with positive area, areas not summing to the box
+ * area (relative 1e-6).  Self-intersecting cells of positive area pass
+ * (mesh_simple.h finds them). */
 enum { TRAJ_EREAD = -1, TRAJ_EBADFRAME = -2 };
 int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy,
                     double *time, long long *t1_count, char *err, int errlen);
 /* All frame times [nframes] (caller's buffer). */
 int traj_read_times(traj_reader_t *r, double *times, char *err, int errlen);
-/* A root attribute: numeric (0 on success) or string. */
+/* A root attribute: numeric (0 on success) or string; -1 when absent, of
+ * another type, or not a single value (an array). */
 int traj_attr_double(traj_reader_t *r, const char *name, double *v);
 int traj_attr_string(traj_reader_t *r, const char *name, char *buf, int buflen);
 /* Length of /series/<name> (or -1 when absent) and its values. */
 long traj_series_length(traj_reader_t *r, const char *name);
 int traj_read_series(traj_reader_t *r, const char *name, double *buf, char *err, int errlen);
+
+/* Continuing a file (checkpoints, vmsim.c).  traj_reopen opens a file
+ * made by traj_create and closed cleanly, for appending frames and series
+ * rows after the ones it holds; NULL with err when its layout is not that
+ * of traj_create with these sizes and series.  traj_nframes_written and
+ * traj_nrows_written count what the file holds. */
+traj_writer_t *traj_reopen(const char *path, int N, int V, int nseries,
+                           const char *const *series_names, char *err, int errlen);
+long traj_nframes_written(const traj_writer_t *w);
+long traj_nrows_written(const traj_writer_t *w);
+/* Set a root attribute of the file being written (replacing it). */
+int traj_set_attr_string(traj_writer_t *w, const char *name, const char *value);
+int traj_set_attr_long(traj_writer_t *w, const char *name, long long value);
 
 #endif

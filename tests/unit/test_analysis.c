@@ -530,7 +530,9 @@ static void corrupt_frames_fail_cleanly(void)
         frames_close(f);
         remove(p);
     }
-    CHECK(refused > 10 && ok > 5, "fuzz: %d analysed, %d refused", ok, refused);
+    /* most damage breaks the tiling, which the reader refuses (trajio.h);
+     * large finite Q and harmless list damage still load and are analysed */
+    CHECK(refused > 10 && ok > 2, "fuzz: %d analysed, %d refused", ok, refused);
     gsl_rng_free(r);
 }
 
