@@ -62,10 +62,18 @@ $VMSIM init=$T/relaxed.h5 t_end=0.1 out=$T/nodir/x.h5 quiet=1 2>$T/err; rc=$?
 [ $rc -eq 2 ] && grep -q "^vmsim: out" $T/err && [ ! -e $T/nodir/x.h5 ] && pass bad_unwritable_out ||
     fail bad_unwritable_out "rc=$rc $(cat $T/err)"
 
-# an injected NaN: exit 3 naming step and cell, nothing at out
-$VMSIM init=$T/relaxed.h5 t_end=1 inject_nan_step=7 out=$T/nan.h5 quiet=1 2>$T/err; rc=$?
+# an injected NaN (a testing hook, not a key): exit 3 naming step and cell,
+# nothing at out, the frames before it kept as nan.failed.h5, marked failed
+VMSIM_INJECT_NAN_STEP=7 $VMSIM init=$T/relaxed.h5 t_end=1 frame_every=0.1 out=$T/nan.h5 quiet=1 2>$T/err; rc=$?
 if [ $rc -eq 3 ] && grep -q "step 7" $T/err && grep -q "cell" $T/err && [ ! -e $T/nan.h5 ] &&
     [ ! -e $T/nan.h5.tmp ]; then pass nan_exits_3; else fail nan_exits_3 "rc=$rc $(cat $T/err)"; fi
+h5dump -a /failed $T/nan.failed.h5 2>/dev/null | grep -q "(0): 1" &&
+    h5dump -a /failure $T/nan.failed.h5 2>/dev/null | grep -q "step 7" &&
+    h5dump -d /frames/time $T/nan.failed.h5 2>/dev/null | grep -q "(0): 0, 0.1$" &&
+    grep -q "nan.failed.h5" $T/err && pass nan_keeps_failed_trajectory ||
+    fail nan_keeps_failed_trajectory "no marked nan.failed.h5 with the frame before step 7"
+$VMSIM --help | grep -q inject && fail hook_not_in_help "inject_nan_step in --help" || pass hook_not_in_help
+bad hook_not_a_key inject_nan_step inject_nan_step=7
 
 # the schema: every dataset of DESIGN.md, with the right shapes
 $VMSIM init=$T/relaxed.h5 alpha=-1.5 beta=-1.5 t_end=2 frame_every=0.5 out=$T/a.h5 quiet=1
