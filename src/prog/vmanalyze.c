@@ -15,6 +15,7 @@
  * this file parses keys, runs the library over the frames and prints. */
 #define _POSIX_C_SOURCE 200809L /* isatty, for the progress line */
 #include "analysis.h"
+#include "mesh_simple.h"
 
 #include <errno.h>
 #include <math.h>
@@ -510,6 +511,12 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
     if (!(rmax >= dr) || rmax > half * (1 + 1e-12)) {
         snprintf(err, (size_t)errlen, "rmax: %g must lie between dr = %g and half the box (%g)",
                  rmax, dr, half);
+        rc = AN_EINPUT;
+        goto done;
+    }
+    if (rmax / dr > 1e6) { /* the histograms: refused by name, not as "out of memory" */
+        snprintf(err, (size_t)errlen, "dr: %g gives %.3g bins up to rmax = %g; at most 1e6", dr,
+                 rmax / dr, rmax);
         rc = AN_EINPUT;
         goto done;
     }
@@ -1027,6 +1034,39 @@ static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
     return AN_OK;
 }
 
+/* ---- check: twisted cells in every frame --------------------------- */
+
+static const key_t_ check_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {NULL, NULL, NULL},
+};
+
+static int run_check(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    long total = 0;
+    int frames_bad = 0;
+    print_command(a, f, out);
+    fprintf(out, "# every frame is a valid tissue (trajio.h); twisted = cells whose boundary "
+                 "crosses itself (mesh_simple.h)\n");
+    fprintf(out, "frame\ttime\tcells\ttwisted\tfirst_twisted\n");
+    for (int k = k0; k <= k1; k++) {
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        int first, n = mesh_count_twisted(f->m, &first);
+        total += n;
+        frames_bad += n > 0;
+        fprintf(out, "%d\t%.10g\t%d\t%d\t%d\n", k, f->t, f->alive, n, first);
+    }
+    fprintf(out, "# total: %ld twisted cells in %d of %d frames\n", total, frames_bad,
+            k1 - k0 + 1);
+done:
+    frames_close(f);
+    return rc;
+}
+
 /* ---- table of commands, help, main ---------------------------------- */
 
 static const cmd_t commands[] = {
@@ -1115,6 +1155,13 @@ static const cmd_t commands[] = {
      "Extruded cells (T2) are skipped: no polygon, no centroid row.  vx, vy, speed\n"
      "are NaN for a cell extruded before the next frame.",
      run_snapshot},
+    {"check", "scan every frame: a valid tissue, and its twisted (self-intersecting) cells",
+     check_keys, "frame time cells twisted first_twisted (-1: none)",
+     "Each frame is read as every command reads it (refused with exit 2 when it is\n"
+     "not a tessellation of the box, trajio.h); then each cell's polygon, laid out\n"
+     "by minimum-image edges, is tested for two non-adjacent edges that meet.  A\n"
+     "last comment line gives the total.",
+     run_check},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
      "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"

@@ -10,6 +10,7 @@
  * stderr naming the key), 3 when the root finder fails (the message names
  * ab); nothing is printed to stdout before the whole table is solved. */
 #include "meanfield.h"
+#include "params.h"
 
 #include <errno.h>
 #include <math.h>
@@ -94,7 +95,18 @@ int main(int argc, char **argv)
         for (k = 0; k < K_COUNT; k++)
             if (strlen(keys[k].key) == klen && strncmp(keys[k].key, argv[a], klen) == 0) break;
         if (k == K_COUNT) {
-            fprintf(stderr, "vmmeanfield: %.*s: unknown key (see --help)\n", (int)klen, argv[a]);
+            const char *names[K_COUNT + 1], *near;
+            char key[64];
+            for (k = 0; k < K_COUNT; k++) names[k] = keys[k].key;
+            names[K_COUNT] = NULL;
+            snprintf(key, sizeof key, "%.*s", (int)(klen < 63 ? klen : 63), argv[a]);
+            near = params_closest(key, names);
+            if (near)
+                fprintf(stderr, "vmmeanfield: %.*s: unknown key, did you mean %s? (see --help)\n",
+                        (int)klen, argv[a], near);
+            else
+                fprintf(stderr, "vmmeanfield: %.*s: unknown key (see --help)\n", (int)klen,
+                        argv[a]);
             return 2;
         }
         if (parse_double(eq + 1, &val[k]) != 0) {
@@ -104,6 +116,15 @@ int main(int argc, char **argv)
         }
     }
 
+    {
+        int d1, d2;
+        if (params_find_duplicate(argc - 1, argv + 1, &d1, &d2)) {
+            fprintf(stderr, "vmmeanfield: %.*s: given twice ('%s' and '%s'); give it once\n",
+                    (int)(strchr(argv[d1 + 1], '=') - argv[d1 + 1]), argv[d1 + 1], argv[d1 + 1],
+                    argv[d2 + 1]);
+            return 2;
+        }
+    }
     if (val[K_ABMIN] < 0.0) {
         fprintf(stderr, "vmmeanfield: ab_min: must be >= 0 (alpha = beta = -sqrt(ab))\n");
         return 2;

@@ -13,6 +13,8 @@
  * Exit 0 when the files agree, 1 when they differ (the first differences and
  * each column's largest deviation are printed to stdout), 2 on bad
  * arguments or an unreadable file (one line on stderr). */
+#include "params.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -199,7 +201,26 @@ int main(int argc, char **argv)
             }
             ntol++;
         } else {
-            fprintf(stderr, "vmtsvcmp: argument '%s': unknown key (see --help)\n", argv[a]);
+            static const char *const names[] = {"ref", "new", "tol", NULL};
+            char key[64];
+            const char *eq = strchr(argv[a], '='), *near;
+            size_t kl = eq ? (size_t)(eq - argv[a]) : strlen(argv[a]);
+            snprintf(key, sizeof key, "%.*s", (int)(kl < 63 ? kl : 63), argv[a]);
+            near = params_closest(key, names);
+            if (near)
+                fprintf(stderr, "vmtsvcmp: argument '%s': unknown key, did you mean %s? (see --help)\n",
+                        argv[a], near);
+            else
+                fprintf(stderr, "vmtsvcmp: argument '%s': unknown key (see --help)\n", argv[a]);
+            return 2;
+        }
+    }
+    {
+        int d1, d2;
+        if (params_find_duplicate(argc - 1, argv + 1, &d1, &d2)) {
+            fprintf(stderr, "vmtsvcmp: %.*s: given twice ('%s' and '%s'); give it once\n",
+                    (int)(strchr(argv[d1 + 1], '=') - argv[d1 + 1]), argv[d1 + 1], argv[d1 + 1],
+                    argv[d2 + 1]);
             return 2;
         }
     }
@@ -226,6 +247,8 @@ int main(int argc, char **argv)
     ncol = split_tabs(R.line[0], hr, MAX_COLS);
     if (ncol < 0) {
         fprintf(stderr, "vmtsvcmp: ref: more than %d columns\n", MAX_COLS);
+        free_lines(&R);
+        free_lines(&Nw);
         return 2;
     }
     if (Nw.n == 0 || split_tabs(Nw.line[0], hn, MAX_COLS) != ncol) {
