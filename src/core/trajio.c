@@ -555,6 +555,11 @@ int traj_attr_double(traj_reader_t *r, const char *name, double *v)
     return e < 0 ? -1 : 0;
 }
 
+int traj_attr_exists(traj_reader_t *r, const char *name)
+{
+    return H5Aexists(r->file, name) > 0;
+}
+
 int traj_attr_string(traj_reader_t *r, const char *name, char *buf, int buflen)
 {
     if (H5Aexists(r->file, name) <= 0) return -1;

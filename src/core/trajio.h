@@ -71,6 +71,8 @@ int traj_read_times(traj_reader_t *r, double *times, char *err, int errlen);
  * another type, or not a single value (an array). */
 int traj_attr_double(traj_reader_t *r, const char *name, double *v);
 int traj_attr_string(traj_reader_t *r, const char *name, char *buf, int buflen);
+/* 1 when the root attribute exists (whatever it holds). */
+int traj_attr_exists(traj_reader_t *r, const char *name);
 /* Length of /series/<name> (or -1 when absent) and its values. */
 long traj_series_length(traj_reader_t *r, const char *name);
 int traj_read_series(traj_reader_t *r, const char *name, double *buf, char *err, int errlen);

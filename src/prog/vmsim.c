@@ -245,6 +245,12 @@ static int inherit_params(params_t *p, traj_reader_t *r, const char *path, int a
         if (!inherited(q->key)) continue;
         char val[PARAMS_PATH_MAX], mine[PARAMS_PATH_MAX];
         if (stored_value(r, q, val, sizeof val) != 0) {
+            if (traj_attr_exists(r, q->key) && !params_given(argc, argv, q->key)) {
+                snprintf(err, (size_t)errlen,
+                         "init: %s: attribute %s is not a single value of the right type", path,
+                         q->key);
+                return -1;
+            }
             if (!params_given(argc, argv, q->key) && !quiet)
                 fprintf(stderr, "vmsim: init: %s has no attribute %s; using %s\n", path, q->key,
                         q->def[0] ? q->def : "''");

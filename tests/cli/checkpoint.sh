@@ -43,14 +43,25 @@ else
 fi
 echo "  checkpoint.sh: $kills kills with SIGKILL, $resumed resumes, run of $dur_ms ms"
 
+# Start "vmsim ARGS" and send signal SIG part way through; when the machine
+# was faster than expected and the run ended first, try again earlier.
+interrupt() {
+    local sig=$1 out=$2; shift 2
+    local frac
+    for frac in 0.4 0.2 0.1 0.05; do
+        rm -f "$out" "$out.ckpt"
+        $VMSIM "$@" out="$out" 2>$T/s.err &
+        local pid=$!
+        sleep "$(awk -v d=$dur_ms -v f=$frac 'BEGIN { printf "%.3f", f * d / 1000 }')"
+        kill -$sig $pid 2>/dev/null
+        wait $pid; rc=$?
+        [ $rc -ne 0 ] && return
+    done
+}
+
 # SIGTERM and SIGINT: exit 4 with a checkpoint, rerun resumes
 for sig in TERM INT; do
-    rm -f $T/s.h5 $T/s.h5.ckpt
-    $VMSIM $ARGS out=$T/s.h5 2>$T/s.err &
-    pid=$!
-    sleep "$(awk -v d=$dur_ms 'BEGIN { printf "%.3f", 0.5 * d / 1000 }')"
-    kill -$sig $pid
-    wait $pid; rc=$?
+    interrupt $sig $T/s.h5 $ARGS
     if [ $rc -eq 4 ] && [ -f $T/s.h5.ckpt ] && [ ! -e $T/s.h5 ] && grep -q "rerun the same command" $T/s.err; then
         $VMSIM $ARGS out=$T/s.h5 2>$T/s.err; rc2=$?
         [ $rc2 -eq 0 ] && same $T/ref.h5 $T/s.h5 && [ ! -e $T/s.h5.ckpt ] && pass "sig${sig}_exit4_resumes_bit_identical" ||
@@ -63,22 +74,15 @@ for sig in TERM INT; do
 done
 
 # a checkpoint of another command is not resumed (and the run is right)
-rm -f $T/o.h5 $T/o.h5.ckpt
-$VMSIM $ARGS out=$T/o.h5 2>/dev/null &
-pid=$!
-sleep "$(awk -v d=$dur_ms 'BEGIN { printf "%.3f", 0.5 * d / 1000 }')"
-kill -TERM $pid; wait $pid
-$VMSIM ${ARGS/alpha=-1.6/alpha=-1.5} out=$T/o.h5 2>$T/o.err; rc=$?
+interrupt TERM $T/o.h5 $ARGS
+$VMSIM ${ARGS/alpha=-1.6/alpha=-1.5} out=$T/o.h5 2>$T/o.err; rc2=$?
 $VMSIM ${ARGS/alpha=-1.6/alpha=-1.5} out=$T/o_ref.h5 2>/dev/null
-[ $rc -eq 0 ] && grep -q "not a checkpoint of this command (parameter differs: alpha)" $T/o.err &&
+[ $rc -eq 4 ] && [ $rc2 -eq 0 ] && grep -q "not a checkpoint of this command (parameter differs: alpha)" $T/o.err &&
     same $T/o.h5 $T/o_ref.h5 && pass other_command_starts_afresh ||
-    fail other_command_starts_afresh "rc=$rc $(cat $T/o.err)"
+    fail other_command_starts_afresh "rc=$rc rc2=$rc2 $(cat $T/o.err)"
 
 # checkpoint_every=0: no periodic checkpoint, but SIGTERM still writes one
-$VMSIM ${ARGS/checkpoint_every=10/checkpoint_every=0} out=$T/z.h5 2>/dev/null &
-pid=$!
-sleep "$(awk -v d=$dur_ms 'BEGIN { printf "%.3f", 0.5 * d / 1000 }')"
-kill -TERM $pid; wait $pid; rc=$?
+interrupt TERM $T/z.h5 ${ARGS/checkpoint_every=10/checkpoint_every=0}
 $VMSIM ${ARGS/checkpoint_every=10/checkpoint_every=0} out=$T/z.h5 2>/dev/null; rc2=$?
 [ $rc -eq 4 ] && [ $rc2 -eq 0 ] && same $T/ref.h5 $T/z.h5 && pass no_periodic_checkpoint_still_resumes ||
     fail no_periodic_checkpoint_still_resumes "rc=$rc rc2=$rc2"
