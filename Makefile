@@ -4,6 +4,7 @@
 #   make check      unit tests, physics checks, CLI tests, figure regression gate
 #   make check SAN=1   the same under AddressSanitizer + UBSan (build/san/)
 #   make bench      speed of the step loop (microseconds per step)
+#   make fuzz       the fuzzer on the sanitizer build, FUZZ_BUDGET=5000 inputs
 #   make figN       one figure of the paper (recipes/figN.mk); make figures: all
 #
 # Figure targets take SCALE=paper (default) or SCALE=quick.
@@ -45,7 +46,7 @@ PROGS := $(patsubst src/prog/%.c,$(BIN)/%,$(wildcard src/prog/*.c))
 PROG_OBJ := $(patsubst src/prog/%.c,$(BUILD)/prog/%.o,$(wildcard src/prog/*.c))
 TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
 
-.PHONY: all check bench clean figures paper update-reference
+.PHONY: all check bench clean figures paper update-reference fuzz
 .DEFAULT_GOAL := all
 all: $(PROGS) $(PROG_OBJ)
 
@@ -71,6 +72,12 @@ $(BUILD)/tests/%: tests/unit/%.c $(LIBS)
 # "N passed, N failed".  CHECK_FIGURES=0 skips the figure regression gate.
 check: $(PROGS) $(TESTS)
 	@BIN=$(BIN) BUILD=$(BUILD) SAN=$(SAN) tests/run.sh
+
+# The fuzzer (tests/unit/test_fuzz.c) on the sanitizer build, long budget.
+FUZZ_BUDGET ?= 5000
+fuzz:
+	@$(MAKE) --no-print-directory SAN=1 all build/san/tests/test_fuzz
+	@BIN=build/san/bin FUZZ_BUDGET=$(FUZZ_BUDGET) build/san/tests/test_fuzz
 
 bench: $(PROGS)
 	@tests/bench.sh $(BIN)
