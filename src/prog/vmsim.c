@@ -361,7 +361,7 @@ static int try_resume(run_t *r, const params_t *p, long *k0, long long *t1_start
         return 0;
     }
     if (copy_file(r->ckpt, tmp_path) != 0 || ckpt_remove_group(tmp_path) != 0) {
-        snprintf(err, (size_t)errlen, "cannot copy %s to %s", r->ckpt, tmp_path);
+        snprintf(err, (size_t)errlen, "cannot copy %.1000s to %.1000s", r->ckpt, tmp_path);
         return -1;
     }
     ckpt_info_t info;
@@ -527,6 +527,10 @@ int main(int argc, char **argv)
     long long t1_start = t1_0;
     int resumed = try_resume(&r, &p, &k0, &t1_start, p.quiet, err, sizeof err);
     if (resumed < 0) return finish(&r, VMSIM_EXIT_FAIL, err);
+    if (resumed) { /* the checkpoint's state replaces the init file's frame */
+        mesh_free(r.m);
+        r.m = NULL;
+    }
     int tty = isatty(2) && !p.quiet;
     double wall0 = now_s();
     if (!resumed) {

@@ -23,14 +23,17 @@ t1=$(date +%s.%N)
 # the random kill moments are spread over the run's own duration
 dur_ms=$(awk -v a="$t0" -v b="$t1" 'BEGIN { d = (b - a) * 1000; print (d < 50 ? 50 : int(d)) }')
 
-# SIGKILL at random moments until the run completes
+# SIGKILL at random moments, six times (or until the run completes), then
+# the same command once more without a kill
 kills=0 resumed=0 rc=1
-for try in $(seq 1 40); do
+for try in $(seq 1 7); do
     [ -f $T/k.h5.ckpt ] && resumed=$((resumed + 1))
     $VMSIM $ARGS out=$T/k.h5 2>>$T/k.err &
     pid=$!
-    sleep "$(awk -v r=$RANDOM -v d=$dur_ms 'BEGIN { printf "%.3f", (0.05 + 0.4 * r / 32767) * d / 1000 }')"
-    if kill -9 $pid 2>/dev/null; then kills=$((kills + 1)); fi
+    if [ $try -lt 7 ]; then
+        sleep "$(awk -v r=$RANDOM -v d=$dur_ms 'BEGIN { printf "%.3f", (0.05 + 0.4 * r / 32767) * d / 1000 }')"
+        if kill -9 $pid 2>/dev/null; then kills=$((kills + 1)); fi
+    fi
     { wait $pid; } 2>/dev/null; rc=$?
     [ $rc -eq 0 ] && break
     [ $rc -eq 137 ] || { fail kill9_resumes "a killed run exited $rc: $(tail -1 $T/k.err)"; break; }

@@ -83,7 +83,10 @@ expect typo_vmtsvcmp 2 "did you mean ref" $BIN/vmtsvcmp reff=$T/t.tsv new=$T/t.t
 
 # 11: more than 256 columns: exit 2 and everything freed (valgrind)
 awk 'BEGIN { for (i = 1; i <= 300; i++) printf "c%d%s", i, i < 300 ? "\t" : "\n"; print "1" }' >$T/wide.tsv
-if command -v valgrind >/dev/null; then
+if [ "${SAN:-}" = 1 ]; then  # LeakSanitizer watches this build itself
+    $BIN/vmtsvcmp ref=$T/wide.tsv new=$T/wide.tsv >/dev/null 2>$T/vg; rc=$?
+    [ $rc -eq 2 ] && pass wide_tsv_no_leak || fail wide_tsv_no_leak "exit $rc: $(head -5 $T/vg)"
+elif command -v valgrind >/dev/null; then
     valgrind -q --leak-check=full --errors-for-leak-kinds=definite,indirect --error-exitcode=9 \
         $BIN/vmtsvcmp ref=$T/wide.tsv new=$T/wide.tsv >/dev/null 2>$T/vg; rc=$?
     [ $rc -eq 2 ] && pass wide_tsv_no_leak || fail wide_tsv_no_leak "exit $rc: $(head -5 $T/vg)"

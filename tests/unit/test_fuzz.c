@@ -16,8 +16,8 @@
  * Q, wrong shapes, missing frame datasets, a truncated file).
  *
  * Environment: BIN (programs, default bin), FUZZ_BUDGET (inputs, default
- * 300: about 15 s on 2 cores, each input being a process start), FUZZ_SEED
- * (default 1).  Under `make check SAN=1` the programs are
+ * 300, about 15 s on 2 cores, each input being a process start; 150 under
+ * SAN=1), FUZZ_SEED (default 1).  Under `make check SAN=1` the programs are
  * the sanitizer build; `make fuzz` runs a long budget there. */
 #define _POSIX_C_SOURCE 200809L
 
@@ -294,7 +294,10 @@ static void fuzz(void)
 {
     const char *b = getenv("BIN");
     if (b && b[0]) bin = b;
-    long budget = getenv("FUZZ_BUDGET") ? atol(getenv("FUZZ_BUDGET")) : 300;
+    /* the sanitizer build starts each program several times slower */
+    const char *san = getenv("SAN");
+    long budget = getenv("FUZZ_BUDGET") ? atol(getenv("FUZZ_BUDGET"))
+                  : san && !strcmp(san, "1") ? 150 : 300;
     unsigned long long seed = getenv("FUZZ_SEED") ? strtoull(getenv("FUZZ_SEED"), NULL, 10) : 1;
     rs ^= seed * 0x9E3779B97F4A7C15ULL;
     if (!rs) rs = 1;
