@@ -42,6 +42,7 @@ static const char *bin = "bin";
 static char dir[512], base[600], work[600], scratch[600];
 static double base_tlast;
 static unsigned long long rs = 88172645463325252ULL;
+static char last_mutation[160] = "none";  /* what mutate() did, for the report */
 
 static unsigned long long rnd(void)
 {
@@ -84,8 +85,8 @@ static int mut_poke(hid_t f, int set, double v)
     hid_t fs = H5Dget_space(d);
     H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, cnt, NULL);
     hid_t ms = H5Screate_simple(r, cnt, NULL);
+    long long iv = isfinite(v) ? (long long)fmax(fmin(v, 4e18), -4e18) : -7;
     if (set == 3 || set == 5) {
-        long long iv = isfinite(v) ? (long long)fmax(fmin(v, 4e18), -4e18) : -7;
         H5Dwrite(d, H5T_NATIVE_LLONG, ms, fs, H5P_DEFAULT, &iv);
     } else {
         H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, &v);
@@ -96,7 +97,7 @@ static int mut_poke(hid_t f, int set, double v)
     /* non-finite positions, box, time or Q: no valid file has them */
     if (!isfinite(v) && set != 3 && set != 5) return 1;
     if (set == 1 && start[1] < 2 && !(v > 0)) return 1;   /* Lx or Ly not positive */
-    if (set == 5 && v < 0) return 1;                       /* a negative T1 count */
+    if (set == 5 && iv < 0) return 1;                      /* a negative T1 count */
     return 0;
 }
 
@@ -187,6 +188,7 @@ static int mutate(void)
 {
     copy(base, work);
     int what = rndi(10);
+    snprintf(last_mutation, sizeof last_mutation, "kind %d", what);
     if (what == 9) { /* truncated */
         struct stat st;
         stat(work, &st);
@@ -201,13 +203,19 @@ static int mutate(void)
         double v = specials[rndi(12)];
         if (rndi(3) == 0) v = (double)rndi(60) - 10.0 + (double)rndi(1000) / 1000.0;
         invalid = mut_poke(f, set, v);
+        snprintf(last_mutation, sizeof last_mutation, "%s element := %g", frame_sets[set], v);
     } else if (what < 6) {
         invalid = mut_reshape(f, set);
+        snprintf(last_mutation, sizeof last_mutation, "%s reshaped", frame_sets[set]);
         if (set == 5) invalid = 0;  /* the optional T1 counts: shape errors are bad for some */
     } else if (what < 8) {
-        mut_attr(f, attrs[rndi(NATTRS)]);
+        const char *an = attrs[rndi(NATTRS)];
+        mut_attr(f, an);
+        snprintf(last_mutation, sizeof last_mutation, "attribute %s", an);
     } else {
-        H5Ldelete(f, rndi(4) ? frame_sets[set] : "/frames", H5P_DEFAULT);
+        const char *gone = rndi(4) ? frame_sets[set] : "/frames";
+        H5Ldelete(f, gone, H5P_DEFAULT);
+        snprintf(last_mutation, sizeof last_mutation, "%s deleted", gone);
         invalid = set != 5;
     }
     H5Fclose(f);
@@ -236,7 +244,7 @@ static const char *const an_keys[] = {"from", "to", "frame", "tau", "dr", "rmax"
 #define NANKEYS 21
 static const char *const mf_keys[] = {"m", "ab_min", "ab_max", "ab_step", "n", "Kp", "P0", "Ka", "A0"};
 
-static char argbuf[16][160];
+static char argbuf[20][160];
 static char *args[20];
 
 /* Append a random extra argument; returns 1 if it makes the line invalid
@@ -285,7 +293,7 @@ static void judge(tally_t *t, int rc, int invalid, char *const argv[])
             char keep[700];
             snprintf(keep, sizeof keep, "%s.%ld", work, t->inputs);
             copy(work, keep);
-            printf("  fuzz: input kept as %s\n", keep);
+            printf("  fuzz: input kept as %s (mutation: %s)\n", keep, last_mutation);
         }
     }
 }
@@ -368,6 +376,7 @@ static void fuzz(void)
                 }
             } else if (prog == 2) {
                 args[na++] = vmmf;
+                args[na++] = S("m=-1");
                 for (int i = 0; i < n_extra; i++) invalid |= extra(&na, mf_keys, 9, "m=-1");
             } else {
                 static char ra[700], nw[700];
