@@ -1236,8 +1236,14 @@ int main(int argc, char **argv)
         for (const key_t_ *k = cmd->keys; k->key; k++) known |= !strcmp(k->key, kbuf[a.n]);
         if (cmd->run == run_synth) known = 1; /* model keys are checked by params_set */
         if (!known) {
-            fprintf(stderr, "vmanalyze %s: %s: unknown key (see vmanalyze %s --help)\n",
-                    cmd->name, kbuf[a.n], cmd->name);
+            const char *names[64], *near;
+            int nn = 0;
+            for (const key_t_ *k = cmd->keys; k->key && nn < 63; k++) names[nn++] = k->key;
+            names[nn] = NULL;
+            near = params_closest(kbuf[a.n], names);
+            fprintf(stderr, "vmanalyze %s: %s: unknown key%s%s%s (see vmanalyze %s --help)\n",
+                    cmd->name, kbuf[a.n], near ? ", did you mean " : "", near ? near : "",
+                    near ? "?" : "", cmd->name);
             return AN_EINPUT;
         }
         for (int j = 0; j < a.n; j++)

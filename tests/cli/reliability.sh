@@ -80,6 +80,7 @@ expect dup_vmtsvcmp_tol 2 "tol.a: given twice" $BIN/vmtsvcmp ref=$T/t.tsv new=$T
 expect typo_vmsim 2 "did you mean alpha" $VMSIM alpah=1 out=$T/d.h5
 expect typo_vmmeanfield 2 "did you mean ab_max" $BIN/vmmeanfield ab_mx=1
 expect typo_vmtsvcmp 2 "did you mean ref" $BIN/vmtsvcmp reff=$T/t.tsv new=$T/t.tsv
+expect typo_vmanalyze 2 "did you mean rmax" $BIN/vmanalyze corr $T/x.h5 rmx=1
 
 # 11: more than 256 columns: exit 2 and everything freed (valgrind)
 awk 'BEGIN { for (i = 1; i <= 300; i++) printf "c%d%s", i, i < 300 ? "\t" : "\n"; print "1" }' >$T/wide.tsv
