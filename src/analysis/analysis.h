@@ -14,12 +14,16 @@
  *   velocity.h      vel_      minimum-image displacements, unwrapped centroid
  *                             trajectories, <v>, instantaneous velocities
  *   t1rate.h        t1rate_   k_T1 = N_T1/(tau N); new cell contacts as a check
- *   correlations.h  corr_     C_v(R), C_Q(R) (block search, exact minimum image),
+ *   correlations.h  corr_     C_v(R), C_Q(R) (block search, exact minimum image,
+ *                             threads with results independent of their number),
  *                             <C_v> over a range, first zero crossing
  *   coarse.h        cg_       Gaussian coarse-graining on a grid or at a point
+ *                             (cell bins: O(N) for a grid of fixed spacing)
  *   defects.h       defects_  the +-1/2 defect detection of Appendix D
  *   snapshot.h      snap_     cells as whole polygons for drawing
+ *   edges.h         edges_    edge lengths, their histogram over frames
  *   synth.h         synth_    synthetic trajectories with known answers
+ *   summary.h       summary_  the one-row steady-state summary of a run (sweeps)
  *   geom.h          geom_     the branch-free minimum image of the pair loops
  *
  * T2 extrusions: an extruded cell (vmsim t2_area; nv = 0, all -1 list)
@@ -40,11 +44,13 @@
 #include "coarse.h"
 #include "correlations.h"
 #include "defects.h"
+#include "edges.h"
 #include "frames.h"
 #include "geom.h"
 #include "observables.h"
 #include "snapshot.h"
 #include "stats.h"
+#include "summary.h"
 #include "synth.h"
 #include "t1rate.h"
 #include "velocity.h"

@@ -32,6 +32,10 @@ const param_info_t params_table[] = {
     {"relax_ftol", PT_DOUBLE, "1e-6",
      "initial relaxation ends when the largest vertex force is below this"},
     {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},
+    {"relax_t2_area", PT_DOUBLE, "0.001",
+     "during the initial relaxation, extrude (T2) a cell whose area falls below this "
+     "(the tiny cells of a random Voronoi tissue collapse under the tension of P0 < 0); "
+     "0: never"},
     {"seed", PT_ULONG, "1", "random seed of the initial Voronoi points"},
     {"init_lloyd", PT_INT, "0",
      "Lloyd iterations applied to the random points before the initial relaxation"},
@@ -48,6 +52,8 @@ const param_info_t params_table[] = {
      "continue this vmsim file's run from its last frame (tissue, Q, time, strain); every "
      "model parameter comes from the file unless given here"},
     {"quiet", PT_INT, "0", "1: no progress line on stderr"},
+    {"threads", PT_INT, "1",
+     "threads of the step loop (OpenMP); the trajectory is bit-identical for every count"},
     {NULL, PT_INT, NULL, NULL},
 };
 
@@ -63,9 +69,9 @@ static void *field(params_t *p, const char *key)
 {
 #define F(name) if (strcmp(key, #name) == 0) return &p->name
     F(N); F(Ka); F(A0); F(Kp); F(P0); F(alpha); F(beta); F(m); F(tau_q); F(nu);
-    F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(seed);
+    F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(relax_t2_area); F(seed);
     F(shear_dgamma); F(shear_every); F(t_end); F(frame_every); F(series_every);
-    F(checkpoint_every); F(out); F(init); F(quiet); F(init_lloyd);
+    F(checkpoint_every); F(out); F(init); F(quiet); F(threads); F(init_lloyd);
 #undef F
     if (strcmp(key, "align") == 0) return &p->align;
     if (strcmp(key, "align_weight") == 0) return &p->align_area_weights;
@@ -82,7 +88,7 @@ void params_defaults(params_t *p)
             fprintf(stderr, "internal error: %s\n", err);
             abort();
         }
-    p->inject_nan_step = -1;  /* a testing hook, not a key (vmsim reads it from the environment) */
+    p->inject_nan_step = -1;  /* the hidden testing key (params_set) */
 }
 
 static int parse_double(const char *s, double *v)
@@ -107,6 +113,16 @@ static int parse_long(const char *s, long *v)
 
 int params_set(params_t *p, const char *key, const char *value, char *err, int errlen)
 {
+    if (strcmp(key, "inject_nan_step") == 0) {
+        /* the testing hook of sim.h: a hidden key, in no table, help or file */
+        long l;
+        if (parse_long(value, &l) != 0) {
+            snprintf(err, (size_t)errlen, "%s: '%s' is not an integer", key, value);
+            return -1;
+        }
+        p->inject_nan_step = l;
+        return 0;
+    }
     const param_info_t *q = find(key);
     if (!q) {
         const char *names[64];
@@ -289,6 +305,7 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (!(p->t2_area >= 0)) BAD("t2_area", "must not be negative");
     if (!(p->relax_ftol > 0)) BAD("relax_ftol", "must be positive");
     if (!(p->relax_tmax >= 0)) BAD("relax_tmax", "must not be negative");
+    if (!(p->relax_t2_area >= 0)) BAD("relax_t2_area", "must not be negative");
     if (!(p->t_end >= 0)) BAD("t_end", "must not be negative");
     if (!(p->frame_every > 0)) BAD("frame_every", "must be positive");
     if (!(p->series_every > 0)) BAD("series_every", "must be positive");
@@ -309,6 +326,7 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (p->out[0] == '\0') BAD("out", "must name a file");
     if (p->quiet != 0 && p->quiet != 1) BAD("quiet", "must be 0 or 1");
     if (p->init_lloyd < 0 || p->init_lloyd > 1000) BAD("init_lloyd", "must be 0..1000");
+    if (p->threads < 1 || p->threads > 256) BAD("threads", "must be 1..256");
 #undef BAD
     return 0;
 }

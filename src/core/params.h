@@ -25,6 +25,7 @@ typedef struct {
     double dt, t1_threshold, t1_new_len;
     double t2_area;            /* triangles below this area are extruded (0: never) */
     double relax_ftol, relax_tmax;
+    double relax_t2_area;      /* T2 threshold during the initial relaxation (0: never) */
     unsigned long seed;
     int init_lloyd;            /* Lloyd iterations of the initial Voronoi points */
     /* shear protocol (Appendix C) */
@@ -34,9 +35,10 @@ typedef struct {
     double checkpoint_every;   /* time between checkpoints (0: none) */
     char out[PARAMS_PATH_MAX], init[PARAMS_PATH_MAX];
     int quiet;
-    long inject_nan_step;      /* testing hook, not in the key table: poison vertex 0 at
-                                  this step (-1: never); vmsim takes it from the
-                                  environment variable VMSIM_INJECT_NAN_STEP */
+    int threads;               /* OpenMP threads of the step loop */
+    long inject_nan_step;      /* testing hook: poison vertex 0 at this step (-1: never);
+                                  a hidden key inject_nan_step=K, not in params_table, so
+                                  not in --help nor in the file's attributes */
 } params_t;
 
 typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN, PT_WEIGHT } param_type_t;

@@ -3,7 +3,7 @@
  *   bin/vmanalyze COMMAND FILE.h5 [key=value ...]
  *   bin/vmanalyze --help | COMMAND --help
  *
- * Commands: obs, velocity, t1rate, corr, defects, field, snapshot (and
+ * Commands: obs, velocity, t1rate, corr, defects, field, snapshot, edges (and
  * synth, which writes a synthetic trajectory with known answers).  Each
  * writes TSV to stdout: '#' comment lines (the command, units), one header
  * line naming every column, then rows.  The whole output is produced
@@ -16,6 +16,7 @@
 #define _POSIX_C_SOURCE 200809L /* isatty, for the progress line */
 #include "analysis.h"
 #include "mesh_simple.h"
+#include "obsdef.h"
 
 #include <errno.h>
 #include <math.h>
@@ -191,8 +192,9 @@ static const key_t_ obs_keys[] = {
 };
 
 #define NOBS 7
-static const char *const obs_names[NOBS] = {"q",            "s",        "shape_index", "tension",
-                                            "dev_sigma_el", "sigma_xy", "energy"};
+/* the columns of obs, in this order (names and meanings: obsdef.h) */
+static const int obs_ids[NOBS] = {OBSDEF_Q,      OBSDEF_S,        OBSDEF_SHAPE_INDEX, OBSDEF_TENSION,
+                                  OBSDEF_DEV_SIGMA_EL, OBSDEF_SIGMA_XY, OBSDEF_ENERGY};
 
 static void obs_values(const obs_t *o, double *v)
 {
@@ -229,9 +231,11 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
     print_command(a, f, out);
     fprintf(out, "# lengths in sqrt(A0), stresses in Ka A0, energy in Ka A0^2 (sum over cells), "
                  "time in nu/(Ka A0)\n");
-    if (!mean)
-        fprintf(out, "time\tgamma\tq\ts\tshape_index\ttension\tdev_sigma_el\tsigma_xy\tenergy\t"
-                     "t1_count\tcells\n");
+    if (!mean) {
+        fprintf(out, "time\tgamma");
+        for (int i = 0; i < NOBS; i++) fprintf(out, "\t%s", obsdef_table[obs_ids[i]].name);
+        fprintf(out, "\tt1_count\tcells\n");
+    }
     for (int k = k0; k <= k1; k++) {
         obs_t o;
         if ((rc = frames_load(f, k, err, errlen))) goto done;
@@ -268,7 +272,8 @@ static int run_obs(const args_t *a, FILE *out, char *err, int errlen)
                      "contiguous block means (NaN for one block)\n",
                 used);
         fprintf(out, "from\tto\tframes\tblocks");
-        for (int i = 0; i < NOBS; i++) fprintf(out, "\t%s\t%s_se", obs_names[i], obs_names[i]);
+        for (int i = 0; i < NOBS; i++)
+            fprintf(out, "\t%s\t%s_se", obsdef_table[obs_ids[i]].name, obsdef_table[obs_ids[i]].name);
         fprintf(out, "\tcells\tcells_se\n");
         fprintf(out, "%.10g\t%.10g\t%d\t%d", f->time[k0], f->time[k1], nf, used);
         for (int i = 0; i < NOBS + 1; i++) fprintf(out, "\t%.10g\t%.10g", m[i], se[i]);
@@ -297,29 +302,7 @@ static const key_t_ velocity_keys[] = {
 static int lag_frames(const frames_t *f, int k0, int k1, int has_tau, double tau, int *L,
                       char *err, int errlen)
 {
-    if (k1 <= k0) {
-        snprintf(err, (size_t)errlen, "from: the window holds one frame; a lag needs two");
-        return AN_EINPUT;
-    }
-    double step = (f->time[k1] - f->time[k0]) / (k1 - k0);
-    if (!has_tau) {
-        *L = 1;
-        return AN_OK;
-    }
-    double l = tau / step;
-    long Ll = (long)floor(l + 0.5);
-    if (Ll < 1 || fabs(l - (double)Ll) > 0.01) {
-        snprintf(err, (size_t)errlen, "tau: %g is not a whole number of frame intervals (%g)",
-                 tau, step);
-        return AN_EINPUT;
-    }
-    if (Ll > k1 - k0) {
-        snprintf(err, (size_t)errlen, "tau: %g is longer than the window (%g)", tau,
-                 f->time[k1] - f->time[k0]);
-        return AN_EINPUT;
-    }
-    *L = (int)Ll;
-    return AN_OK;
+    return vel_lag_frames(f, k0, k1, has_tau, tau, L, err, errlen);
 }
 
 static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
@@ -484,15 +467,17 @@ static const key_t_ corr_keys[] = {
     {"Rhi", "4", "upper end of that range"},
     {"vmin", "5e-4", "<C_v> is set to 0 when <v> is below this"},
     {"summary", "0", "1: one row (<v>, <C_v>, l_v, l_Q) instead of the table C(R)"},
+    {"threads", "1", "threads for the pair sums (0: every core); output identical for any"},
     {NULL, NULL, NULL},
 };
 
 static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
 {
-    int every, summary, k0, k1, rc, hrmax;
+    int every, summary, k0, k1, rc, hrmax, threads;
     double dr, rmax, Rlo, Rhi, vmin;
     frames_t *f = NULL;
-    if ((rc = get_int(a, "every", 1, 1, 1000000000, &every, err, errlen)) ||
+    if ((rc = get_int(a, "threads", 1, 0, 1024, &threads, err, errlen)) ||
+        (rc = get_int(a, "every", 1, 1, 1000000000, &every, err, errlen)) ||
         (rc = get_int(a, "summary", 0, 0, 1, &summary, err, errlen)) ||
         (rc = get_positive(a, "dr", 1.0, &dr, err, errlen)) ||
         (rc = get_double(a, "rmax", 0, &hrmax, &rmax, err, errlen)) ||
@@ -527,6 +512,7 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
         rc = AN_EFAIL;
         goto done;
     }
+    corr_set_threads(cw, threads);
     int nb = corr_nbins(cw);
     cv = malloc(sizeof(double) * (size_t)nb);
     cq = malloc(sizeof(double) * (size_t)nb);
@@ -636,6 +622,7 @@ static const key_t_ defects_keys[] = {
     {"ktol", "0.05", "|k -+ 1/2| below this is a +-1/2 defect"},
     {"dmin", "1.5", "same-sign defects closer than this many grid spacings are one"},
     {"list", "0", "1: every defect (time, x, y, charge) instead of counts per frame"},
+    {"method", "paper", "paper (candidates, Appendix D) or plaquette (every plaquette; neutral)"},
     {NULL, NULL, NULL},
 };
 
@@ -689,6 +676,13 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
         (rc = get_double(a, "dmin", 1.5, NULL, &p.dmin, err, errlen)) ||
         (rc = get_int(a, "list", 0, 0, 1, &list, err, errlen)))
         return rc;
+    const char *method = raw(a, "method") ? raw(a, "method") : "paper";
+    if (!strcmp(method, "paper")) p.method = DEFECTS_PAPER;
+    else if (!strcmp(method, "plaquette")) p.method = DEFECTS_PLAQUETTE;
+    else {
+        snprintf(err, (size_t)errlen, "method: '%s' is not paper or plaquette", method);
+        return AN_EINPUT;
+    }
     if ((rc = frames_or_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
     defects_ws_t *w = defects_ws_alloc(p.nx, p.ny);
     if (!w) {
@@ -697,10 +691,11 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
         goto done;
     }
     print_command(a, f, out);
-    fprintf(out, "# grid %d x %d, lw %g, rcut %g, qth %g; N_dp = min(N_plus, N_minus); lengths "
-                 "in sqrt(A0)\n",
-            p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
-    fprintf(out, list ? "time\tx\ty\tcharge\n" : "time\tN_plus\tN_minus\tN_dp\n");
+    fprintf(out, "# method %s, grid %d x %d, lw %g, rcut %g, qth %g; N_dp = min(N_plus, "
+                 "N_minus); net_charge = (N_plus - N_minus)/2 (0 on a torus unless defects are "
+                 "missed); lengths in sqrt(A0)\n",
+            method, p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
+    fprintf(out, list ? "time\tx\ty\tcharge\n" : "time\tN_plus\tN_minus\tN_dp\tnet_charge\n");
     progress("defects", 0, k1 - k0 + 1);
     for (int k = k0; k <= k1; k++) {
         progress("defects", k - k0, k1 - k0 + 1);
@@ -721,7 +716,8 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
                 pr(out, d[i].k, 1);
             }
         else
-            fprintf(out, "%.10g\t%d\t%d\t%d\n", f->t, np, nm, np < nm ? np : nm);
+            fprintf(out, "%.10g\t%d\t%d\t%d\t%.10g\n", f->t, np, nm, np < nm ? np : nm,
+                    0.5 * (np - nm));
     }
     progress("defects", k1 - k0 + 1, k1 - k0 + 1);
     rc = AN_OK;
@@ -772,8 +768,12 @@ static int run_field(const args_t *a, FILE *out, char *err, int errlen)
         cx = f->cx, cy = f->cy, Qxx = f->Qxx, Qxy = f->Qxy, box = f->m->box, t = f->t;
     }
     double *gx = gq, *gy = gq + ng, *gvx = gq + 2 * ng, *gvy = gq + 3 * ng;
-    cg_grid(&p.kernel, &box, f->N, cx, cy, Qxx, Qxy, p.nx, p.ny, gx, gy);
-    if (have_v) cg_grid(&p.kernel, &box, f->N, cx, cy, vw->vx, vw->vy, p.nx, p.ny, gvx, gvy);
+    if (cg_grid(&p.kernel, &box, f->N, cx, cy, Qxx, Qxy, p.nx, p.ny, gx, gy) ||
+        (have_v && cg_grid(&p.kernel, &box, f->N, cx, cy, vw->vx, vw->vy, p.nx, p.ny, gvx, gvy))) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
     print_command(a, f, out);
     fprintf(out, "# frame %d, t = %.10g; Gaussian coarse-graining (lw %g, rcut %g) on a %d x %d "
                  "grid; q = sqrt(Tr Q^2), theta = director angle (rad); v from consecutive "
@@ -944,6 +944,65 @@ done:
     return rc;
 }
 
+/* ---- edges --------------------------------------------------------- */
+
+static const key_t_ edges_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"bin", "0.005", "bin width"},
+    {NULL, NULL, NULL},
+};
+
+static int run_edges(const args_t *a, FILE *out, char *err, int errlen)
+{
+    double bin;
+    int k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = get_positive(a, "bin", 0.005, &bin, err, errlen))) return rc;
+    if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    edges_hist_t h;
+    double *len = malloc(sizeof(double) * (3 * (size_t)f->V / 2 + 1));
+    if (edges_hist_init(&h, bin) || !len) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    progress("edges", 0, k1 - k0 + 1);
+    for (int k = k0; k <= k1; k++) {
+        progress("edges", k - k0, k1 - k0 + 1);
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        int hr = edges_hist_add(&h, len, edges_lengths(f->m, len));
+        if (hr) {
+            snprintf(err, (size_t)errlen, hr == -1 ? "out of memory"
+                                                   : "bin: %g is too fine for the edges of frame %d",
+                     bin, k);
+            rc = hr == -1 ? AN_EFAIL : AN_EINPUT;
+            goto done;
+        }
+    }
+    progress("edges", k1 - k0 + 1, k1 - k0 + 1);
+    print_command(a, f, out);
+    fprintf(out, "# edge lengths (minimum-image distance of the two vertices), each edge once per "
+                 "frame, %d frames, t in [%.10g, %.10g]; bins [l - bin/2, l + bin/2) labelled by "
+                 "their centre l; density = count / (total_edges bin); lengths in sqrt(A0)\n",
+            k1 - k0 + 1, f->time[k0], f->time[k1]);
+    fprintf(out, "# total_edges %lld\n", h.total);
+    for (int s = 0; s < EDGES_NSHORT; s++)
+        fprintf(out, "# below_%g %lld\n", EDGES_SHORT[s], h.below[s]);
+    fprintf(out, "l\tcount\tdensity\n");
+    for (int b = 0; b < h.nbins; b++) {
+        pr(out, (b + 0.5) * bin, 0);
+        fprintf(out, "%lld\t", h.count[b]);
+        pr(out, h.total ? (double)h.count[b] / ((double)h.total * bin) : 0.0, 1);
+    }
+    rc = AN_OK;
+done:
+    free(len);
+    edges_hist_free(&h);
+    frames_close(f);
+    return rc;
+}
+
 /* ---- synth --------------------------------------------------------- */
 
 static const key_t_ synth_keys[] = {
@@ -1067,6 +1126,91 @@ done:
     return rc;
 }
 
+/* ---- summary (src/analysis/summary.h) ------------------------------- */
+
+static const key_t_ summary_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"window", "", "FROM:TO, the same window in one key (either side may be empty)"},
+    {"blocks", "10", "contiguous blocks for the standard errors"},
+    {"tau", "one frame interval", "lag of <v>; a whole number of frame intervals"},
+    {"n_t0", "10", "evenly spaced origins of <v>"},
+    {"cv", "0", "1: also <C_v> over R in [Rlo, Rhi] (column Cv)"},
+    {"cv_every", "1", "C_v from every n-th frame of the window"},
+    {"dr", "1", "C_v bin width"},
+    {"Rlo", "2", "C_v range, lower end"},
+    {"Rhi", "4", "C_v range, upper end"},
+    {"vmin", "5e-4", "Cv is 0 when <v> is below this"},
+    {NULL, NULL, NULL},
+};
+
+/* window=FROM:TO into the from/to of o. */
+static int parse_window(const char *w, summary_opts_t *o, char *err, int errlen)
+{
+    const char *c = strchr(w, ':');
+    char part[2][64];
+    if (!c || (size_t)(c - w) >= sizeof part[0] || strlen(c + 1) >= sizeof part[1]) {
+        snprintf(err, (size_t)errlen, "window: '%s' is not FROM:TO", w);
+        return AN_EINPUT;
+    }
+    snprintf(part[0], sizeof part[0], "%.*s", (int)(c - w), w);
+    snprintf(part[1], sizeof part[1], "%s", c + 1);
+    for (int i = 0; i < 2; i++) {
+        if (!part[i][0]) continue;
+        char *end;
+        double d = strtod(part[i], &end);
+        if (*end || !isfinite(d)) {
+            snprintf(err, (size_t)errlen, "window: '%s' is not a finite number", part[i]);
+            return AN_EINPUT;
+        }
+        if (i == 0) o->has_from = 1, o->from = d;
+        else o->has_to = 1, o->to = d;
+    }
+    return AN_OK;
+}
+
+static int run_summary(const args_t *a, FILE *out, char *err, int errlen)
+{
+    summary_opts_t o;
+    int rc;
+    summary_defaults(&o);
+    if ((rc = get_double(a, "from", 0, &o.has_from, &o.from, err, errlen)) ||
+        (rc = get_double(a, "to", 0, &o.has_to, &o.to, err, errlen)) ||
+        (rc = get_int(a, "blocks", 10, 1, 1000, &o.blocks, err, errlen)) ||
+        (rc = get_double(a, "tau", 0, &o.has_tau, &o.tau, err, errlen)) ||
+        (rc = get_int(a, "n_t0", 10, 1, 1000000, &o.n_t0, err, errlen)) ||
+        (rc = get_int(a, "cv", 0, 0, 1, &o.cv, err, errlen)) ||
+        (rc = get_int(a, "cv_every", 1, 1, 1000000000, &o.cv_every, err, errlen)) ||
+        (rc = get_positive(a, "dr", 1.0, &o.dr, err, errlen)) ||
+        (rc = get_double(a, "Rlo", 2.0, NULL, &o.Rlo, err, errlen)) ||
+        (rc = get_double(a, "Rhi", 4.0, NULL, &o.Rhi, err, errlen)) ||
+        (rc = get_double(a, "vmin", 5e-4, NULL, &o.vmin, err, errlen)))
+        return rc;
+    if (o.has_tau && !(o.tau > 0)) {
+        snprintf(err, (size_t)errlen, "tau: must be positive");
+        return AN_EINPUT;
+    }
+    if (raw(a, "window")) {
+        if (o.has_from || o.has_to) {
+            snprintf(err, (size_t)errlen, "window: give either window or from/to, not both");
+            return AN_EINPUT;
+        }
+        if ((rc = parse_window(raw(a, "window"), &o, err, errlen))) return rc;
+    }
+    static summary_row_t row;
+    if ((rc = summary_compute(a->file, &o, &row, err, errlen))) return rc;
+    fprintf(out, "# vmanalyze");
+    for (int i = 1; i < a->argc; i++) fprintf(out, " %s", a->argv[i]);
+    fprintf(out, "  (git_commit %s)\n# input: %s\n", VM_GIT_COMMIT, row.provenance);
+    fprintf(out, "# steady-state summary over the window (vmanalyze summary --help): X, X_se = "
+                 "mean and block standard error; units: lengths sqrt(A0), time nu/(Ka A0), "
+                 "stresses Ka A0, energy Ka A0^2, v sqrt(A0) Ka A0/nu, k_T1 per cell per unit "
+                 "time\n");
+    for (int i = 0; i < row.n; i++) fprintf(out, "%s%c", row.name[i], i + 1 < row.n ? '\t' : '\n');
+    for (int i = 0; i < row.n; i++) pr(out, row.value[i], i + 1 == row.n);
+    return AN_OK;
+}
+
 /* ---- table of commands, help, main ---------------------------------- */
 
 static const cmd_t commands[] = {
@@ -1074,11 +1218,8 @@ static const cmd_t commands[] = {
             "means",
      obs_keys,
      "time gamma q s shape_index tension dev_sigma_el sigma_xy energy t1_count cells\n"
-     "  q = <sqrt(Tr Q^2)>, s = <sqrt(2 Tr S^2)> (Eq. 8), shape_index = <P_J>/sqrt(A0),\n"
-     "  tension = <T_e> over edges (Eq. 7), dev_sigma_el = <|dev sigma_el|>, sigma_xy =\n"
-     "  <sigma_el_xy + alpha Qxy>, energy = E (Eq. 1), cells = live cells; mean=1: from\n"
-     "  to frames blocks and NAME NAME_se for each of q .. energy and cells (block\n"
-     "  standard errors)",
+     "  (the observables below); mean=1: from to frames blocks and NAME NAME_se for\n"
+     "  each of q .. energy and cells (block standard errors)",
      "Everything is recomputed from the frames (vertices, cell lists, Q) and the model\n"
      "parameters stored as root attributes; /series is not used.  Standard errors:\n"
      "the window's frames are cut into `blocks` contiguous blocks and se is the\n"
@@ -1120,10 +1261,12 @@ static const cmd_t commands[] = {
      "v < vmin; l_v is the first zero crossing of C_v, linear interpolation from\n"
      "C(0) = 1 (NaN if C_v stays positive up to rmax).  T2 extrusions: only live\n"
      "cells count (pairs, <Q:Q>); C_v, <v.v> and v only over the cells alive in\n"
-     "both frames of their velocity.",
+     "both frames of their velocity.  Every pair within rmax is counted exactly\n"
+     "(rmax = L/2: all pairs); threads=T shares the pairs of a frame among T\n"
+     "threads in a fixed split, so the output is the same bit for bit for any T.",
      run_corr},
     {"defects", "+-1/2 topological defects of the coarse-grained Q field (Appendix D)",
-     defects_keys, "time N_plus N_minus N_dp   (list=1: time x y charge)",
+     defects_keys, "time N_plus N_minus N_dp net_charge   (list=1: time x y charge)",
      "1. Q coarse-grained on the nx x ny grid points (element centres) with a\n"
      "   Gaussian of width lw cut at rcut, minimum-image distances;\n"
      "2. candidate elements: those holding the centroid of a cell with q_J < qth;\n"
@@ -1133,8 +1276,16 @@ static const cmd_t commands[] = {
      "4. |k -+ 1/2| < ktol: a +-1/2 defect at the grid point;\n"
      "5. same-sign defects closer than dmin grid spacings are one: the k closest\n"
      "   to +-1/2 is kept (ties, the rule as k is a half-integer: smaller |Q^|).\n"
-     "N_dp = min(N_plus, N_minus).  T2 extrusions: extruded cells (no centroid)\n"
-     "take part in neither the coarse-graining nor the candidates.",
+     "N_dp = min(N_plus, N_minus); net_charge = (N_plus - N_minus)/2, which is 0 on\n"
+     "a torus unless defects are missed (a core whose cells all have q_J >= qth).\n"
+     "method=plaquette: steps 2-5 replaced by the charge of every plaquette (the\n"
+     "square of 4 neighbouring grid points, CCW, the same step rule; an exact\n"
+     "count of half-turns, no ktol); each charged plaquette is a defect, placed at\n"
+     "its corner holding a candidate (step 2), else at its corner of smallest\n"
+     "|Q^|; no duplicate removal.  Without strain its charges add up to exactly\n"
+     "zero (each grid step is in two plaquettes, once each way), so N_plus =\n"
+     "N_minus.  T2 extrusions: extruded cells (no centroid) take part in neither\n"
+     "the coarse-graining nor the candidates.",
      run_defects},
     {"field", "coarse-grained Q and velocity on the grid (for sticks and arrows)", field_keys,
      "x y Qxx Qxy q theta vx vy   (a blank line after each grid row)",
@@ -1162,6 +1313,28 @@ static const cmd_t commands[] = {
      "by minimum-image edges, is tested for two non-adjacent edges that meet.  A\n"
      "last comment line gives the total.",
      run_check},
+    {"summary", "one row: the steady-state summary of a run (means, errors, <v>, k_T1, T2s)",
+     summary_keys,
+     "from to frames blocks, X X_se for each observable below, cells_end N_T2,\n"
+     "  v v_se tau n_t0, N_T1 k_T1 k_T1_se N, Y Y_se for fmax and gamma (/series),\n"
+     "  Cv (cv=1)",
+     "One program call per run for a sweep: the same numbers as obs mean=1 (X, X_se),\n"
+     "velocity (v, v_se over the n_t0 origins), t1rate (N_T1, k_T1, N = mean live\n"
+     "cells) and corr summary=1 (Cv) over the same window.  k_T1_se: standard\n"
+     "error of the rates of `blocks` contiguous blocks of frame intervals.\n"
+     "cells_end: live cells in the window's last frame; N_T2: cells extruded\n"
+     "during the window.  fmax, gamma: means over the /series rows inside the\n"
+     "window (NaN without /series).",
+     run_summary},
+    {"edges", "histogram of edge lengths over the window's frames", edges_keys,
+     "l count density   (header: total_edges, below_0.01, below_0.03)",
+     "Every edge of every frame in the window counts once (from its lower vertex\n"
+     "index to the higher), its length the minimum-image distance of its vertices\n"
+     "as the T1 test measures it.  Bin k holds floor(length / bin) = k, from 0 to\n"
+     "the longest edge; density integrates to 1.  below_X counts the edges shorter\n"
+     "than X = 0.01 (vmsim's default t1_threshold) and 0.03.  T2 extrusions: an\n"
+     "extruded cell's two freed vertices have no edges (3 edges per live cell).",
+     run_edges},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
      "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"
@@ -1192,6 +1365,17 @@ static void help_cmd(FILE *o, const cmd_t *c)
     for (const key_t_ *k = c->keys; k->key; k++)
         fprintf(o, "  %-13s %-26s %s\n", k->key, k->def[0] ? k->def : "-", k->help);
     fprintf(o, "\ncolumns:\n  %s\n\n%s\n", c->columns, c->notes);
+    if (c->run == run_obs || c->run == run_summary) {
+        /* the observables, from the one table (src/core/obsdef.h) */
+        fprintf(o, "\nobservables (where: frames = recomputed from the frames, series = /series):\n");
+        for (int i = 0; i < OBSDEF_COUNT; i++) {
+            const obsdef_t *d = &obsdef_table[i];
+            fprintf(o, "  %-13s %s [%s; %s%s%s]\n                %s\n", d->name, d->meaning,
+                    d->units, d->where & OBSDEF_FRAME ? "frames" : "",
+                    d->where == (OBSDEF_FRAME | OBSDEF_SERIES) ? ", " : "",
+                    d->where & OBSDEF_SERIES ? "series" : "", d->how);
+        }
+    }
 }
 
 int main(int argc, char **argv)

@@ -198,7 +198,8 @@ static int same_file(const char *a, const char *b)
 static int inherited(const char *key)
 {
     static const char *const own[] = {"N", "seed", "init_lloyd", "relax_ftol", "relax_tmax",
-                                      "t_end", "checkpoint_every", "out", "init", "quiet", NULL};
+                                      "relax_t2_area", "t_end", "checkpoint_every", "threads",
+                                      "out", "init", "quiet", NULL};
     for (int i = 0; own[i]; i++)
         if (strcmp(own[i], key) == 0) return 0;
     return 1;
@@ -286,7 +287,10 @@ static int inherit_params(params_t *p, traj_reader_t *r, const char *path, int a
 static int same_run(traj_reader_t *r, const params_t *p, char *key, int keylen)
 {
     for (const param_info_t *q = params_table; q->key; q++) {
-        if (strcmp(q->key, "quiet") == 0 || strcmp(q->key, "checkpoint_every") == 0) continue;
+        /* keys that do not change the trajectory (threads: bit-identical) */
+        if (strcmp(q->key, "quiet") == 0 || strcmp(q->key, "checkpoint_every") == 0 ||
+            strcmp(q->key, "threads") == 0)
+            continue;
         char val[PARAMS_PATH_MAX], mine[PARAMS_PATH_MAX], e2[256];
         params_t fp = *p;
         params_format(p, q->key, mine, sizeof mine);
@@ -427,15 +431,6 @@ int main(int argc, char **argv)
     int n_given = params_given(argc - 1, argv + 1, "N");
     if (params_parse(&p, argc - 1, argv + 1, err, sizeof err) != 0)
         return finish(&r, VMSIM_EXIT_INPUT, err);
-    /* the testing hook of sim.h, kept out of the keys users see */
-    const char *inj = getenv("VMSIM_INJECT_NAN_STEP");
-    if (inj && inj[0]) {
-        char *end;
-        errno = 0;
-        p.inject_nan_step = strtol(inj, &end, 10);
-        if (*end || errno) return finish(&r, VMSIM_EXIT_INPUT, "VMSIM_INJECT_NAN_STEP: not an integer");
-    }
-
     /* the command line, for provenance */
     size_t cl = 1;
     for (int i = 0; i < argc; i++) cl += strlen(argv[i]) + 1;
@@ -560,8 +555,10 @@ int main(int argc, char **argv)
             if (sim_relax(r.s, p.relax_ftol, p.relax_tmax, &rsteps, err, sizeof err) != 0)
                 goto numeric;
             if (!p.quiet)
-                fprintf(stderr, "vmsim: initial tissue relaxed in %ld steps (max force %.2g)\n",
-                        rsteps, r.s->fmax);
+                fprintf(stderr,
+                        "vmsim: initial tissue relaxed in %ld steps (max force %.2g, %lld tiny "
+                        "cells extruded)\n",
+                        rsteps, r.s->fmax, r.s->t2_count);
         }
     }
     sim_t *s = r.s;

@@ -108,6 +108,14 @@ awk -F'\t' '/^#/||/^R/{next} { if ($2 - 1 > 1e-9 || 1 - $2 > 1e-9 || $3 - 1 > 1e
 "$A" corr "$T/move.h5" rmax=5 dr=0.5 every=5 >"$T/c" && [ "$(grep -vc '^#' "$T/c")" -eq 11 ] \
     && grep -q 'averaged over 5 frames' "$T/c" && pass corr_keys || fail corr_keys
 bad corr_rmax "rmax" corr "$T/move.h5" rmax=15
+# threads: the same output (after the command line) bit for bit
+"$A" synth "$T/rnd.h5" N=900 frames=3 q=random gamma=0.2 t1_per_frame=20 || fail synth_rnd
+"$A" corr "$T/rnd.h5" threads=1 | tail -n +2 >"$T/c1" && "$A" corr "$T/rnd.h5" threads=2 \
+    | tail -n +2 >"$T/c2" && "$A" corr "$T/rnd.h5" threads=0 rmax=6 | tail -n +2 >"$T/c3" \
+    && "$A" corr "$T/rnd.h5" threads=3 rmax=6 | tail -n +2 >"$T/c4" && cmp -s "$T/c1" "$T/c2" \
+    && cmp -s "$T/c3" "$T/c4" && [ "$(grep -vc '^#' "$T/c1")" -eq 16 ] \
+    && pass corr_threads_identical || fail corr_threads_identical
+bad corr_threads "threads" corr "$T/move.h5" threads=-1
 
 # ---- defects ----
 "$A" defects "$T/def.h5" >"$T/d" && [ "$(col "$T/d" N_plus)" = 1 ] && [ "$(col "$T/d" N_minus)" = 1 ] \
@@ -119,6 +127,16 @@ awk -F'\t' '/^#/||/^time/{next} $4 == 0.5 && ($2-9)^2 + ($3-14)^2 < 4 {p++}
     && pass defects_positions || fail defects_positions "$(cat "$T/d")"
 "$A" defects "$T/hex.h5" >"$T/d" && [ "$(col "$T/d" N_dp)" = 0 ] && pass defects_none || fail defects_none
 bad defects_frame_and_window "frame" defects "$T/def.h5" frame=0 from=0
+"$A" defects "$T/def.h5" method=plaquette >"$T/d" && [ "$(col "$T/d" N_plus 2)" = 1 ] \
+    && [ "$(col "$T/d" N_minus 2)" = 1 ] && [ "$(col "$T/d" net_charge 2)" = 0 ] \
+    && grep -q '^# method plaquette' "$T/d" && pass defects_plaquette || fail defects_plaquette "$(cat "$T/d")"
+# random directors: the plaquette charges balance in every frame; net_charge is (N+ - N-)/2
+"$A" defects "$T/rnd.h5" method=plaquette >"$T/d" && awk -F'\t' '/^#/||/^time/{next}
+    {n++; if ($5 != 0 || $2 != $3 || $2 == 0) bad = 1} END {exit bad || n != 3}' "$T/d" \
+    && "$A" defects "$T/rnd.h5" qth=0.6 >"$T/d" && awk -F'\t' '/^#/||/^time/{next}
+    {n++; if ($5 != ($2 - $3) / 2) bad = 1} END {exit bad || n != 3}' "$T/d" \
+    && pass defects_net_charge || fail defects_net_charge "$(cat "$T/d")"
+bad defects_method "method" defects "$T/def.h5" method=neutral
 
 # ---- field ----
 "$A" field "$T/move.h5" nx=10 ny=8 >"$T/f" || fail field_runs
@@ -127,6 +145,23 @@ awk -F'\t' '/^#/||/^x/{next} NF==0 {blank++; next} {n++; if (($7-3.1)^2 + ($8+4.
     && pass field_grid || fail field_grid
 "$A" synth "$T/one.h5" N=50 frames=1 || fail synth_one
 "$A" field "$T/one.h5" >"$T/f" && [ "$(col "$T/f" vx)" = nan ] && pass field_one_frame || fail field_one_frame
+
+# ---- edges ----
+# hexagons: one length, sqrt(2/(3 sqrt 3)) = 0.6204, 3 edges per cell per frame
+"$A" edges "$T/hex.h5" bin=0.01 >"$T/e" && [ "$(col "$T/e" count 63)" = 216 ] \
+    && [ "$(col "$T/e" density 63)" = 100 ] && [ "$(grep -vc '^#' "$T/e")" -eq 64 ] \
+    && grep -q '^# total_edges 216$' "$T/e" && grep -q '^# below_0.01 0$' "$T/e" \
+    && grep -q '^# below_0.03 0$' "$T/e" && awk -F'\t' '/^#/||/^l/{next} {s += $2} END {exit s != 216}' "$T/e" \
+    && pass edges_hexagons || fail edges_hexagons "$(cat "$T/e")"
+"$A" edges "$T/hex.h5" from=1 to=2 >"$T/e" && grep -q '^# total_edges 144$' "$T/e" \
+    && grep -q '2 frames' "$T/e" && pass edges_window || fail edges_window
+"$A" edges --help | grep -q 'below_0.03' && pass help_edges || fail help_edges
+"$A" synth "$T/t2e.h5" N=300 frames=3 t2=3 || fail synth_t2e
+"$A" edges "$T/t2e.h5" from=1 to=1 >"$T/e" && grep -q '^# total_edges 891$' "$T/e" \
+    && pass edges_t2 || fail edges_t2 "$(grep total "$T/e")"
+bad edges_bin "bin" edges "$T/hex.h5" bin=0
+bad edges_unknown_key "bogus" edges "$T/hex.h5" bogus=1
+bad edges_from_outside "from:" edges "$T/hex.h5" from=100
 
 # ---- T2 extrusions: 3 of 300 cells extruded between frames 0 and 1 ----
 # (t = 0, 2, ..., 10; t2.h5 moves rigidly, t2t1.h5 has 4 T1s per interval)
