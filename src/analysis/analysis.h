@@ -1,6 +1,6 @@
 /* analysis.h - the analysis library at a glance (libvmanalysis.a).
  *
- * It reads only what vmsim writes (the HDF5 frames, DESIGN.md schema) and
+ * It reads only what vmsim writes (the HDF5 frames, docs/FORMAT.md) and
  * recomputes geometry and stresses from each frame with the core's
  * mechanics; it never uses /series.  One module per concern, each with its
  * own header stating its contract, and the module name as prefix:

@@ -94,7 +94,7 @@ static int check_layout(const char *path, unsigned need, frames_t *f, char *err,
         rc = AN_EINPUT;
         goto done;
     }
-    hsize_t dt[3] = {0}, db[3] = {0, 3}, dv[3] = {0, 0, 2}, dc[3] = {0, 0, MESH_KMAX},
+    hsize_t dt[3] = {0}, db[3] = {0, 3}, dv[3] = {0, 0, 2}, dc[3] = {0, 0, 0},
             dq[3] = {0, 0, 2}, d1[3] = {0};
     if ((rc = expect(file, "/frames/time", 1, dt, "frame times", err, errlen))) goto done;
     if (dt[0] == 0) {

@@ -22,7 +22,8 @@
  * time or to after the last is an error (AN_EINPUT naming the key), so a
  * recipe never averages silently over less than it asked for.
  *
- * Everything here only reads what vmsim writes (DESIGN.md schema). */
+ * Everything here only reads what vmsim writes (docs/FORMAT.md), with any
+ * pad width K of /frames/cell_vertices. */
 #ifndef VM_FRAMES_H
 #define VM_FRAMES_H
 

@@ -29,7 +29,8 @@ const param_info_t params_table[] = {
      "extrude (T2) a cell whose area falls below this (reduced to a triangle by T1s "
      "first); 0: never, and a cell that collapses is a numerical failure"},
     {"relax_ftol", PT_DOUBLE, "1e-6",
-     "initial relaxation ends when the largest vertex force is below this"},
+     "initial relaxation ends when the largest two-step mean vertex force, "
+     "max_v |f_k + f_k+1|/2, is below this (forward Euler swings short edges with period 2)"},
     {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},
     {"seed", PT_ULONG, "1", "random seed of the initial Voronoi points"},
     {"init_lloyd", PT_INT, "0",

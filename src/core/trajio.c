@@ -31,13 +31,36 @@ static void quiet_hdf5(void)
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
 }
 
-static int attr_string(hid_t obj, const char *name, const char *value)
+/* String attributes are variable-length UTF-8 (format 1.1), which h5py
+ * reads as str (a fixed-length string comes back as bytes). */
+static hid_t vlen_utf8(void)
 {
     hid_t t = H5Tcopy(H5T_C_S1);
-    H5Tset_size(t, strlen(value) + 1);
+    H5Tset_size(t, H5T_VARIABLE);
+    H5Tset_cset(t, H5T_CSET_UTF8);
+    return t;
+}
+
+static int attr_string(hid_t obj, const char *name, const char *value)
+{
+    hid_t t = vlen_utf8();
     hid_t s = H5Screate(H5S_SCALAR);
     hid_t a = H5Acreate2(obj, name, t, s, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t e = a < 0 ? -1 : H5Awrite(a, t, value);
+    herr_t e = a < 0 ? -1 : H5Awrite(a, t, &value);
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(s);
+    H5Tclose(t);
+    return e < 0 ? -1 : 0;
+}
+
+/* A one-dimensional attribute of n strings (the column names). */
+static int attr_strings(hid_t obj, const char *name, int n, const char *const *values)
+{
+    hid_t t = vlen_utf8();
+    hsize_t dim = (hsize_t)n;
+    hid_t s = H5Screate_simple(1, &dim, NULL);
+    hid_t a = H5Acreate2(obj, name, t, s, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t e = a < 0 ? -1 : H5Awrite(a, t, values);
     if (a >= 0) H5Aclose(a);
     H5Sclose(s);
     H5Tclose(t);
@@ -83,6 +106,78 @@ static hid_t make_ext(hid_t grp, const char *name, hid_t t, int rank, hsize_t d1
     H5Pclose(pl);
     H5Sclose(s);
     return d;
+}
+
+/* ---- what each dataset means (written as its attributes; docs/FORMAT.md
+ * is the same table for readers) ---- */
+
+#define TRAJ_UNIT_LENGTH "sqrt(A0)"
+#define TRAJ_UNIT_TIME "nu/(Ka A0)"
+
+typedef struct {
+    const char *name, *units, *dims, *description;
+    int ncol;
+    const char *cols[3];
+} traj_meta_t;
+
+static const traj_meta_t frames_meta[] = {
+    {"time", TRAJ_UNIT_TIME, "frame", "time of each frame", 0, {NULL}},
+    {"box", TRAJ_UNIT_LENGTH " (Lx, Ly); 1 (gamma)", "frame, column",
+     "periodic box [0,Lx) x [0,Ly) and its Lees-Edwards strain gamma: a point crossing the top "
+     "edge (y -> y - Ly) moves by -gamma*Ly in x",
+     3, {"Lx", "Ly", "gamma"}},
+    {"vertices", TRAJ_UNIT_LENGTH, "frame, vertex, column",
+     "vertex positions, wrapped into the box; edges are minimum-image vectors "
+     "(Lees-Edwards shift included)",
+     2, {"x", "y"}},
+    {"cell_vertices", "1 (vertex index)", "frame, cell, slot",
+     "vertices of each cell counter-clockwise, as 0-based row indices of /frames/vertices", 0,
+     {NULL}},
+    {"Q", "1", "frame, cell, column",
+     "nematic tensor of each cell, Q = [[Qxx, Qxy], [Qxy, -Qxx]]; q_J = sqrt(2 (Qxx^2 + Qxy^2)), "
+     "director angle atan2(Qxy, Qxx)/2",
+     2, {"Qxx", "Qxy"}},
+    {"t1_count", "1 (count)", "frame", "T1 transitions since t = 0 (cumulative over restarts)",
+     0, {NULL}},
+};
+#define TRAJ_PADDING_RULE                                                                      \
+    "each row lists its vertices first and is padded with -1 to the width K of the dataset "   \
+    "(any K; vmsim writes K = 16); a row of only -1 is a cell extruded by a T2, which keeps its " \
+    "index"
+
+static const traj_meta_t series_meta[] = {
+    {"time", TRAJ_UNIT_TIME, "row", "simulation time of the row", 0, {NULL}},
+    {"q", "1", "row", "<q_J> over live cells, q_J = sqrt(Tr Q_J^2)", 0, {NULL}},
+    {"s", "1", "row", "<s_J> over live cells, s_J = sqrt(2 Tr S_J^2), S_J the shape tensor",
+     0, {NULL}},
+    {"energy", "Ka A0^2", "row", "total elastic energy E of the tissue", 0, {NULL}},
+    {"tension", "Ka A0^(3/2)", "row", "<T_e> over the edges of live cells", 0, {NULL}},
+    {"dev_sigma_el", "Ka A0", "row",
+     "<|dev sigma_el_J|> over live cells, |X| = sqrt(Tr X^2)", 0, {NULL}},
+    {"sigma_xy", "Ka A0", "row",
+     "<sigma_el_xy + alpha Qxy> over live cells (total shear stress)", 0, {NULL}},
+    {"shape_index", TRAJ_UNIT_LENGTH, "row", "<P_J> over live cells (shape index for A0 = 1)",
+     0, {NULL}},
+    {"gamma", "1", "row", "Lees-Edwards strain of the box", 0, {NULL}},
+    {"t1_count", "1 (count)", "row", "T1 transitions since t = 0", 0, {NULL}},
+    {"fmax", "Ka A0^(3/2)", "row", "largest vertex force (nu times the largest speed)", 0,
+     {NULL}},
+    {"t2_count", "1 (count)", "row", "T2 extrusions since the start of this run", 0, {NULL}},
+    {"cells", "1 (count)", "row", "cells not extruded", 0, {NULL}},
+};
+
+static int write_meta(hid_t d, const traj_meta_t *tab, int n, const char *name)
+{
+    for (int i = 0; i < n; i++)
+        if (strcmp(tab[i].name, name) == 0) {
+            int e = attr_string(d, "units", tab[i].units);
+            e |= attr_string(d, "dimensions", tab[i].dims);
+            e |= attr_string(d, "description", tab[i].description);
+            if (tab[i].ncol) e |= attr_strings(d, "columns", tab[i].ncol, tab[i].cols);
+            return e;
+        }
+    /* a column this table does not know: say where its meaning is */
+    return attr_string(d, "description", "see the header of the program that wrote the file");
 }
 
 /* Append one record (rank-1 slab of shape [1, d1, d2]) at index n. */
@@ -146,6 +241,7 @@ traj_writer_t *traj_create(const char *path, const params_t *p, const traj_prove
     time_t now = time(NULL);
     strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
     e |= attr_long(w->file, "format", TRAJ_FORMAT);
+    e |= attr_long(w->file, "format_minor", TRAJ_FORMAT_MINOR);
     e |= attr_string(w->file, "program", prov->program);
     e |= attr_string(w->file, "version", prov->version);
     e |= attr_string(w->file, "git_commit", prov->git_commit);
@@ -163,11 +259,29 @@ traj_writer_t *traj_create(const char *path, const params_t *p, const traj_prove
     w->d_cells = make_ext(gf, "cell_vertices", H5T_STD_I32LE, 3, (hsize_t)N, MESH_KMAX, 1);
     w->d_Q = make_ext(gf, "Q", H5T_IEEE_F64LE, 3, (hsize_t)N, 2, 1);
     w->d_t1 = make_ext(gf, "t1_count", H5T_STD_I64LE, 1, 0, 0, 64);
+    int nmeta = (int)(sizeof frames_meta / sizeof frames_meta[0]);
+    hid_t dfr[6] = {w->d_time, w->d_box, w->d_vert, w->d_cells, w->d_Q, w->d_t1};
+    const char *nfr[6] = {"time", "box", "vertices", "cell_vertices", "Q", "t1_count"};
+    for (int i = 0; i < 6; i++)
+        if (dfr[i] >= 0) e |= write_meta(dfr[i], frames_meta, nmeta, nfr[i]);
+    if (w->d_cells >= 0) {
+        e |= attr_string(w->d_cells, "padding", TRAJ_PADDING_RULE);
+        e |= attr_scalar(w->d_cells, "pad_value", H5T_STD_I32LE, H5T_NATIVE_INT,
+                         &(int){-1});
+    }
     w->nseries = nseries;
     for (int i = 0; i < nseries; i++) {
         w->d_series[i] = make_ext(gs, series_names[i], H5T_IEEE_F64LE, 1, 0, 0, 256);
         e |= w->d_series[i] < 0;
+        if (w->d_series[i] >= 0)
+            e |= write_meta(w->d_series[i], series_meta,
+                            (int)(sizeof series_meta / sizeof series_meta[0]), series_names[i]);
     }
+    e |= attr_string(gf, "description",
+                     "one record per frame along the first axis of every dataset");
+    e |= attr_string(gs, "description",
+                     "time series of tissue-wide observables, one dataset per column, "
+                     "rows aligned with /series/time");
     H5Gclose(gf);
     H5Gclose(gs);
     if (e || w->d_time < 0 || w->d_box < 0 || w->d_vert < 0 || w->d_cells < 0 || w->d_Q < 0 ||
@@ -291,9 +405,18 @@ traj_reader_t *traj_open(const char *path, char *err, int errlen)
         dims_of(r->file, "/frames/Q", dq, 3) != 3 || dims_of(r->file, "/frames/time", dt, 1) != 1 ||
         dims_of(r->file, "/frames/box", db, 2) != 2 || dc[0] != dv[0] || dt[0] != dv[0] ||
         dq[0] != dv[0] || dq[1] != dc[1] || db[0] != dv[0] ||
-        dc[2] != MESH_KMAX || dv[2] != 2) {
+        dc[2] < 1 || dv[2] != 2) {
         snprintf(err, (size_t)errlen, "%s: not a vmsim trajectory (missing or malformed /frames)",
                  path);
+        traj_reader_close(r);
+        return NULL;
+    }
+    double fmt = 0;
+    if (traj_attr_double(r, "format", &fmt) == 0 && fmt > TRAJ_FORMAT) {
+        snprintf(err, (size_t)errlen,
+                 "%s: trajectory format %g is newer than this program reads (format %d.x); "
+                 "use a newer build",
+                 path, fmt, TRAJ_FORMAT);
         traj_reader_close(r);
         return NULL;
     }
@@ -301,7 +424,7 @@ traj_reader_t *traj_open(const char *path, char *err, int errlen)
     r->V = (int)dv[1];
     r->N = (int)dc[1];
     r->K = (int)dc[2];
-    r->cellbuf = malloc(sizeof(int) * (size_t)r->N * MESH_KMAX);
+    r->cellbuf = malloc(sizeof(int) * (size_t)r->N * (size_t)r->K);
     r->vbuf = malloc(sizeof(double) * 2 * (size_t)r->V);
     r->qbuf = malloc(sizeof(double) * 2 * (size_t)r->N);
     if (!r->cellbuf || !r->vbuf || !r->qbuf) {
@@ -361,7 +484,7 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
     if (read_rec(r->file, "/frames/vertices", H5T_NATIVE_DOUBLE, 3, hk, (hsize_t)r->V, 2,
                  r->vbuf) < 0 ||
         read_rec(r->file, "/frames/cell_vertices", H5T_NATIVE_INT, 3, hk, (hsize_t)r->N,
-                 MESH_KMAX, r->cellbuf) < 0 ||
+                 (hsize_t)r->K, r->cellbuf) < 0 ||
         read_rec(r->file, "/frames/box", H5T_NATIVE_DOUBLE, 2, hk, 3, 0, box) < 0 ||
         read_rec(r->file, "/frames/time", H5T_NATIVE_DOUBLE, 1, hk, 0, 0, &t) < 0 ||
         (Qxx && read_rec(r->file, "/frames/Q", H5T_NATIVE_DOUBLE, 3, hk, (hsize_t)r->N, 2,
@@ -380,13 +503,20 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
         m->x[v] = r->vbuf[2 * v];
         m->y[v] = r->vbuf[2 * v + 1];
     }
+    /* rows of any width K: the vertices come first, -1 pads to K */
     for (int c = 0; c < r->N; c++) {
+        const int *row = r->cellbuf + (size_t)c * (size_t)r->K;
         int n = 0;
-        for (int j = 0; j < MESH_KMAX; j++) {
-            int v = r->cellbuf[(size_t)c * MESH_KMAX + j];
-            m->cv[(size_t)c * MESH_KMAX + j] = v;
-            if (v >= 0) n = j + 1;
+        for (int j = 0; j < r->K; j++)
+            if (row[j] >= 0) n = j + 1;
+        if (n > MESH_KMAX) {
+            snprintf(err, (size_t)errlen,
+                     "frame %d: cell %d has %d vertices, more than the %d sides a cell may have "
+                     "in this simulator (MESH_KMAX)",
+                     k, c, n, MESH_KMAX);
+            return TRAJ_EBADFRAME;
         }
+        for (int j = 0; j < MESH_KMAX; j++) m->cv[(size_t)c * MESH_KMAX + j] = j < n ? row[j] : -1;
         m->nv[c] = n;
     }
     if (Qxx)
@@ -435,7 +565,19 @@ int traj_attr_string(traj_reader_t *r, const char *name, char *buf, int buflen)
     if (a < 0) return -1;
     hid_t t = H5Aget_type(a);
     int rc = -1;
-    if (H5Tget_class(t) == H5T_STRING && !H5Tis_variable_str(t)) {
+    if (H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) > 0) {
+        /* format 1.1: variable-length UTF-8 */
+        hid_t mt = H5Tcopy(H5T_C_S1);
+        H5Tset_size(mt, H5T_VARIABLE);
+        H5Tset_cset(mt, H5Tget_cset(t));
+        char *s = NULL;
+        if (H5Aread(a, mt, &s) >= 0 && s) {
+            snprintf(buf, (size_t)buflen, "%s", s);
+            rc = 0;
+        }
+        if (s) H5free_memory(s);
+        H5Tclose(mt);
+    } else if (H5Tget_class(t) == H5T_STRING) {
         size_t n = H5Tget_size(t);
         char *tmp = malloc(n + 1);
         if (tmp && H5Aread(a, t, tmp) >= 0) {

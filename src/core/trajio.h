@@ -1,27 +1,37 @@
 /* trajio.h - the HDF5 trajectory: writing it during a run, reading it back.
  *
- * Schema (format 1; a stable interface, see DESIGN.md):
+ * Schema (format 1.1; a stable interface, docs/FORMAT.md is its reference):
  *   /                      attributes: every parameter by its key (params.h),
- *                          format, program, version, git_commit,
- *                          command_line, created_utc
+ *                          format (major), format_minor, program, version,
+ *                          git_commit, command_line, created_utc
  *   /frames/time           float64 [F]
  *   /frames/box            float64 [F,3]   Lx, Ly, gamma
  *   /frames/vertices       float64 [F,V,2] wrapped vertex positions
- *   /frames/cell_vertices  int32   [F,N,K] CCW vertex lists padded with -1,
- *                                          K = MESH_KMAX
+ *   /frames/cell_vertices  int32   [F,N,K] CCW vertex lists padded with -1;
+ *                                          vmsim writes K = MESH_KMAX, the
+ *                                          reader takes any K
  *   /frames/Q              float64 [F,N,2] Qxx, Qxy
  *   /frames/t1_count       int64   [F]     T1 transitions since t = 0
  *   /series/<name>         float64 [S]     one dataset per column
  *
- * Datasets are chunked and extended frame by frame, with object time
- * stamps off, so identical runs give identical datasets. */
+ * Every dataset carries string attributes units, dimensions, description
+ * (and columns, padding, pad_value where they apply); string attributes
+ * are variable-length UTF-8.  Datasets are chunked and extended frame by
+ * frame, with object time stamps off, so identical runs give identical
+ * datasets.
+ *
+ * Versions: format is the major version; a reader refuses a file of a
+ * newer major version (a change readers cannot ignore), and reads every
+ * minor version of its own (minor versions only add).  1.0 had no dataset
+ * attributes and fixed-length ASCII strings; both are read. */
 #ifndef VM_TRAJIO_H
 #define VM_TRAJIO_H
 
 #include "mesh.h"
 #include "params.h"
 
-#define TRAJ_FORMAT 1
+#define TRAJ_FORMAT 1        /* major */
+#define TRAJ_FORMAT_MINOR 1  /* 1: dataset attributes, UTF-8 strings */
 
 typedef struct traj_writer traj_writer_t;
 typedef struct traj_reader traj_reader_t;
@@ -43,7 +53,9 @@ int traj_write_series(traj_writer_t *w, const double *row, char *err, int errlen
 /* Flush and close; returns 0 or -1 with err.  w is freed either way. */
 int traj_close(traj_writer_t *w, char *err, int errlen);
 
-/* Reading. */
+/* Reading.  traj_open refuses a file whose format attribute is a newer
+ * major version than TRAJ_FORMAT, saying so in err; traj_read_frame refuses
+ * a cell with more vertices than MESH_KMAX (the simulator's limit). */
 traj_reader_t *traj_open(const char *path, char *err, int errlen);
 void traj_reader_close(traj_reader_t *r);
 int traj_nframes(const traj_reader_t *r);

@@ -24,9 +24,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#ifndef VM_GIT_COMMIT
-#define VM_GIT_COMMIT "unknown"
-#endif
+#include "version.h"
 
 #define ERRLEN 512
 #define MAXKV 64
@@ -1130,7 +1128,8 @@ static const cmd_t commands[] = {
 static void help_all(FILE *o)
 {
     fprintf(o, "usage: vmanalyze COMMAND FILE.h5 [key=value ...]\n"
-               "       vmanalyze COMMAND --help\n\n"
+               "       vmanalyze COMMAND --help\n"
+               "       vmanalyze --version\n\n"
                "Measurements on a vmsim trajectory, as TSV on stdout ('#' comment lines, one\n"
                "header line, rows).  Time windows: from=T to=T (inside the run); one frame:\n"
                "frame=K (negative counts from the end).  Exit 0 ok, 2 bad input, 1 other\n"
@@ -1152,6 +1151,11 @@ int main(int argc, char **argv)
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         help_all(argc < 2 ? stderr : stdout);
         return argc < 2 ? AN_EINPUT : AN_OK;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("vmanalyze %s (git commit %s, reads trajectory format %d.x)\n", VM_VERSION,
+               VM_GIT_COMMIT, TRAJ_FORMAT);
+        return AN_OK;
     }
     const cmd_t *cmd = NULL;
     for (const cmd_t *c = commands; c->name; c++)

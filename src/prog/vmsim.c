@@ -8,6 +8,7 @@
 #include "params.h"
 #include "sim.h"
 #include "trajio.h"
+#include "version.h"
 #include "voronoi.h"
 
 #include <math.h>
@@ -18,10 +19,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#ifndef VM_GIT_COMMIT
-#define VM_GIT_COMMIT "unknown"
-#endif
-#define VM_VERSION "0.1"
 
 static char tmp_path[PARAMS_PATH_MAX + 8];
 
@@ -88,6 +85,10 @@ int main(int argc, char **argv)
                               "init=FILE it continues from FILE's last frame (N then comes from "
                               "FILE).\nExit: 0 ok, 2 bad input, 1 other failure, 3 numerical "
                               "failure.");
+            return 0;
+        } else if (strcmp(argv[i], "--version") == 0) {
+            printf("vmsim %s (git commit %s, trajectory format %d.%d)\n", VM_VERSION,
+                   VM_GIT_COMMIT, TRAJ_FORMAT, TRAJ_FORMAT_MINOR);
             return 0;
         }
     int n_given = 0;
