@@ -19,6 +19,7 @@
  *   coarse.h        cg_       Gaussian coarse-graining on a grid or at a point
  *   defects.h       defects_  the +-1/2 defect detection of Appendix D
  *   snapshot.h      snap_     cells as whole polygons for drawing
+ *   vtk.h           vtk_      frames as VTK PolyData files and a ParaView .pvd
  *   synth.h         synth_    synthetic trajectories with known answers
  *   geom.h          geom_     the branch-free minimum image of the pair loops
  *
@@ -48,5 +49,6 @@
 #include "synth.h"
 #include "t1rate.h"
 #include "velocity.h"
+#include "vtk.h"
 
 #endif

@@ -3,7 +3,7 @@
  *   bin/vmanalyze COMMAND FILE.h5 [key=value ...]
  *   bin/vmanalyze --help | COMMAND --help
  *
- * Commands: obs, velocity, t1rate, corr, defects, field, snapshot (and
+ * Commands: obs, velocity, t1rate, corr, defects, field, snapshot, vtk (and
  * synth, which writes a synthetic trajectory with known answers).  Each
  * writes TSV to stdout: '#' comment lines (the command, units), one header
  * line naming every column, then rows.  The whole output is produced
@@ -1025,6 +1025,37 @@ static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
     return AN_OK;
 }
 
+/* ---- vtk ------------------------------------------------------------ */
+
+static const key_t_ vtk_keys[] = {
+    {"out", "", "directory for the .vtp files and the .pvd (required; created if missing)"},
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"frame", "(window)", "one frame K instead of a window (negative: from the end)"},
+    {"every", "1", "write every n-th frame of the window"},
+    {NULL, NULL, NULL},
+};
+
+static void vtk_progress(int done, int total) { progress("vtk", done, total); }
+
+static int run_vtk(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int every, k0, k1, rc;
+    frames_t *f = NULL;
+    const char *dir = raw(a, "out");
+    if (!dir || !dir[0]) {
+        snprintf(err, (size_t)errlen, "out: missing (out=DIR, where the files go)");
+        return AN_EINPUT;
+    }
+    if ((rc = get_int(a, "every", 1, 1, 2147483647, &every, err, errlen))) return rc;
+    if ((rc = frames_or_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    print_command(a, f, out);
+    progress("vtk", 0, (k1 - k0) / every + 1);
+    rc = vtk_export(f, a->file, dir, k0, k1, every, out, vtk_progress, err, errlen);
+    frames_close(f);
+    return rc;
+}
+
 /* ---- table of commands, help, main ---------------------------------- */
 
 static const cmd_t commands[] = {
@@ -1113,6 +1144,16 @@ static const cmd_t commands[] = {
      "Extruded cells (T2) are skipped: no polygon, no centroid row.  vx, vy, speed\n"
      "are NaN for a cell extruded before the next frame.",
      run_snapshot},
+    {"vtk", "write frames as VTK PolyData (.vtp, one per frame) and a .pvd for ParaView",
+     vtk_keys, "frame time file cells   (one row per file written)",
+     "Each live cell is one polygon, whole around its centroid (unwrapped across the\n"
+     "periodic and Lees-Edwards boundaries), with cell data: cell (index), q, director\n"
+     "(cos theta, sin theta, 0), Qxx, Qxy, area, perimeter, shape_index, sides, sxx,\n"
+     "sxy, syy (elastic stress, if the file has the model parameters) and velocity\n"
+     "(as for corr; NaN for a cell extruded in between; absent with one frame).\n"
+     "Files: DIR/BASE_KKKKKK.vtp and DIR/BASE.pvd, BASE the file name without .h5.\n"
+     "Open the .pvd in ParaView: the frames become a time series.  docs/FORMAT.md.",
+     run_vtk},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
      "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"

@@ -67,7 +67,7 @@ $VMSIM init=$T/relaxed.h5 t_end=1 inject_nan_step=7 out=$T/nan.h5 quiet=1 2>$T/e
 if [ $rc -eq 3 ] && grep -q "step 7" $T/err && grep -q "cell" $T/err && [ ! -e $T/nan.h5 ] &&
     [ ! -e $T/nan.h5.tmp ]; then pass nan_exits_3; else fail nan_exits_3 "rc=$rc $(cat $T/err)"; fi
 
-# the schema: every dataset of DESIGN.md, with the right shapes
+# the schema: every dataset of docs/FORMAT.md, with the right shapes
 $VMSIM init=$T/relaxed.h5 alpha=-1.5 beta=-1.5 t_end=2 frame_every=0.5 out=$T/a.h5 quiet=1
 h5dump -H $T/a.h5 >$T/h 2>&1
 ok=1

@@ -149,7 +149,7 @@ static void test_geometry_matches_vertices(void)
 }
 
 /* The closed form for S is the flat-top one: a hexagon with two edges along
- * y stretched the same way has a different Sxx (DESIGN.md, mean-field note). */
+ * y stretched the same way has a different Sxx (docs/MODEL.md, mean field). */
 static void test_orientation_matters(void)
 {
     hexagon_t h = make_hexagon(1.0, 1.5, 1.0 / 1.5, 1);
@@ -287,7 +287,7 @@ static void test_s_monotonic(void)
     CHECK(ok, "s not increasing on ab in [1, 3]");
 }
 
-/* Why the area is held (DESIGN.md): with Ka = 1, Kp = 0.1, P0 = -0.5 the
+/* Why the area is held (docs/MODEL.md, mean field): with Ka = 1, Kp = 0.1, P0 = -0.5 the
  * isotropic total stress of a regular hexagon of any area is positive, so
  * "total stress = 0" has no isotropic solution. */
 static void test_literal_condition_has_no_isotropic_root(void)
