@@ -5,6 +5,7 @@
 #   make check SAN=1   the same under AddressSanitizer + UBSan (build/san/)
 #   make bench      speed of the step loop (microseconds per step)
 #   make figN       one figure of the paper (recipes/figN.mk); make figures: all
+#   make help       every target, one line each
 #
 # Figure targets take SCALE=paper (default) or SCALE=quick.
 
@@ -45,7 +46,7 @@ PROGS := $(patsubst src/prog/%.c,$(BIN)/%,$(wildcard src/prog/*.c))
 PROG_OBJ := $(patsubst src/prog/%.c,$(BUILD)/prog/%.o,$(wildcard src/prog/*.c))
 TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
 
-.PHONY: all check bench clean figures paper update-reference
+.PHONY: all check bench clean figures paper update-reference help
 .DEFAULT_GOAL := all
 all: $(PROGS) $(PROG_OBJ)
 
@@ -77,5 +78,27 @@ bench: $(PROGS)
 
 clean:
 	rm -rf build bin data/quick figures/quick
+
+# One line per target; keep in step with the targets of this file and recipes/*.mk.
+help:
+	@printf '%s\n' \
+	  'make [all]              build the library and the programs into bin/' \
+	  'make check              unit, physics and CLI tests, figure regression gate ("N passed, N failed");' \
+	  '                        CHECK_FIGURES=0 skips the gate, SAN=1 builds with ASan/UBSan (build/san/)' \
+	  'make bench              speed of the step loop (microseconds per step)' \
+	  'make demo               a short run and figures/demo.png (cells coloured by q_J, director sticks)' \
+	  'make fig2, make fig3    one figure of the paper from the committed data (FORCE=1: regenerate it)' \
+	  'make figN-data          the TSVs behind figure N only' \
+	  'make fig3-runs          the simulations behind Fig. 3' \
+	  'make figures            every implemented figure' \
+	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
+	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \
+	  'make movie RUN=F.h5 MOVIE=OUT.mp4   a movie of any run [FPS=10 QMAX=1.2]' \
+	  'make videoS1 .. videoS4 the paper'"'"'s Videos S1-S4 (recipes/video.mk); make videos: all four' \
+	  'make clean              remove build/, bin/ and the SCALE=quick outputs' \
+	  'make help               this list' \
+	  '' \
+	  'Figure and video targets take SCALE=paper (default, the paper'"'"'s sizes) or SCALE=quick' \
+	  '(small, seconds); runs go to data/runs/SCALE/.  Use make -j2 to run two jobs at a time.'
 
 -include $(wildcard recipes/*.mk)

@@ -103,3 +103,31 @@ if "$PYTHON" -c 'import h5py, numpy' 2>/dev/null; then
 else
     skip example_read_trajectory "python3-h5py is not installed (apt-get install python3-h5py)"
 fi
+
+# make movie on a three-frame run: an MP4 that ffprobe reads, one video
+# frame per trajectory frame.  (The SCALE=quick videos S1-S4 take a minute
+# or more each on a loaded machine and are not part of make check.)
+if command -v ffmpeg >/dev/null && command -v ffprobe >/dev/null && command -v gnuplot >/dev/null; then
+    make --no-print-directory -s movie BIN="$BIN" RUN="$T/run.h5" MOVIE="$T/mv/run.mp4" >"$T/mlog" 2>&1; rc=$?
+    nfr=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames \
+          -of default=nw=1:nk=1 "$T/mv/run.mp4" 2>/dev/null)
+    [ $rc -eq 0 ] && [ "$nfr" = 3 ] && [ ! -e "$T/mv/run.mp4.frames" ] && grep -q "3 of 3 frames" "$T/mlog" &&
+        pass make_movie || fail make_movie "rc=$rc, $nfr frames; $(tail -2 "$T/mlog")"
+    make --no-print-directory -s movie BIN="$BIN" >"$T/out" 2>&1; rc=$?
+    [ $rc -ne 0 ] && grep -q "usage: make movie" "$T/out" && pass make_movie_usage || fail make_movie_usage "rc=$rc"
+else
+    skip make_movie "ffmpeg, ffprobe or gnuplot is not installed (sh recipes/deps.sh)"
+fi
+
+# make help lists every phony target of the Makefile and the recipes
+help=$(make --no-print-directory -s help 2>&1)
+missing=
+for t in $(sed -n 's/^\.PHONY: *//p' Makefile recipes/*.mk); do
+    case $t in
+        vm-force | print-figures) continue ;;                      # internal
+        fig[0-9]*-data) echo "$help" | grep -q "figN-data" && continue ;;
+        videoS[1-4]) echo "$help" | grep -q "videoS1 .. videoS4" && continue ;;
+    esac
+    echo "$help" | grep -qE "make ([^ ]*, )?(\[?)$t(\]?)([ ,:]|$)" || missing="$missing $t"
+done
+[ -z "$missing" ] && pass make_help_complete || fail make_help_complete "not in make help:$missing"
