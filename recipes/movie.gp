@@ -5,8 +5,8 @@
 # vars.gp (t, Lx, Ly, gamma and label of each panel I, qmax, npanel).
 load datadir . '/vars.gp'
 panel_cm = 7.0
-fig_w = panel_cm * npanel + 1.5
-fig_h = panel_cm + 1.2
+fig_w = panel_cm * npanel + 2.4
+fig_h = panel_cm + 1.8
 load 'recipes/style.gp'
 set size ratio -1
 set cbrange [0:qmax]
@@ -23,6 +23,13 @@ do for [i = 1:npanel] {
     set xrange [0:Lx]
     set yrange [0:Ly]
     set title value(sprintf("label%d", i)) . (value(sprintf("gam%d", i)) != 0 ? sprintf(", {/Symbol g} = %.2f", value(sprintf("gam%d", i))) : "")
+    # equal panels, side by side, leaving 2.4 cm on the right for the
+    # colour bar (drawn by the last panel only)
+    pw = (1.0 - 2.4 / fig_w) / npanel
+    set lmargin at screen (i - 1.0) * pw + 0.03 * pw
+    set rmargin at screen i * pw - 0.03 * pw
+    set bmargin at screen 0.03
+    set tmargin at screen 0.82
     if (i < npanel) { unset colorbox } else { set colorbox }
     cells = datadir . sprintf('/cells_%d.tsv', i)
     cent = datadir . sprintf('/cent_%d.tsv', i)

@@ -11,7 +11,7 @@
 # prints a progress line (frames done of NFRAMES) on stderr.
 set -eu
 BIN=$1 PANELS=$2 K=$3 NF=$4 QMAX=$5 OUT=$6
-d=$(mktemp -d "${OUT%.png}.XXXXXX")
+d=$(mktemp -d "${TMPDIR:-/tmp}/vm_frame.XXXXXX")
 trap 'rm -rf "$d"' EXIT
 i=0
 {
@@ -30,6 +30,6 @@ i=0
 } >"$d/vars.gp"
 TZ=UTC gnuplot -e "fmt='png'; out='$OUT.tmp'; datadir='$d'" recipes/movie.gp
 mv "$OUT.tmp" "$OUT"
-done_n=$(find "$(dirname "$OUT")" -maxdepth 1 -name 'f*.png' | wc -l)
+done_n=$(find "$(dirname "$OUT")" -maxdepth 1 -name "f*.png" 2>/dev/null | wc -l)
 printf "\r%s: %d of %d frames rendered " "$(basename "$(dirname "$OUT")" .frames)" "$done_n" "$NF" >&2
 [ "$done_n" -lt "$NF" ] || printf '\n' >&2
