@@ -41,7 +41,7 @@ do for [i = 1:npanel] {
     plot for [iy = -1:1] for [ix = -1:1] cells using ($2 + ix*Lx + iy*sh):($3 + iy*Ly):4 \
              with filledcurves closed fillcolor palette fs solid 1.0, \
          for [iy = -1:1] for [ix = -1:1] cells using ($2 + ix*Lx + iy*sh):($3 + iy*Ly) \
-             with lines lc rgb "#202020" lw 0.3, \
+             with lines lc rgb "#8c8c8c" lw 0.3, \
          for [iy = -1:1] for [ix = -1:1] cent using ($2 + ix*Lx + iy*sh - stick*$4*cos($5)):($3 + iy*Ly - stick*$4*sin($5)):(2*stick*$4*cos($5)):(2*stick*$4*sin($5)) \
              with vectors nohead lc rgb "white" lw 1.0
 }
