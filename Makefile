@@ -25,10 +25,10 @@ ifeq ($(SAN),1)
 else
   BUILD := build/opt
   BIN := bin
-  OPT := -O2 -g
+  OPT := -O3 -fno-math-errno -g
 endif
-CFLAGS := $(CSTD) $(OPT) $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
-LDFLAGS := $(SANFLAGS)
+CFLAGS := $(CSTD) $(OPT) -fopenmp $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
+LDFLAGS := $(SANFLAGS) -fopenmp
 
 # provenance stamped into the programs (the commit they were built from)
 GIT_COMMIT := $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell \
@@ -89,7 +89,7 @@ help:
 	  'make demo               a short run and figures/demo.png (cells coloured by q_J, director sticks)' \
 	  'make fig2, make fig3    one figure of the paper from the committed data (FORCE=1: regenerate it)' \
 	  'make figN-data          the TSVs behind figure N only' \
-	  'make fig3-runs          the simulations behind Fig. 3' \
+	  'make NAME-runs, NAME-rows   a sweep'"'"'s runs, their summary rows (recipes/sweep.mk; fig3-runs, fig3-rows)' \
 	  'make figures            every implemented figure' \
 	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
 	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \
@@ -99,6 +99,7 @@ help:
 	  'make help               this list' \
 	  '' \
 	  'Figure and video targets take SCALE=paper (default, the paper'"'"'s sizes) or SCALE=quick' \
-	  '(small, seconds); runs go to data/runs/SCALE/.  Use make -j2 to run two jobs at a time.'
+	  '(small, seconds); runs go to data/runs/SCALE/.  Use make -j2 to run two jobs at a time;' \
+	  'RUNNER=slurm submits the runs of a sweep as a SLURM job array (recipes/sweep.mk).'
 
 -include $(wildcard recipes/*.mk)

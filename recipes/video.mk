@@ -18,10 +18,11 @@
 #   S1  the activity sweep at P0 = -0.5: ab = 0.6 (isotropic solid), 1.6
 #       (soft nematic solid), 2.4 (plastic nematic solid), side by side; the
 #       Fig. 3 runs themselves (recipes/fig3.mk).
-#   S2  quasi-static shear (Appendix C) of the steady states at ab = 0.6,
-#       1.4, 2.2 (the activities of Fig. 5): each continues the Fig. 3 run
-#       at that ab from its last frame, the Lees-Edwards strain raised by
-#       S2_DG every S2_EVERY to a strain of 3, one frame per increment.
+#   S2  quasi-static shear (Appendix C) of steady states: at ab = 0.6, 1.4,
+#       2.2 (the activities of Fig. 5) with SCALE=paper, 0.6, 1.6, 2.4 with
+#       SCALE=quick (the Fig. 3 runs that exist there): each continues the
+#       Fig. 3 run at that ab from its last frame, the Lees-Edwards strain
+#       raised by S2_DG every S2_EVERY to a strain of 3, a frame per increment.
 #   S3  the states of the phase diagram: the three S1 runs, a nematic
 #       liquid (P0 = 2, ab = 2) and an isotropic liquid (P0 = 4, ab = 0.5),
 #       the last two from the relaxed tissue of Fig. 3 to the same t_end
@@ -60,6 +61,7 @@ ifeq ($(SCALE),paper)
   S2_DG := 0.01
   S2_EVERY := 100
   S2_TEND := 70000
+  S2_AB := 0.6 1.4 2.2
   S4_T0 := 20000
   S4_T1 := 22000
   S4_FRAME := 5
@@ -70,6 +72,7 @@ else
   S2_DG := 0.05
   S2_EVERY := 20
   S2_TEND := 2200
+  S2_AB := 0.6 1.6 2.4
   S4_T0 := 500
   S4_T1 := 700
   S4_FRAME := 2
@@ -120,7 +123,6 @@ $(FIG_DIR)/videoS1.mp4: $$(S1_RUNS) $(VIDEO_DEPS) | $(BIN)/vmanalyze
 	@mkdir -p $(@D)
 	$(call vm_movie,$@,$(S1_PANELS))
 
-S2_AB := 0.6 1.4 2.2
 S2_RUNS = $(foreach ab,$(S2_AB),$(VIDEO_DIR)/S2_shear_ab$(ab).h5)
 S2_PANELS = $(foreach ab,$(S2_AB),$(VIDEO_DIR)/S2_shear_ab$(ab).h5\tshear at {/Symbol ab} = $(ab)\n)
 $(VIDEO_DIR)/S2_shear_ab%.h5: | $$(call vm_fig3_run,$$*) $(VMSIM)

@@ -124,7 +124,9 @@ help=$(make --no-print-directory -s help 2>&1)
 missing=
 for t in $(sed -n 's/^\.PHONY: *//p' Makefile recipes/*.mk); do
     case $t in
-        vm-force | print-figures) continue ;;                      # internal
+        vm-force | print-figures | vm-sweep-check) continue ;;     # internal
+        '$(1)-runs' | '$(1)-rows' | '$(1)-data')                   # a sweep's, by name
+            echo "$help" | grep -q "make NAME-runs, NAME-rows" && continue ;;
         fig[0-9]*-data) echo "$help" | grep -q "figN-data" && continue ;;
         videoS[1-4]) echo "$help" | grep -q "videoS1 .. videoS4" && continue ;;
     esac
