@@ -90,6 +90,8 @@ help:
 	  'make fig2, make fig3    one figure of the paper from the committed data (FORCE=1: regenerate it)' \
 	  'make figN-data          the TSVs behind figure N only' \
 	  'make NAME-runs, NAME-rows   a sweep'"'"'s runs, their summary rows (recipes/sweep.mk; fig3-runs, fig3-rows)' \
+	  'make timestep-runs      the time-step study'"'"'s runs, most important first (recipes/timestep.mk:' \
+	  '                        sweeps fig3c, fig3s, dtconv; make -j2 -k timestep-runs)' \
 	  'make figures            every implemented figure' \
 	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
 	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \
