@@ -33,16 +33,23 @@ do for [i = 1:npanel] {
     if (i < npanel) { unset colorbox } else { set colorbox }
     cells = datadir . sprintf('/cells_%d.tsv', i)
     cent = datadir . sprintf('/cent_%d.tsv', i)
-    # every cell is drawn whole around its centroid, and again in the eight
-    # neighbouring periodic images (Lees-Edwards: the images above and below
-    # move by -+ gamma Ly), so that the box is filled up to its edges
+    edge = datadir . sprintf('/edge_%d.tsv', i)
+    edgecent = datadir . sprintf('/edgecent_%d.tsv', i)
+    # every cell is drawn whole around its centroid; the cells that stick out
+    # of the box (edge) are drawn again in the eight neighbouring periodic
+    # images (Lees-Edwards: the images above and below move by -+ gamma Ly),
+    # so that the box is filled up to its edges
     sh = value(sprintf("gam%d", i)) * Ly
     sh = sh - Lx * floor(sh / Lx + 0.5)
-    plot for [iy = -1:1] for [ix = -1:1] cells using ($2 + ix*Lx + iy*sh):($3 + iy*Ly):4 \
+    plot cells using 2:3:4 with filledcurves closed fillcolor palette fs solid 1.0, \
+         for [iy = -1:1] for [ix = -1:1] edge using ($2 + ix*Lx + iy*sh):($3 + iy*Ly):4 \
              with filledcurves closed fillcolor palette fs solid 1.0, \
-         for [iy = -1:1] for [ix = -1:1] cells using ($2 + ix*Lx + iy*sh):($3 + iy*Ly) \
+         cells using 2:3 with lines lc rgb "#8c8c8c" lw 0.3, \
+         for [iy = -1:1] for [ix = -1:1] edge using ($2 + ix*Lx + iy*sh):($3 + iy*Ly) \
              with lines lc rgb "#8c8c8c" lw 0.3, \
-         for [iy = -1:1] for [ix = -1:1] cent using ($2 + ix*Lx + iy*sh - stick*$4*cos($5)):($3 + iy*Ly - stick*$4*sin($5)):(2*stick*$4*cos($5)):(2*stick*$4*sin($5)) \
+         cent using ($2 - stick*$4*cos($5)):($3 - stick*$4*sin($5)):(2*stick*$4*cos($5)):(2*stick*$4*sin($5)) \
+             with vectors nohead lc rgb "white" lw 1.0, \
+         for [iy = -1:1] for [ix = -1:1] edgecent using ($2 + ix*Lx + iy*sh - stick*$4*cos($5)):($3 + iy*Ly - stick*$4*sin($5)):(2*stick*$4*cos($5)):(2*stick*$4*sin($5)) \
              with vectors nohead lc rgb "white" lw 1.0
 }
 unset multiplot

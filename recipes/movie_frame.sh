@@ -21,6 +21,22 @@ i=0
         i=$((i + 1))
         "$BIN/vmanalyze" snapshot "$run" frame="$K" >"$d/cells_$i.tsv"
         "$BIN/vmanalyze" snapshot "$run" frame="$K" centroids=1 >"$d/cent_$i.tsv"
+        # the cells that stick out of the box, and their centroids: only
+        # these are drawn again in the periodic images (recipes/movie.gp)
+        awk -F'\t' -v ids="$d/ids_$i" '
+            function flush() {
+                if (n && out) { for (j = 1; j <= n; j++) print blk[j]; print ""; print id > ids }
+                n = 0; out = 0
+            }
+            /^# frame/ { s = $0; sub(/.*box /, "", s); split(s, a, " "); Lx = a[1]; Ly = a[3] + 0; next }
+            /^#/ { next }
+            !h { print; h = 1; next }
+            NF == 0 { flush(); next }
+            { blk[++n] = $0; id = $1; if ($2 < 0 || $2 >= Lx || $3 < 0 || $3 >= Ly) out = 1 }
+            END { flush(); close(ids) }' "$d/cells_$i.tsv" >"$d/edge_$i.tsv"
+        touch "$d/ids_$i"
+        awk -F'\t' 'FNR == NR { ok[$1] = 1; next } /^#/ { next } !h { print; h = 1; next } $1 in ok' \
+            "$d/ids_$i" "$d/cent_$i.tsv" >"$d/edgecent_$i.tsv"
         # "# frame k, t = T, box Lx x Ly, gamma G; ..."
         sed -n 's/^# frame [0-9]*, t = \([^,]*\), box \([^ ]*\) x \([^,]*\), gamma \([^;]*\);.*/t_\1 \2 \3 \4/p' \
             "$d/cells_$i.tsv" | head -1 |

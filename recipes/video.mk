@@ -31,18 +31,24 @@
 #       S4_T0 with sparse frames, then a continuation to S4_T1 with a frame
 #       every S4_FRAME (the segment the movie shows).
 #
-# Cost.  SCALE=quick (N = 100, what CI could afford; about 10-20 s per video
-#   with make -j2, runs included; not part of make check).
-#   SCALE=paper (N = 1000; NOT run by us, estimates from the measured
-#   2.5-3 min per 2e6 steps of N = 1000 on one core):
-#     S1  the three Fig. 3 runs (~9 min if missing) + 401 frames
-#     S2  3 runs of 3e4 time units (1.5e6 steps, ~2.5 min each) from the
-#         Fig. 3 runs at ab = 0.6, 1.4, 2.2 (~9 min if missing) + 301 frames
-#     S3  the S1 runs + 2 runs of 2e6 steps (~6 min) + 401 frames
-#     S4  1e6 + 1e5 steps (~2 min) + 401 frames
-#   Rendering a frame of N = 1000 takes about 0.3 s per panel on one core.
-#   Disk: the S4 segment holds 401 dense frames (~30 MB); frames are deleted
-#   once the MP4 is made.
+# Cost (measured 2026-12-14 on the shared 2-core development machine).
+#   Rendering one frame: about 1.3 s of CPU for three panels of N = 100,
+#   2.1 s for three panels of N = 1000 (two vmanalyze snapshots and a share
+#   of one gnuplot per panel); make -j2 renders two at a time.
+#   SCALE=quick (N = 100, what CI could afford; not part of make check,
+#   which makes a three-frame movie instead): 51-101 frames per video;
+#   1.5-4 min wall clock each with make -j2 while the machine was loaded by
+#   other jobs (load average 5-100), runs included (a few seconds each).
+#   SCALE=paper (N = 1000; NOT run by us; runs at about 1.5 min per 2e6
+#   steps on one core, the speed make bench measures):
+#     S1  the three Fig. 3 runs (~5 min if missing) + 401 frames (~15 min CPU)
+#     S2  3 runs of 1.5e6 steps (~1.2 min each) from the Fig. 3 runs at
+#         ab = 0.6, 1.4, 2.2 (~5 min if missing) + 301 frames (~11 min CPU)
+#     S3  the S1 runs + 2 runs of 2e6 steps (~3 min) + 401 frames of five
+#         panels (~25 min CPU)
+#     S4  1e6 + 1e5 steps (~1.5 min) + 401 frames of one panel (~5 min CPU)
+#   Disk: the S4 segment holds 401 dense frames (~30 MB); the S2 runs 301
+#   frames each; frames (PNG) are deleted once the MP4 is made.
 
 include recipes/runs.mk
 
