@@ -167,6 +167,13 @@ static int rewrite(const char *out, int K, int extra, long long fmt)
     hid_t a = H5Acreate2(dst, "format", H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT);
     H5Awrite(a, H5T_NATIVE_LLONG, &fmt);
     H5Aclose(a);
+    /* a string as format 1.0 wrote them: fixed-length ASCII */
+    hid_t st = H5Tcopy(H5T_C_S1);
+    H5Tset_size(st, 6);
+    a = H5Acreate2(dst, "program", st, s, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, st, "vmsim");
+    H5Aclose(a);
+    H5Tclose(st);
     H5Sclose(s);
     /* cell lists at width K */
     int N = m0->N;
@@ -279,6 +286,9 @@ static void test_newer_major_refused(void)
     CHECK(rewrite(out, MESH_KMAX, 0, TRAJ_FORMAT) == 0, "rewrite");
     r = traj_open(out, err, sizeof err);
     CHECK(r != NULL, "%s", err);
+    char prog[32] = "";
+    CHECK(r && traj_attr_string(r, "program", prog, sizeof prog) == 0 && !strcmp(prog, "vmsim"),
+          "fixed-length string attribute: '%s'", prog);
     traj_reader_close(r);
 }
 
