@@ -89,9 +89,11 @@ help:
 	  'make demo               a short run and figures/demo.png (cells coloured by q_J, director sticks)' \
 	  'make fig2, make fig3    one figure of the paper from the committed data (FORCE=1: regenerate it)' \
 	  'make figN-data          the TSVs behind figure N only' \
-	  'make NAME-runs, NAME-rows   a sweep'"'"'s runs, their summary rows (recipes/sweep.mk; fig3-runs, fig3-rows)' \
-	  'make timestep-runs      the time-step study'"'"'s runs, most important first (recipes/timestep.mk:' \
-	  '                        sweeps fig3c, fig3s, dtconv; make -j2 -k timestep-runs)' \
+	  'make NAME-runs, NAME-rows, NAME-data   a sweep'"'"'s runs, summary rows, TSV (recipes/sweep.mk)' \
+	  'make NAME-partial       a sweep'"'"'s TSV from the runs made so far' \
+	  'make fig3c, make dtconv the time-step study: Fig. 3(b) at dt = 0.01, the convergence study' \
+	  '                        (recipes/timestep.mk; dtconv-data its TSVs)' \
+	  'make timestep-runs      the study'"'"'s runs, most important first (make -j2 -k timestep-runs)' \
 	  'make figures            every implemented figure' \
 	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
 	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \

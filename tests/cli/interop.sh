@@ -125,9 +125,10 @@ missing=
 for t in $(sed -n 's/^\.PHONY: *//p' Makefile recipes/*.mk); do
     case $t in
         vm-force | print-figures | vm-sweep-check) continue ;;     # internal
-        '$(1)-runs' | '$(1)-rows' | '$(1)-data')                   # a sweep's, by name
-            echo "$help" | grep -q "make NAME-runs, NAME-rows" && continue ;;
+        '$(1)-'*)                                                  # a sweep's, by name
+            echo "$help" | grep -q "NAME-${t#'$(1)-'}" && continue ;;
         fig[0-9]*-data) echo "$help" | grep -q "figN-data" && continue ;;
+        *-data) echo "$help" | grep -q "${t}" && continue ;;
         videoS[1-4]) echo "$help" | grep -q "videoS1 .. videoS4" && continue ;;
     esac
     echo "$help" | grep -qE "make ([^ ]*, )?(\[?)$t(\]?)([ ,:]|$)" || missing="$missing $t"
