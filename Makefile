@@ -6,6 +6,7 @@
 #   make bench      speed of the step loop (microseconds per step)
 #   make fuzz       the fuzzer on the sanitizer build, FUZZ_BUDGET=5000 inputs
 #   make figN       one figure of the paper (recipes/figN.mk); make figures: all
+#   make help       every target, one line each
 #
 # Figure targets take SCALE=paper (default) or SCALE=quick.
 
@@ -46,7 +47,7 @@ PROGS := $(patsubst src/prog/%.c,$(BIN)/%,$(wildcard src/prog/*.c))
 PROG_OBJ := $(patsubst src/prog/%.c,$(BUILD)/prog/%.o,$(wildcard src/prog/*.c))
 TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
 
-.PHONY: all check bench clean figures paper update-reference fuzz
+.PHONY: all check bench clean figures paper update-reference fuzz help
 .DEFAULT_GOAL := all
 all: $(PROGS) $(PROG_OBJ)
 
@@ -84,5 +85,33 @@ bench: $(PROGS)
 
 clean:
 	rm -rf build bin data/quick figures/quick
+
+# One line per target; keep in step with the targets of this file and recipes/*.mk.
+help:
+	@printf '%s\n' \
+	  'make [all]              build the library and the programs into bin/' \
+	  'make check              unit, physics and CLI tests, figure regression gate ("N passed, N failed");' \
+	  '                        CHECK_FIGURES=0 skips the gate, SAN=1 builds with ASan/UBSan (build/san/)' \
+	  'make bench              speed of the step loop (microseconds per step)' \
+	  'make fuzz               the long fuzz run (5000 mutated inputs on the sanitizer build)' \
+	  'make demo               a short run and figures/demo.png (cells coloured by q_J, director sticks)' \
+	  'make fig2, make fig3    one figure of the paper from the committed data (FORCE=1: regenerate it)' \
+	  'make figN-data          the TSVs behind figure N only' \
+	  'make NAME-runs, NAME-rows, NAME-data   a sweep'"'"'s runs, summary rows, TSV (recipes/sweep.mk)' \
+	  'make NAME-partial       a sweep'"'"'s TSV from the runs made so far' \
+	  'make fig3c, make dtconv the time-step study: Fig. 3(b) at dt = 0.01, the convergence study' \
+	  '                        (recipes/timestep.mk; dtconv-data its TSVs)' \
+	  'make timestep-runs      the study'"'"'s runs, most important first (make -j2 -k timestep-runs)' \
+	  'make figures            every implemented figure' \
+	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
+	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \
+	  'make movie RUN=F.h5 MOVIE=OUT.mp4   a movie of any run [FPS=10 QMAX=1.2]' \
+	  'make videoS1 .. videoS4 the paper'"'"'s Videos S1-S4 (recipes/video.mk); make videos: all four' \
+	  'make clean              remove build/, bin/ and the SCALE=quick outputs' \
+	  'make help               this list' \
+	  '' \
+	  'Figure and video targets take SCALE=paper (default, the paper'"'"'s sizes) or SCALE=quick' \
+	  '(small, seconds); runs go to data/runs/SCALE/.  Use make -j2 to run two jobs at a time;' \
+	  'RUNNER=slurm submits the runs of a sweep as a SLURM job array (recipes/sweep.mk).'
 
 -include $(wildcard recipes/*.mk)

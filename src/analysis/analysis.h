@@ -1,6 +1,6 @@
 /* analysis.h - the analysis library at a glance (libvmanalysis.a).
  *
- * It reads only what vmsim writes (the HDF5 frames, DESIGN.md schema) and
+ * It reads only what vmsim writes (the HDF5 frames, docs/FORMAT.md) and
  * recomputes geometry and stresses from each frame with the core's
  * mechanics; it never uses /series.  One module per concern, each with its
  * own header stating its contract, and the module name as prefix:
@@ -21,6 +21,7 @@
  *                             (cell bins: O(N) for a grid of fixed spacing)
  *   defects.h       defects_  the +-1/2 defect detection of Appendix D
  *   snapshot.h      snap_     cells as whole polygons for drawing
+ *   vtk.h           vtk_      frames as VTK PolyData files and a ParaView .pvd
  *   edges.h         edges_    edge lengths, their histogram over frames
  *   synth.h         synth_    synthetic trajectories with known answers
  *   summary.h       summary_  the one-row steady-state summary of a run (sweeps)
@@ -54,5 +55,6 @@
 #include "synth.h"
 #include "t1rate.h"
 #include "velocity.h"
+#include "vtk.h"
 
 #endif

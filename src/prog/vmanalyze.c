@@ -3,7 +3,8 @@
  *   bin/vmanalyze COMMAND FILE.h5 [key=value ...]
  *   bin/vmanalyze --help | COMMAND --help
  *
- * Commands: obs, velocity, t1rate, corr, defects, field, snapshot, edges (and
+ * Commands: obs, velocity, t1rate, corr, defects, field, snapshot, edges,
+ * vtk, summary (and
  * synth, which writes a synthetic trajectory with known answers).  Each
  * writes TSV to stdout: '#' comment lines (the command, units), one header
  * line naming every column, then rows.  The whole output is produced
@@ -26,9 +27,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#ifndef VM_GIT_COMMIT
-#define VM_GIT_COMMIT "unknown"
-#endif
+#include "version.h"
 
 #define ERRLEN 512
 #define MAXKV 64
@@ -1126,6 +1125,37 @@ done:
     return rc;
 }
 
+/* ---- vtk ------------------------------------------------------------ */
+
+static const key_t_ vtk_keys[] = {
+    {"out", "", "directory for the .vtp files and the .pvd (required; created if missing)"},
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"frame", "(window)", "one frame K instead of a window (negative: from the end)"},
+    {"every", "1", "write every n-th frame of the window"},
+    {NULL, NULL, NULL},
+};
+
+static void vtk_progress(int done, int total) { progress("vtk", done, total); }
+
+static int run_vtk(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int every, k0, k1, rc;
+    frames_t *f = NULL;
+    const char *dir = raw(a, "out");
+    if (!dir || !dir[0]) {
+        snprintf(err, (size_t)errlen, "out: missing (out=DIR, where the files go)");
+        return AN_EINPUT;
+    }
+    if ((rc = get_int(a, "every", 1, 1, 2147483647, &every, err, errlen))) return rc;
+    if ((rc = frames_or_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    print_command(a, f, out);
+    progress("vtk", 0, (k1 - k0) / every + 1);
+    rc = vtk_export(f, a->file, dir, k0, k1, every, out, vtk_progress, err, errlen);
+    frames_close(f);
+    return rc;
+}
+
 /* ---- summary (src/analysis/summary.h) ------------------------------- */
 
 static const key_t_ summary_keys[] = {
@@ -1313,6 +1343,16 @@ static const cmd_t commands[] = {
      "by minimum-image edges, is tested for two non-adjacent edges that meet.  A\n"
      "last comment line gives the total.",
      run_check},
+    {"vtk", "write frames as VTK PolyData (.vtp, one per frame) and a .pvd for ParaView",
+     vtk_keys, "frame time file cells   (one row per file written)",
+     "Each live cell is one polygon, whole around its centroid (unwrapped across the\n"
+     "periodic and Lees-Edwards boundaries), with cell data: cell (index), q, director\n"
+     "(cos theta, sin theta, 0), Qxx, Qxy, area, perimeter, shape_index, sides, sxx,\n"
+     "sxy, syy (elastic stress, if the file has the model parameters) and velocity\n"
+     "(as for corr; NaN for a cell extruded in between; absent with one frame).\n"
+     "Files: DIR/BASE_KKKKKK.vtp and DIR/BASE.pvd, BASE the file name without .h5.\n"
+     "Open the .pvd in ParaView: the frames become a time series.  docs/FORMAT.md.",
+     run_vtk},
     {"summary", "one row: the steady-state summary of a run (means, errors, <v>, k_T1, T2s)",
      summary_keys,
      "from to frames blocks, X X_se for each observable below, cells_end N_T2,\n"
@@ -1350,7 +1390,8 @@ static const cmd_t commands[] = {
 static void help_all(FILE *o)
 {
     fprintf(o, "usage: vmanalyze COMMAND FILE.h5 [key=value ...]\n"
-               "       vmanalyze COMMAND --help\n\n"
+               "       vmanalyze COMMAND --help\n"
+               "       vmanalyze --version\n\n"
                "Measurements on a vmsim trajectory, as TSV on stdout ('#' comment lines, one\n"
                "header line, rows).  Time windows: from=T to=T (inside the run); one frame:\n"
                "frame=K (negative counts from the end).  Exit 0 ok, 2 bad input, 1 other\n"
@@ -1383,6 +1424,11 @@ int main(int argc, char **argv)
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         help_all(argc < 2 ? stderr : stdout);
         return argc < 2 ? AN_EINPUT : AN_OK;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("vmanalyze %s (git commit %s, reads trajectory format %d.x)\n", VM_VERSION,
+               VM_GIT_COMMIT, TRAJ_FORMAT);
+        return AN_OK;
     }
     const cmd_t *cmd = NULL;
     for (const cmd_t *c = commands; c->name; c++)

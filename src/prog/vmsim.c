@@ -24,6 +24,7 @@
 #include "params.h"
 #include "sim.h"
 #include "trajio.h"
+#include "version.h"
 #include "voronoi.h"
 
 #include <errno.h>
@@ -37,10 +38,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#ifndef VM_GIT_COMMIT
-#define VM_GIT_COMMIT "unknown"
-#endif
-#define VM_VERSION "0.1"
 
 enum {
     VMSIM_EXIT_OK = 0,
@@ -426,6 +423,10 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++)
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             print_help();
+            return 0;
+        } else if (strcmp(argv[i], "--version") == 0) {
+            printf("vmsim %s (git commit %s, trajectory format %d.%d)\n", VM_VERSION,
+                   VM_GIT_COMMIT, TRAJ_FORMAT, TRAJ_FORMAT_MINOR);
             return 0;
         }
     int n_given = params_given(argc - 1, argv + 1, "N");

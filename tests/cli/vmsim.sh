@@ -76,7 +76,7 @@ $VMSIM --help | grep -q inject && fail hook_not_in_help "inject_nan_step in --he
 h5dump -a /inject_nan_step $T/nan.failed.h5 >/dev/null 2>&1 && fail hook_not_in_file "written as an attribute" ||
     pass hook_not_in_file
 
-# the schema: every dataset of DESIGN.md, with the right shapes
+# the schema: every dataset of docs/FORMAT.md, with the right shapes
 $VMSIM init=$T/relaxed.h5 alpha=-1.5 beta=-1.5 t_end=2 frame_every=0.5 out=$T/a.h5 quiet=1
 h5dump -H $T/a.h5 >$T/h 2>&1
 ok=1
