@@ -5,6 +5,8 @@
 #   make check SAN=1   the same under AddressSanitizer + UBSan (build/san/)
 #   make bench      speed of the step loop (microseconds per step)
 #   make figN       one figure of the paper (recipes/figN.mk); make figures: all
+#   make figN RUNNER=slurm   its runs as a SLURM job array (recipes/slurm.mk)
+#   make check-slurm   the SLURM test: a one-node cluster on this machine
 #
 # Figure targets take SCALE=paper (default) or SCALE=quick.
 
@@ -78,4 +80,5 @@ bench: $(PROGS)
 clean:
 	rm -rf build bin data/quick figures/quick
 
--include $(wildcard recipes/*.mk)
+# RUNNER=slurm: GOALS go to SLURM, and nothing else is read (recipes/slurm.mk)
+-include $(if $(and $(filter slurm,$(RUNNER)),$(filter command line,$(origin RUNNER))),recipes/slurm.mk,$(wildcard recipes/*.mk))

@@ -3,6 +3,8 @@
 # Run as root on a fresh machine; a no-op (one dpkg query) when all are there.
 set -e
 PKGS="make gcc libc6-dev pkg-config libgsl-dev libhdf5-dev hdf5-tools libqhull-dev gnuplot-nox valgrind"
+# make check-slurm: a one-node SLURM cluster (tests/slurm.sh)
+PKGS="$PKGS slurm-wlm munge"
 missing=""
 for p in $PKGS; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -30,7 +30,9 @@ VM_MODEL := t2_area=0.001
 # to OUT-without-.h5.failed.h5, so that OUT never looks finished).  Any other
 # failure stops make with vmsim's status: an interrupted run (killed, or its
 # time limit) is simply made again, and vmsim resumes it where it can.
-vm_run_recording_failure = rm -f $(1).failed; $(2) 2>$(1).log; rc=$$?; \
+# Under RUNNER=list (recipes/slurm.sh) the run is only listed in $(VM_RUN_LIST).
+vm_run_recording_failure = $(if $(filter list,$(RUNNER)),echo '$(1)' >> '$(VM_RUN_LIST)'; exit 99;) \
+    rm -f $(1).failed; $(2) 2>$(1).log; rc=$$?; \
     if [ $$rc -eq 3 ]; then mv $(1).log $(1).failed; echo "run failed: $$(cat $(1).failed)" >&2; \
       if [ -f $(1) ]; then mv $(1) $(basename $(1)).failed$(suffix $(1)); fi; \
     elif [ $$rc -ne 0 ]; then cat $(1).log >&2; rm -f $(1).log; exit $$rc; else rm -f $(1).log; fi
