@@ -72,7 +72,12 @@ vm-force: ;
 # $(call vm_data_deps,TARGET,PREREQUISITES): the prerequisites of a committed
 # data file: PREREQUISITES when TARGET is missing, those and vm-force when
 # FORCE=1, nothing otherwise (see "Committed data and make's timestamps").
-vm_data_deps = $(if $(filter 1,$(FORCE)),vm-force $(2),$(if $(wildcard $(1)),,$(2)))
+# Also PREREQUISITES when one of them is in VM_STALE_DATA, committed data
+# known to be remade (a sweep TSV whose declaration changed, recipes/sweep.mk);
+# TARGET then joins VM_STALE_DATA, so data made from it follows.
+VM_STALE_DATA :=
+vm_data_deps = $(if $(filter 1,$(FORCE)),vm-force $(2),$(if $(wildcard $(1)),$(if $(filter \
+    $(VM_STALE_DATA),$(2)),$(eval VM_STALE_DATA += $(1))$(2)),$(2)))
 
 # The git commit of the sources, "-dirty" when tracked files under src/,
 # recipes/ or the Makefile differ from it (evaluated once, on first use).

@@ -32,7 +32,7 @@ include recipes/common.mk
 
 .PHONY: check-slurm print-run-dir
 check-slurm: $(PROGS)
-	@BIN=$(BIN) bash tests/slurm.sh
+	@SAN=$(SAN) bash tests/slurm.sh
 print-run-dir:
 	@echo '$(RUN_DIR)'
 

@@ -42,6 +42,7 @@
 # the expanded grid, fixed keys, summary keys and columns) differs from the
 # declaration's, so a changed grid remakes it, reusing every row still valid.
 # A TSV without that line (made before this template) is taken as it is.
+# Committed data made from a remade TSV (through vm_data_deps) is remade too.
 #
 # Runs that stop: exit 3 is recorded (above).  Any other failure stops make;
 # an interrupted run (SIGTERM, time limit) is made again by the same command,
@@ -140,7 +141,7 @@ $(1)-rows: $($(1)_ROWS)
 $(1)-data: $($(1)_TSV)
 $($(1)_DIR)/summary.args: vm-sweep-check
 	$$(call vm_write_if_changed,$$@,$($(1)_SUMMARY))
-$($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$($(1)_ROWS) recipes/sweep_cat.awk,$(call vm_data_deps,$($(1)_TSV),$($(1)_ROWS) recipes/sweep_cat.awk))
+$($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$(eval VM_STALE_DATA += $($(1)_TSV))$($(1)_ROWS) recipes/sweep_cat.awk,$(call vm_data_deps,$($(1)_TSV),$($(1)_ROWS) recipes/sweep_cat.awk))
 	@mkdir -p $$(@D)
 	@echo '$(1): $(words $($(1)_ROWS)) rows -> $$@'
 	@{ $$(call vm_provenance,$$($(1)_TITLE),recipes/sweep.mk (sweep $(1))); \

@@ -12,10 +12,10 @@
 # makes without SLURM (and both with data/reference/quick/fig3/).  The
 # daemons it started are stopped, and the scratch directory removed, on
 # every exit (trap).  Prints "PASS: name" / "FAIL: name" lines.
-# Environment: BIN (default bin), SLURM_TEST_KEEP=1 keeps the scratch directory.
+# Environment: SAN (1: the sanitizer build), SLURM_TEST_KEEP=1 keeps the
+# scratch directory.
 set -u
 cd "$(dirname "$0")/.."
-BIN=${BIN:-bin}
 unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
 pass() { echo "PASS: slurm.sh:$1"; }
 fail() { echo "FAIL: slurm.sh:$1${2:+: $2}"; }
@@ -124,7 +124,7 @@ if [ $up = 1 ]; then pass cluster_up
 else fail cluster_up "node state '$st': $(tail -3 "$C/slurmctld.log" "$C/slurmd.log" 2>/dev/null)"; exit 1; fi
 
 # ---- the sweep without and with SLURM
-mk() { make --no-print-directory -s BIN="$BIN" SCALE=quick "$@"; }
+mk() { make --no-print-directory -s SAN="${SAN:-}" SCALE=quick "$@"; }
 if mk -j2 fig3-data DATA_DIR="$S/local/data" RUN_DIR="$S/local/runs" >"$S/local.log" 2>&1; then
     pass local_sweep
 else fail local_sweep "$(tail -5 "$S/local.log")"; exit 1; fi

@@ -12,7 +12,8 @@
 #     next make, unless its arguments changed (a stand-in for vmsim that
 #     keeps the contract: first call writes OUT.ckpt and exits 4);
 #   - summary's numbers are those of obs mean=1, velocity and t1rate.
-# Prints "PASS: name" / "FAIL: name" lines.  Environment: BIN (default bin).
+# Prints "PASS: name" / "FAIL: name" lines.  Environment: BIN (default bin)
+# and SAN (from tests/run.sh).
 set -u
 cd "$(dirname "$0")/../.."
 BIN=${BIN:-bin}
@@ -22,7 +23,8 @@ unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
 pass() { echo "PASS: sweep.sh:$1"; }
 fail() { echo "FAIL: sweep.sh:$1${2:+: $2}"; }
 check() { local name=$1; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
-mk() { make --no-print-directory -s -f Makefile -f tests/cli/sweep_test.mk BIN="$BIN" \
+# SAN, not BIN: the Makefile derives BIN (and how to build it) from SAN
+mk() { make --no-print-directory -s -f Makefile -f tests/cli/sweep_test.mk SAN="${SAN:-}" \
            SCALE=quick DATA_DIR="$T/data" RUN_DIR="$T/runs" "$@"; }
 R=$T/runs/swt
 TSV=$T/data/swt/sweep.tsv
@@ -33,7 +35,7 @@ changed() { find "$R" -newer "$T/marker" -name '*.h5' -printf '%f ' | tr ' ' '\n
 mark() { sleep 0.05; touch "$T/marker"; sleep 0.05; }
 
 # ---- a sweep from nothing
-if mk -j2 swt-data >"$T/log" 2>&1; then pass make; else fail make "$(tail -5 "$T/log")"; exit 0; fi
+if mk -j2 swt-data swt-count >"$T/log" 2>&1; then pass make; else fail make "$(tail -5 "$T/log")"; exit 0; fi
 check grid_order test "$(col ab) / $(col seed)" = "0.5 0.5 2 2  / 1 2 1 2 "
 check all_ok test "$(col run_ok)" = "1 1 1 1 "
 check args_file grep -qx 'alpha=-0.70710678118654757' "$R/ab0.5_s2.h5.args"
@@ -43,7 +45,8 @@ check spec_line grep -q '^# sweep spec: [0-9]' "$TSV"
 # ---- nothing to do
 mark
 mk -j2 swt-data >"$T/log" 2>&1
-check second_make_idle test -z "$(cat "$T/log")$(find "$T/runs" "$T/data" -newer "$T/marker" -type f)"
+check second_make_idle test -z "$(cat "$T/log")$(find "$T/runs" "$T/data" -newer "$T/marker" -type f)" -a \
+    "$(cat "$T/data/swt/count.txt")" = 5
 
 # ---- a changed key reruns exactly the runs it affects
 mark
@@ -54,9 +57,10 @@ check changed_key_rows test "$(find "$R" -newer "$T/marker" -name '*.row' | wc -
 
 # ---- a new point: one run, one analysis
 mark
-mk -j2 swt-data SWT_T2=5 SWT_EXTRA=ab=1,seed=1,t_end=6,inject_nan_step=-1 >"$T/log" 2>&1
+mk -j2 swt-data swt-count SWT_T2=5 SWT_EXTRA=ab=1,seed=1,t_end=6,inject_nan_step=-1 >"$T/log" 2>&1
 check new_point_one_run test "$(changed)" = "ab1_s1.h5 "
 check new_point_row test "$(col ab)" = "0.5 0.5 2 2 1 "
+check data_from_tsv_follows test "$(cat "$T/data/swt/count.txt")" = 6
 
 # ---- a numerical failure is recorded, and the sweep goes on
 mark

@@ -14,3 +14,9 @@ swt_FIXED := N=30 init=relaxed frame_every=0.5 series_every=0.5 t2_area=0.001
 swt_SUMMARY := from=2 tau=1
 swt_TITLE := tests/cli/sweep.sh: a small sweep
 $(call vm_sweep,swt)
+# committed data made from the sweep's TSV: follows a remade TSV
+SWT_COUNT := $(DATA_DIR)/swt/count.txt
+.PHONY: swt-count
+swt-count: $(SWT_COUNT)
+$(SWT_COUNT): $(call vm_data_deps,$(SWT_COUNT),$(swt_TSV))
+	grep -vc '^#' $(swt_TSV) > $@
