@@ -118,7 +118,6 @@ fig3_TITLE := Fig. 3(b): activity sweep at P0 = -0.5 (alpha = beta = -sqrt(ab));
 fig3_DIR := $(RUN_DIR)/fig3
 fig3_TSV := $(FIG3_D)/sweep.tsv
 $(call vm_sweep,fig3)
-FIG3_RUNS := $(fig3_RUNS)
 
 # ---- analysis: the TSVs behind the figure (committed at SCALE=paper)
 FIG3_SNAP_AB := 0.6 1.6 2.4

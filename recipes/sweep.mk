@@ -15,8 +15,11 @@
 #   NAME_DIR, NAME_TSV   default $(RUN_DIR)/NAME/ and $(DATA_DIR)/NAME/sweep.tsv
 #   $(call vm_sweep,NAME)
 #
+# Every point sets the same keys, in the same order; $(call vm_join,0 0.6 1.2)
+# gives 0,0.6,1.2 for an axis made from a make list.
 # A grid point may set any vmsim key (dt, seed, N, P0, t1_threshold, ...),
-# overriding NAME_FIXED, and two keys of the template's own:
+# overriding NAME_FIXED, and (there or in NAME_FIXED) two keys of the
+# template's own:
 #   ab=X            alpha = beta = -sqrt(X)  (alpha_beta=X is the same)
 #   init=relaxed    start from the relaxed tissue of N and seed
 #                   ($(RUN_DIR)/relaxed_N<N>_s<seed>.h5, recipes/runs.mk)
@@ -95,6 +98,8 @@ vm_sw_f = $(subst |, ,$(2))
 vm_sw_run = $($(1)_DIR)/$(firstword $(vm_sw_f)).h5
 vm_sw_args = $(subst @RUN_DIR@,$(RUN_DIR),$(wordlist 4,100000,$(vm_sw_f)))
 vm_sw_init = $(patsubst init=%,%,$(filter init=%,$(vm_sw_args)))
+# what stands for run R: R.failed when vmsim failed on it (and not FORCE=1), else R
+vm_sw_made = $(if $(and $(wildcard $(1).failed),$(filter-out 1,$(FORCE))),$(1).failed,$(1))
 
 # $(call vm_sweep_simulate,NAME,RUN): the recipe of one run
 vm_sweep_simulate = @mkdir -p $(dir $(2)); \
@@ -128,7 +133,8 @@ $(call vm_sw_run,$(1),$(2)).args: vm-sweep-check
 $(call vm_sw_run,$(1),$(2)) $(call vm_sw_run,$(1),$(2)).failed: $(call vm_sw_run,$(1),$(2)).args \
     $$(VM_FORCE) | $$(VMSIM) $(call vm_sw_init,$(1),$(2))
 	$$(call vm_sweep_simulate,$(1),$(call vm_sw_run,$(1),$(2)))
-$(call vm_sw_run,$(1),$(2)).row: $(if $(and $(wildcard $(call vm_sw_run,$(1),$(2)).failed),$(filter-out 1,$(FORCE))),$(call vm_sw_run,$(1),$(2)).failed,$(call vm_sw_run,$(1),$(2))) \
+$(1)_MADE += $(call vm_sw_made,$(call vm_sw_run,$(1),$(2)))
+$(call vm_sw_run,$(1),$(2)).row: $(call vm_sw_made,$(call vm_sw_run,$(1),$(2))) \
     $($(1)_DIR)/summary.args $$(VMANALYZE)
 	$$(call vm_sweep_analyse,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)))
 endef
@@ -136,7 +142,7 @@ endef
 # the sweep's own rules ($1 NAME)
 define vm_sweep_rules
 .PHONY: $(1)-runs $(1)-rows $(1)-data
-$(1)-runs: $($(1)_RUNS)
+$(1)-runs: $($(1)_MADE)
 $(1)-rows: $($(1)_ROWS)
 $(1)-data: $($(1)_TSV)
 $($(1)_DIR)/summary.args: vm-sweep-check
@@ -164,6 +170,7 @@ $(1)_DIR := $(or $($(1)_DIR),$(RUN_DIR)/$(1))
 $(1)_TSV := $(or $($(1)_TSV),$(DATA_DIR)/$(1)/sweep.tsv)
 $(1)_TITLE := $(or $($(1)_TITLE),sweep $(1))
 $(1)_RUNS :=
+$(1)_MADE :=
 $(1)_ROWS :=
 $(1)_LINES := $(shell awk -v sweep='$(1)' -v axes='$(strip $($(1)_AXES))' -v grid='$(strip $($(1)_GRID))' \
     -v fixed='$(strip $($(1)_FIXED))' -v namekeys='$(strip $($(1)_NAME))' -f recipes/sweep_expand.awk \

@@ -121,8 +121,8 @@ static int t1_rate(const frames_t *f, int k0, int k1, const int *alive, int bloc
     int ni = k1 - k0, nb = blocks < ni ? blocks : ni;
     double se = NAN;
     if (nb >= 2) {
-        double kb[1024], sum = 0.0, var = 0.0;
-        if (nb > 1024) nb = 1024;
+        double *kb = malloc(sizeof(double) * (size_t)nb), sum = 0.0, var = 0.0;
+        if (!kb) return oom(err, errlen);
         for (int b = 0; b < nb; b++) {
             int lo = (int)((long)b * ni / nb), hi = (int)((long)(b + 1) * ni / nb);
             long long c = f->t1[k0 + hi] - f->t1[k0 + lo];
@@ -132,6 +132,7 @@ static int t1_rate(const frames_t *f, int k0, int k1, const int *alive, int bloc
         double mean = sum / nb;
         for (int b = 0; b < nb; b++) var += (kb[b] - mean) * (kb[b] - mean);
         se = sqrt(var / (nb - 1) / nb);
+        free(kb);
     }
     put(r, "N_T1", (double)n);
     put(r, "k_T1", t1rate_rate(n, f->time[k1] - f->time[k0], Nm));

@@ -70,7 +70,7 @@ check failure_marker test -f "$R/ab2_s1.h5.failed" -a ! -f "$R/ab2_s1.h5"
 check failure_row test "$(col run_ok) / $(col q | cut -d' ' -f3)" = "1 1 0 1  / nan"
 check failure_noted grep -q '^# failed run .*ab2_s1' "$TSV"
 mark
-mk -j2 swt-data SWT_T2=5 SWT_NAN=30 >"$T/log" 2>&1
+mk -j2 swt-runs swt-data SWT_T2=5 SWT_NAN=30 >"$T/log" 2>&1
 check failure_not_retried test -z "$(changed)"
 mk -j2 swt-data SWT_T2=5 >"$T/log" 2>&1
 check failure_retried_on_change test -f "$R/ab2_s1.h5" -a ! -f "$R/ab2_s1.h5.failed" -a "$(col run_ok)" = "1 1 1 1 "
