@@ -174,7 +174,7 @@ $(1)_MADE :=
 $(1)_ROWS :=
 $(1)_LINES := $(shell awk -v sweep='$(1)' -v axes='$(strip $($(1)_AXES))' -v grid='$(strip $($(1)_GRID))' \
     -v fixed='$(strip $($(1)_FIXED))' -v namekeys='$(strip $($(1)_NAME))' -f recipes/sweep_expand.awk \
-    $($(1)_GRID_TSV) || echo VM_SWEEP_ERROR)
+    $($(1)_GRID_TSV) </dev/null || echo VM_SWEEP_ERROR)
 endef
 
 # the runs still to make (for the progress line) and the declaration's checksum

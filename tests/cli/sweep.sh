@@ -75,6 +75,15 @@ check failure_not_retried test -z "$(changed)"
 mk -j2 swt-data SWT_T2=5 >"$T/log" 2>&1
 check failure_retried_on_change test -f "$R/ab2_s1.h5" -a ! -f "$R/ab2_s1.h5.failed" -a "$(col run_ok)" = "1 1 1 1 "
 
+# ---- the progress line: on a terminal only
+check no_progress_off_terminal test -z "$(grep 'running, ETA' "$T/log")"
+if command -v script >/dev/null; then
+    script -qec "make --no-print-directory -s -f Makefile -f tests/cli/sweep_test.mk SAN='${SAN:-}' \
+        SCALE=quick DATA_DIR='$T/data' RUN_DIR='$T/runs' swt-data SWT_T2=4.5" /dev/null >"$T/tty" 2>&1
+    check progress_on_terminal grep -Eq '^swt: run 2/2 done, 0 running, ETA [0-9]+s' "$T/tty"
+    mk -j2 swt-data SWT_T2=5 >"$T/log" 2>&1
+fi
+
 # ---- committed data: the TSV stands without its runs; FORCE=1 remakes them
 cp "$TSV" "$T/tsv.before"
 rm -f "$R"/*.h5
