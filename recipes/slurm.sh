@@ -104,8 +104,13 @@ final=${final%%;*}
 echo "slurm.sh:$goals: job $final after the array (log $d/final.log)"
 [ "$wait_for_it" = 1 ] || exit 0
 # wait for it (scontrol, every second: sbatch --wait polls far more slowly)
+lost=0
 while :; do
-    info=$(scontrol -o show job "$final" 2>/dev/null) || { sleep 1; continue; }
+    info=$(scontrol -o show job "$final" 2>/dev/null) || {
+        lost=$((lost + 1))
+        [ $lost -lt 60 ] || { echo "slurm.sh: no answer about job $final for a minute" >&2; exit 1; }
+        sleep 1; continue; }
+    lost=0
     state=$(printf '%s\n' "$info" | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')
     case $state in
         PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED|"") sleep 1 ;;

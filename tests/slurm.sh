@@ -11,14 +11,16 @@
 # compares its sweep.tsv with the one `make -j2 fig3-data SCALE=quick`
 # makes without SLURM (and both with data/reference/quick/fig3/).  The
 # daemons it started are stopped, and the scratch directory removed, on
-# every exit (trap).  Prints "PASS: name" / "FAIL: name" lines.
+# every exit (trap).  Prints "PASS: name" / "FAIL: name" lines and ends with
+# "N passed, N failed"; the exit status is 0 only when nothing failed.
 # Environment: SAN (1: the sanitizer build), SLURM_TEST_KEEP=1 keeps the
 # scratch directory.
 set -u
 cd "$(dirname "$0")/.."
 unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
-pass() { echo "PASS: slurm.sh:$1"; }
-fail() { echo "FAIL: slurm.sh:$1${2:+: $2}"; }
+npass=0 nfail=0
+pass() { echo "PASS: slurm.sh:$1"; npass=$((npass + 1)); }
+fail() { echo "FAIL: slurm.sh:$1${2:+: $2}"; nfail=$((nfail + 1)); }
 
 for p in munged slurmctld slurmd sbatch squeue scontrol setpriv; do
     if ! command -v $p >/dev/null; then
@@ -46,7 +48,7 @@ cleanup() {
     done
     if [ "${SLURM_TEST_KEEP:-0}" = 1 ]; then echo "  slurm.sh: kept $S"; else rm -rf "$S"; fi
 }
-trap cleanup EXIT
+trap 'cleanup; echo "$npass passed, $nfail failed"' EXIT
 trap 'exit 1' INT TERM
 
 # a free TCP port on localhost
@@ -149,6 +151,10 @@ for f in sweep summary; do
     if [ -f "$b" ] && diff <(grep -v '^#' "$a") <(grep -v '^#' "$b") >/dev/null; then pass "same_$f"
     else fail "same_$f" "$b differs from the make -j2 one"; fi
 done
+# the same command again: nothing is missing, so nothing is submitted
+mk fig3-data RUNNER=slurm VM_SLURM_WAIT=1 DATA_DIR="$S/viaslurm/data" RUN_DIR="$S/viaslurm/runs" \
+    >"$S/again.log" 2>&1 && grep -q 'no run to make' "$S/again.log" && [ "$(squeue -h | wc -l)" = 0 ] &&
+    pass resubmit_nothing_missing || fail resubmit_nothing_missing "$(tail -3 "$S/again.log")"
 diff <(grep -v '^#' data/reference/quick/fig3/sweep.tsv) <(grep -v '^#' "$S/viaslurm/data/fig3/sweep.tsv") \
     >/dev/null && pass same_as_reference || fail same_as_reference
-exit 0
+[ $nfail -eq 0 ]
