@@ -19,8 +19,9 @@
 # each prefixed by its short name (ab, s for seed, else the key itself),
 # joined by '_': ab2.4_dt0.01_s1.  The grid columns are the point's keys
 # with their values as written, and alpha after ab.  Errors (a key with an
-# empty value, duplicate run names, N missing for init=relaxed) go to
-# stderr with exit status 1.
+# empty value, points with different keys, duplicate run names, N missing
+# for init=relaxed, ab with alpha or beta, out= or quiet=) go to stderr with
+# exit status 1.
 function die(msg) { print "sweep " sweep ": " msg > "/dev/stderr"; err = 1; exit 1 }
 function short(k) { return (k == "ab" || k == "alpha_beta") ? "ab" : (k == "seed") ? "s" : k }
 function isab(k) { return k == "ab" || k == "alpha_beta" }
@@ -89,6 +90,10 @@ END {
             if (!((r, k) in val)) { ek[++ne] = k; eff[k] = substr(fx[i], eq + 1) }
         }
         for (i = 1; i <= nk[r]; i++) { k = key[r, i]; ek[++ne] = k; eff[k] = val[r, k] }
+        if (("out" in eff) || ("quiet" in eff)) die("out= and quiet= are the template's (the run's name and quiet=1)")
+        if ((("ab" in eff) + ("alpha_beta" in eff) > 1) || \
+            (("ab" in eff || "alpha_beta" in eff) && ("alpha" in eff || "beta" in eff)))
+            die("ab (alpha_beta) sets alpha and beta: give one or the other")
         # the run's name
         stem = ""
         nn = split(namekeys == "" ? "" : namekeys, nkeys, " ")

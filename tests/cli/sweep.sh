@@ -112,6 +112,27 @@ for i in 1 2 3 4 5; do mk swt-data SWT_T2=3 VMSIM="$T/fakevmsim" >"$T/log" 2>&1 
 check resumed_to_the_end test "$(col t_end)" = "6 3 6 3 " -a "$(sort -u "$T/resumed" | wc -l)" = 2
 check resumed_cleans_up test -z "$(ls "$R"/*.ckpt "$R"/*.started 2>/dev/null)"
 
+# ---- the three ways of declaring a grid give the same runs; bad ones fail
+X=recipes/sweep_expand.awk
+printf '# a grid\nab\tseed\n0.5\t1\n0.5\t2\n2\t1\n2\t2\n' >"$T/grid.tsv"
+a=$(awk -v sweep=t -v axes='ab=0.5,2 seed=1,2' -v fixed='N=30 init=relaxed' -f $X </dev/null)
+g=$(awk -v sweep=t -v grid='ab=0.5,seed=1 ab=0.5,seed=2 ab=2,seed=1 ab=2,seed=2' -v fixed='N=30 init=relaxed' -f $X </dev/null)
+f=$(awk -v sweep=t -v fixed='N=30 init=relaxed' -f $X "$T/grid.tsv")
+check grid_forms_agree test -n "$a" -a "$a" = "$g" -a "$a" = "$f"
+badgrid() { # name word awk-args...
+    local name=$1 word=$2; shift 2
+    if awk -v sweep=t "$@" -f $X </dev/null >/dev/null 2>"$T/err"; then fail "$name" "accepted"
+    elif grep -q "$word" "$T/err"; then pass "$name"; else fail "$name" "$(cat "$T/err")"; fi
+}
+badgrid bad_grid_keys 'other keys' -v grid='ab=1,seed=1 ab=2'
+badgrid bad_grid_duplicate 'two points' -v grid='ab=1 ab=1'
+badgrid bad_grid_ab_alpha 'one or the other' -v grid='ab=1' -v fixed='alpha=-1'
+badgrid bad_grid_init 'needs N' -v grid='ab=1' -v fixed='init=relaxed'
+badgrid bad_grid_out 'template' -v grid='ab=1' -v fixed='out=x.h5'
+badgrid bad_grid_two_forms 'exactly one' -v grid='ab=1' -v axes='ab=1'
+mk swt-data swt_GRID='ab=1,seed=1 ab=2' >"$T/log" 2>&1
+check bad_grid_stops_make test $? -ne 0 -a "$(grep -c 'sweep swt' "$T/log")" -ge 1
+
 # ---- summary = the separate commands over the same window
 A=$BIN/vmanalyze
 r=$R/ab2_s2.h5
