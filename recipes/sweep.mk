@@ -29,7 +29,9 @@
 #   NAME_DIR/STEM.h5         the run: vmsim $(cat STEM.h5.args) out=STEM.h5
 #   NAME_DIR/STEM.h5.args    its arguments, one per line, rewritten only when
 #                            they change: a changed key reruns exactly the runs
-#                            it affects (the run depends on this file)
+#                            it affects (the run depends on this file); a run
+#                            found without one is kept if its root attributes
+#                            equal the arguments (recipes/sweep_adopt.sh)
 #   NAME_DIR/STEM.h5.failed  instead of the run when vmsim failed numerically
 #                            (exit 3, recipes/runs.mk): the row says run_ok = 0
 #   NAME_DIR/STEM.h5.row     its summary row: the grid columns (the point's
@@ -85,6 +87,16 @@ vm-sweep-check: ;
 vm_write_if_changed = @mkdir -p $(dir $(1)); printf '%s\n' $(2) > $(1).tmp; \
     if cmp -s $(1).tmp $(1); then rm -f $(1).tmp; else mv $(1).tmp $(1); fi
 
+# $(call vm_sweep_args,RUN,ARGS): RUN.args, rewritten only when ARGS change.
+# A run that exists without one (made before the template, or .args deleted)
+# is adopted when its root attributes equal ARGS (recipes/sweep_adopt.sh):
+# the new file gets the run's date, so the run is not made again.
+vm_sweep_args = @if [ ! -f $(1).args ] && [ -f $(1) ]; then \
+      mkdir -p $(dir $(1)); printf '%s\n' $(2) > $(1).args; \
+      if sh recipes/sweep_adopt.sh $(1) $(1).args; then touch -r $(1) $(1).args; \
+        echo "sweep: $(1): kept (made with these arguments)"; fi; \
+    else $(patsubst @%,%,$(call vm_write_if_changed,$(1).args,$(2))); fi
+
 # progress lines only on a terminal; the state of this make in RUN_DIR/.progress/PID
 vm_sweep_tty := $(shell [ -t 2 ] && echo 1)
 ifeq ($(vm_sweep_tty),1)
@@ -129,7 +141,7 @@ define vm_sweep_run_rules
 $(1)_RUNS += $(call vm_sw_run,$(1),$(2))
 $(1)_ROWS += $(call vm_sw_run,$(1),$(2)).row
 $(call vm_sw_run,$(1),$(2)).args: vm-sweep-check
-	$$(call vm_write_if_changed,$$@,$(call vm_sw_args,$(1),$(2)))
+	$$(call vm_sweep_args,$(call vm_sw_run,$(1),$(2)),$(call vm_sw_args,$(1),$(2)))
 $(call vm_sw_run,$(1),$(2)) $(call vm_sw_run,$(1),$(2)).failed: $(call vm_sw_run,$(1),$(2)).args \
     $$(VM_FORCE) | $$(VMSIM) $(call vm_sw_init,$(1),$(2))
 	$$(call vm_sweep_simulate,$(1),$(call vm_sw_run,$(1),$(2)))

@@ -48,7 +48,15 @@ mk -j2 swt-data >"$T/log" 2>&1
 check second_make_idle test -z "$(cat "$T/log")$(find "$T/runs" "$T/data" -newer "$T/marker" -type f)" -a \
     "$(cat "$T/data/swt/count.txt")" = 5
 
-# ---- a changed key reruns exactly the runs it affects
+# ---- a run without its .args file is kept when its attributes match
+mark
+rm "$R/ab0.5_s1.h5.args"
+mk -j2 swt-runs swt-data >"$T/log" 2>&1
+check adopted_when_equal test -z "$(changed)" -a -f "$R/ab0.5_s1.h5.args" -a \
+    "$(grep -c 'kept (made with these arguments)' "$T/log")" = 1
+rm "$R/ab2_s2.h5.args"
+
+# ---- a changed key reruns exactly the runs it affects (ab2_s2 with no .args)
 mark
 mk -j2 swt-data SWT_T2=5 >"$T/log" 2>&1
 check changed_key_reruns_two test "$(changed)" = "ab0.5_s2.h5 ab2_s2.h5 "
