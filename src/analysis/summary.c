@@ -299,3 +299,37 @@ done:
     frames_close(f);
     return rc;
 }
+
+int summary_parse_window(const char *w, summary_opts_t *o, char *err, int errlen)
+{
+    const char *c = strchr(w, ':');
+    char part[2][64];
+    if (!c || (size_t)(c - w) >= sizeof part[0] || strlen(c + 1) >= sizeof part[1]) {
+        snprintf(err, (size_t)errlen, "window: '%s' is not FROM:TO", w);
+        return AN_EINPUT;
+    }
+    snprintf(part[0], sizeof part[0], "%.*s", (int)(c - w), w);
+    snprintf(part[1], sizeof part[1], "%s", c + 1);
+    for (int i = 0; i < 2; i++) {
+        if (!part[i][0]) continue;
+        char *end;
+        double d = strtod(part[i], &end);
+        if (*end || !isfinite(d)) {
+            snprintf(err, (size_t)errlen, "window: '%s' is not a finite number", part[i]);
+            return AN_EINPUT;
+        }
+        if (i == 0) o->has_from = 1, o->from = d;
+        else o->has_to = 1, o->to = d;
+    }
+    return AN_OK;
+}
+
+void summary_print(FILE *out, const summary_row_t *r)
+{
+    fprintf(out, "# steady-state summary over the window (vmanalyze summary --help): X, X_se = "
+                 "mean and block standard error; units: lengths sqrt(A0), time nu/(Ka A0), "
+                 "stresses Ka A0, energy Ka A0^2, v sqrt(A0) Ka A0/nu, k_T1 per cell per unit "
+                 "time\n");
+    for (int i = 0; i < r->n; i++) fprintf(out, "%s%c", r->name[i], i + 1 < r->n ? '\t' : '\n');
+    for (int i = 0; i < r->n; i++) fprintf(out, "%.10g%c", r->value[i], i + 1 < r->n ? '\t' : '\n');
+}

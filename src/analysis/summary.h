@@ -41,6 +41,8 @@
 #ifndef VM_SUMMARY_H
 #define VM_SUMMARY_H
 
+#include <stdio.h>
+
 #define SUMMARY_MAXCOL 64
 
 typedef struct {
@@ -69,5 +71,12 @@ typedef struct {
  * window: err names the key or dataset) or AN_EFAIL. */
 int summary_compute(const char *path, const summary_opts_t *o, summary_row_t *row, char *err,
                     int errlen);
+
+/* window=FROM:TO (either side may be empty) into o's from/to.  AN_EINPUT
+ * naming "window" when it is not of that form. */
+int summary_parse_window(const char *w, summary_opts_t *o, char *err, int errlen);
+
+/* The row as TSV: a '#' line of units, the header, the values (%.10g). */
+void summary_print(FILE *out, const summary_row_t *r);
 
 #endif

@@ -192,8 +192,9 @@ static const key_t_ obs_keys[] = {
 
 #define NOBS 7
 /* the columns of obs, in this order (names and meanings: obsdef.h) */
-static const int obs_ids[NOBS] = {OBSDEF_Q,      OBSDEF_S,        OBSDEF_SHAPE_INDEX, OBSDEF_TENSION,
-                                  OBSDEF_DEV_SIGMA_EL, OBSDEF_SIGMA_XY, OBSDEF_ENERGY};
+static const int obs_ids[NOBS] = {OBSDEF_Q,       OBSDEF_S,            OBSDEF_SHAPE_INDEX,
+                                  OBSDEF_TENSION, OBSDEF_DEV_SIGMA_EL, OBSDEF_SIGMA_XY,
+                                  OBSDEF_ENERGY};
 
 static void obs_values(const obs_t *o, double *v)
 {
@@ -1028,31 +1029,6 @@ static const key_t_ summary_keys[] = {
     {NULL, NULL, NULL},
 };
 
-/* window=FROM:TO into the from/to of o. */
-static int parse_window(const char *w, summary_opts_t *o, char *err, int errlen)
-{
-    const char *c = strchr(w, ':');
-    char part[2][64];
-    if (!c || (size_t)(c - w) >= sizeof part[0] || strlen(c + 1) >= sizeof part[1]) {
-        snprintf(err, (size_t)errlen, "window: '%s' is not FROM:TO", w);
-        return AN_EINPUT;
-    }
-    snprintf(part[0], sizeof part[0], "%.*s", (int)(c - w), w);
-    snprintf(part[1], sizeof part[1], "%s", c + 1);
-    for (int i = 0; i < 2; i++) {
-        if (!part[i][0]) continue;
-        char *end;
-        double d = strtod(part[i], &end);
-        if (*end || !isfinite(d)) {
-            snprintf(err, (size_t)errlen, "window: '%s' is not a finite number", part[i]);
-            return AN_EINPUT;
-        }
-        if (i == 0) o->has_from = 1, o->from = d;
-        else o->has_to = 1, o->to = d;
-    }
-    return AN_OK;
-}
-
 static int run_summary(const args_t *a, FILE *out, char *err, int errlen)
 {
     summary_opts_t o;
@@ -1079,19 +1055,14 @@ static int run_summary(const args_t *a, FILE *out, char *err, int errlen)
             snprintf(err, (size_t)errlen, "window: give either window or from/to, not both");
             return AN_EINPUT;
         }
-        if ((rc = parse_window(raw(a, "window"), &o, err, errlen))) return rc;
+        if ((rc = summary_parse_window(raw(a, "window"), &o, err, errlen))) return rc;
     }
     static summary_row_t row;
     if ((rc = summary_compute(a->file, &o, &row, err, errlen))) return rc;
     fprintf(out, "# vmanalyze");
     for (int i = 1; i < a->argc; i++) fprintf(out, " %s", a->argv[i]);
     fprintf(out, "  (git_commit %s)\n# input: %s\n", VM_GIT_COMMIT, row.provenance);
-    fprintf(out, "# steady-state summary over the window (vmanalyze summary --help): X, X_se = "
-                 "mean and block standard error; units: lengths sqrt(A0), time nu/(Ka A0), "
-                 "stresses Ka A0, energy Ka A0^2, v sqrt(A0) Ka A0/nu, k_T1 per cell per unit "
-                 "time\n");
-    for (int i = 0; i < row.n; i++) fprintf(out, "%s%c", row.name[i], i + 1 < row.n ? '\t' : '\n');
-    for (int i = 0; i < row.n; i++) pr(out, row.value[i], i + 1 == row.n);
+    summary_print(out, &row);
     return AN_OK;
 }
 
