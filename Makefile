@@ -4,6 +4,7 @@
 #   make check      unit tests, physics checks, CLI tests, figure regression gate
 #   make check SAN=1   the same under AddressSanitizer + UBSan (build/san/)
 #   make bench      speed of the step loop (microseconds per step)
+#   make fuzz       the fuzzer on the sanitizer build, FUZZ_BUDGET=5000 inputs
 #   make figN       one figure of the paper (recipes/figN.mk); make figures: all
 #   make figN RUNNER=slurm   its runs as a SLURM job array (recipes/slurm.mk)
 #   make check-slurm   the SLURM test: a one-node cluster on this machine
@@ -26,10 +27,10 @@ ifeq ($(SAN),1)
 else
   BUILD := build/opt
   BIN := bin
-  OPT := -O2 -g
+  OPT := -O3 -fno-math-errno -g
 endif
-CFLAGS := $(CSTD) $(OPT) $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
-LDFLAGS := $(SANFLAGS)
+CFLAGS := $(CSTD) $(OPT) -fopenmp $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
+LDFLAGS := $(SANFLAGS) -fopenmp
 
 # provenance stamped into the programs (the commit they were built from)
 GIT_COMMIT := $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell \
@@ -47,7 +48,7 @@ PROGS := $(patsubst src/prog/%.c,$(BIN)/%,$(wildcard src/prog/*.c))
 PROG_OBJ := $(patsubst src/prog/%.c,$(BUILD)/prog/%.o,$(wildcard src/prog/*.c))
 TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
 
-.PHONY: all check bench clean figures paper update-reference
+.PHONY: all check bench clean figures paper update-reference fuzz
 .DEFAULT_GOAL := all
 all: $(PROGS) $(PROG_OBJ)
 
@@ -73,6 +74,12 @@ $(BUILD)/tests/%: tests/unit/%.c $(LIBS)
 # "N passed, N failed".  CHECK_FIGURES=0 skips the figure regression gate.
 check: $(PROGS) $(TESTS)
 	@BIN=$(BIN) BUILD=$(BUILD) SAN=$(SAN) tests/run.sh
+
+# The fuzzer (tests/unit/test_fuzz.c) on the sanitizer build, long budget.
+FUZZ_BUDGET ?= 5000
+fuzz:
+	@$(MAKE) --no-print-directory SAN=1 all build/san/tests/test_fuzz
+	@BIN=build/san/bin FUZZ_BUDGET=$(FUZZ_BUDGET) build/san/tests/test_fuzz
 
 bench: $(PROGS)
 	@tests/bench.sh $(BIN)

@@ -3,7 +3,7 @@
  *   bin/vmanalyze COMMAND FILE.h5 [key=value ...]
  *   bin/vmanalyze --help | COMMAND --help
  *
- * Commands: obs, velocity, t1rate, corr, defects, field, snapshot (and
+ * Commands: obs, velocity, t1rate, corr, defects, field, snapshot, edges (and
  * synth, which writes a synthetic trajectory with known answers).  Each
  * writes TSV to stdout: '#' comment lines (the command, units), one header
  * line naming every column, then rows.  The whole output is produced
@@ -15,6 +15,7 @@
  * this file parses keys, runs the library over the frames and prints. */
 #define _POSIX_C_SOURCE 200809L /* isatty, for the progress line */
 #include "analysis.h"
+#include "mesh_simple.h"
 #include "obsdef.h"
 
 #include <errno.h>
@@ -467,15 +468,17 @@ static const key_t_ corr_keys[] = {
     {"Rhi", "4", "upper end of that range"},
     {"vmin", "5e-4", "<C_v> is set to 0 when <v> is below this"},
     {"summary", "0", "1: one row (<v>, <C_v>, l_v, l_Q) instead of the table C(R)"},
+    {"threads", "1", "threads for the pair sums (0: every core); output identical for any"},
     {NULL, NULL, NULL},
 };
 
 static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
 {
-    int every, summary, k0, k1, rc, hrmax;
+    int every, summary, k0, k1, rc, hrmax, threads;
     double dr, rmax, Rlo, Rhi, vmin;
     frames_t *f = NULL;
-    if ((rc = get_int(a, "every", 1, 1, 1000000000, &every, err, errlen)) ||
+    if ((rc = get_int(a, "threads", 1, 0, 1024, &threads, err, errlen)) ||
+        (rc = get_int(a, "every", 1, 1, 1000000000, &every, err, errlen)) ||
         (rc = get_int(a, "summary", 0, 0, 1, &summary, err, errlen)) ||
         (rc = get_positive(a, "dr", 1.0, &dr, err, errlen)) ||
         (rc = get_double(a, "rmax", 0, &hrmax, &rmax, err, errlen)) ||
@@ -497,6 +500,12 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
         rc = AN_EINPUT;
         goto done;
     }
+    if (rmax / dr > 1e6) { /* the histograms: refused by name, not as "out of memory" */
+        snprintf(err, (size_t)errlen, "dr: %g gives %.3g bins up to rmax = %g; at most 1e6", dr,
+                 rmax / dr, rmax);
+        rc = AN_EINPUT;
+        goto done;
+    }
     vw = vel_ws_alloc(f->N);
     cw = corr_ws_alloc(f->N, dr, rmax);
     if (!vw || !cw) {
@@ -504,6 +513,7 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
         rc = AN_EFAIL;
         goto done;
     }
+    corr_set_threads(cw, threads);
     int nb = corr_nbins(cw);
     cv = malloc(sizeof(double) * (size_t)nb);
     cq = malloc(sizeof(double) * (size_t)nb);
@@ -613,6 +623,7 @@ static const key_t_ defects_keys[] = {
     {"ktol", "0.05", "|k -+ 1/2| below this is a +-1/2 defect"},
     {"dmin", "1.5", "same-sign defects closer than this many grid spacings are one"},
     {"list", "0", "1: every defect (time, x, y, charge) instead of counts per frame"},
+    {"method", "paper", "paper (candidates, Appendix D) or plaquette (every plaquette; neutral)"},
     {NULL, NULL, NULL},
 };
 
@@ -666,6 +677,13 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
         (rc = get_double(a, "dmin", 1.5, NULL, &p.dmin, err, errlen)) ||
         (rc = get_int(a, "list", 0, 0, 1, &list, err, errlen)))
         return rc;
+    const char *method = raw(a, "method") ? raw(a, "method") : "paper";
+    if (!strcmp(method, "paper")) p.method = DEFECTS_PAPER;
+    else if (!strcmp(method, "plaquette")) p.method = DEFECTS_PLAQUETTE;
+    else {
+        snprintf(err, (size_t)errlen, "method: '%s' is not paper or plaquette", method);
+        return AN_EINPUT;
+    }
     if ((rc = frames_or_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
     defects_ws_t *w = defects_ws_alloc(p.nx, p.ny);
     if (!w) {
@@ -674,10 +692,11 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
         goto done;
     }
     print_command(a, f, out);
-    fprintf(out, "# grid %d x %d, lw %g, rcut %g, qth %g; N_dp = min(N_plus, N_minus); lengths "
-                 "in sqrt(A0)\n",
-            p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
-    fprintf(out, list ? "time\tx\ty\tcharge\n" : "time\tN_plus\tN_minus\tN_dp\n");
+    fprintf(out, "# method %s, grid %d x %d, lw %g, rcut %g, qth %g; N_dp = min(N_plus, "
+                 "N_minus); net_charge = (N_plus - N_minus)/2 (0 on a torus unless defects are "
+                 "missed); lengths in sqrt(A0)\n",
+            method, p.nx, p.ny, p.kernel.lw, p.kernel.rcut, p.qth);
+    fprintf(out, list ? "time\tx\ty\tcharge\n" : "time\tN_plus\tN_minus\tN_dp\tnet_charge\n");
     progress("defects", 0, k1 - k0 + 1);
     for (int k = k0; k <= k1; k++) {
         progress("defects", k - k0, k1 - k0 + 1);
@@ -698,7 +717,8 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
                 pr(out, d[i].k, 1);
             }
         else
-            fprintf(out, "%.10g\t%d\t%d\t%d\n", f->t, np, nm, np < nm ? np : nm);
+            fprintf(out, "%.10g\t%d\t%d\t%d\t%.10g\n", f->t, np, nm, np < nm ? np : nm,
+                    0.5 * (np - nm));
     }
     progress("defects", k1 - k0 + 1, k1 - k0 + 1);
     rc = AN_OK;
@@ -749,8 +769,12 @@ static int run_field(const args_t *a, FILE *out, char *err, int errlen)
         cx = f->cx, cy = f->cy, Qxx = f->Qxx, Qxy = f->Qxy, box = f->m->box, t = f->t;
     }
     double *gx = gq, *gy = gq + ng, *gvx = gq + 2 * ng, *gvy = gq + 3 * ng;
-    cg_grid(&p.kernel, &box, f->N, cx, cy, Qxx, Qxy, p.nx, p.ny, gx, gy);
-    if (have_v) cg_grid(&p.kernel, &box, f->N, cx, cy, vw->vx, vw->vy, p.nx, p.ny, gvx, gvy);
+    if (cg_grid(&p.kernel, &box, f->N, cx, cy, Qxx, Qxy, p.nx, p.ny, gx, gy) ||
+        (have_v && cg_grid(&p.kernel, &box, f->N, cx, cy, vw->vx, vw->vy, p.nx, p.ny, gvx, gvy))) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
     print_command(a, f, out);
     fprintf(out, "# frame %d, t = %.10g; Gaussian coarse-graining (lw %g, rcut %g) on a %d x %d "
                  "grid; q = sqrt(Tr Q^2), theta = director angle (rad); v from consecutive "
@@ -921,6 +945,65 @@ done:
     return rc;
 }
 
+/* ---- edges --------------------------------------------------------- */
+
+static const key_t_ edges_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {"bin", "0.005", "bin width"},
+    {NULL, NULL, NULL},
+};
+
+static int run_edges(const args_t *a, FILE *out, char *err, int errlen)
+{
+    double bin;
+    int k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = get_positive(a, "bin", 0.005, &bin, err, errlen))) return rc;
+    if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    edges_hist_t h;
+    double *len = malloc(sizeof(double) * (3 * (size_t)f->V / 2 + 1));
+    if (edges_hist_init(&h, bin) || !len) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    progress("edges", 0, k1 - k0 + 1);
+    for (int k = k0; k <= k1; k++) {
+        progress("edges", k - k0, k1 - k0 + 1);
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        int hr = edges_hist_add(&h, len, edges_lengths(f->m, len));
+        if (hr) {
+            snprintf(err, (size_t)errlen, hr == -1 ? "out of memory"
+                                                   : "bin: %g is too fine for the edges of frame %d",
+                     bin, k);
+            rc = hr == -1 ? AN_EFAIL : AN_EINPUT;
+            goto done;
+        }
+    }
+    progress("edges", k1 - k0 + 1, k1 - k0 + 1);
+    print_command(a, f, out);
+    fprintf(out, "# edge lengths (minimum-image distance of the two vertices), each edge once per "
+                 "frame, %d frames, t in [%.10g, %.10g]; bins [l - bin/2, l + bin/2) labelled by "
+                 "their centre l; density = count / (total_edges bin); lengths in sqrt(A0)\n",
+            k1 - k0 + 1, f->time[k0], f->time[k1]);
+    fprintf(out, "# total_edges %lld\n", h.total);
+    for (int s = 0; s < EDGES_NSHORT; s++)
+        fprintf(out, "# below_%g %lld\n", EDGES_SHORT[s], h.below[s]);
+    fprintf(out, "l\tcount\tdensity\n");
+    for (int b = 0; b < h.nbins; b++) {
+        pr(out, (b + 0.5) * bin, 0);
+        fprintf(out, "%lld\t", h.count[b]);
+        pr(out, h.total ? (double)h.count[b] / ((double)h.total * bin) : 0.0, 1);
+    }
+    rc = AN_OK;
+done:
+    free(len);
+    edges_hist_free(&h);
+    frames_close(f);
+    return rc;
+}
+
 /* ---- synth --------------------------------------------------------- */
 
 static const key_t_ synth_keys[] = {
@@ -1009,6 +1092,39 @@ static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
     if ((rc = synth_write(a->file, &s, err, errlen))) return rc;
     (void)out;
     return AN_OK;
+}
+
+/* ---- check: twisted cells in every frame --------------------------- */
+
+static const key_t_ check_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {NULL, NULL, NULL},
+};
+
+static int run_check(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    long total = 0;
+    int frames_bad = 0;
+    print_command(a, f, out);
+    fprintf(out, "# every frame is a valid tissue (trajio.h); twisted = cells whose boundary "
+                 "crosses itself (mesh_simple.h)\n");
+    fprintf(out, "frame\ttime\tcells\ttwisted\tfirst_twisted\n");
+    for (int k = k0; k <= k1; k++) {
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        int first, n = mesh_count_twisted(f->m, &first);
+        total += n;
+        frames_bad += n > 0;
+        fprintf(out, "%d\t%.10g\t%d\t%d\t%d\n", k, f->t, f->alive, n, first);
+    }
+    fprintf(out, "# total: %ld twisted cells in %d of %d frames\n", total, frames_bad,
+            k1 - k0 + 1);
+done:
+    frames_close(f);
+    return rc;
 }
 
 /* ---- summary (src/analysis/summary.h) ------------------------------- */
@@ -1116,10 +1232,12 @@ static const cmd_t commands[] = {
      "v < vmin; l_v is the first zero crossing of C_v, linear interpolation from\n"
      "C(0) = 1 (NaN if C_v stays positive up to rmax).  T2 extrusions: only live\n"
      "cells count (pairs, <Q:Q>); C_v, <v.v> and v only over the cells alive in\n"
-     "both frames of their velocity.",
+     "both frames of their velocity.  Every pair within rmax is counted exactly\n"
+     "(rmax = L/2: all pairs); threads=T shares the pairs of a frame among T\n"
+     "threads in a fixed split, so the output is the same bit for bit for any T.",
      run_corr},
     {"defects", "+-1/2 topological defects of the coarse-grained Q field (Appendix D)",
-     defects_keys, "time N_plus N_minus N_dp   (list=1: time x y charge)",
+     defects_keys, "time N_plus N_minus N_dp net_charge   (list=1: time x y charge)",
      "1. Q coarse-grained on the nx x ny grid points (element centres) with a\n"
      "   Gaussian of width lw cut at rcut, minimum-image distances;\n"
      "2. candidate elements: those holding the centroid of a cell with q_J < qth;\n"
@@ -1129,8 +1247,16 @@ static const cmd_t commands[] = {
      "4. |k -+ 1/2| < ktol: a +-1/2 defect at the grid point;\n"
      "5. same-sign defects closer than dmin grid spacings are one: the k closest\n"
      "   to +-1/2 is kept (ties, the rule as k is a half-integer: smaller |Q^|).\n"
-     "N_dp = min(N_plus, N_minus).  T2 extrusions: extruded cells (no centroid)\n"
-     "take part in neither the coarse-graining nor the candidates.",
+     "N_dp = min(N_plus, N_minus); net_charge = (N_plus - N_minus)/2, which is 0 on\n"
+     "a torus unless defects are missed (a core whose cells all have q_J >= qth).\n"
+     "method=plaquette: steps 2-5 replaced by the charge of every plaquette (the\n"
+     "square of 4 neighbouring grid points, CCW, the same step rule; an exact\n"
+     "count of half-turns, no ktol); each charged plaquette is a defect, placed at\n"
+     "its corner holding a candidate (step 2), else at its corner of smallest\n"
+     "|Q^|; no duplicate removal.  Without strain its charges add up to exactly\n"
+     "zero (each grid step is in two plaquettes, once each way), so N_plus =\n"
+     "N_minus.  T2 extrusions: extruded cells (no centroid) take part in neither\n"
+     "the coarse-graining nor the candidates.",
      run_defects},
     {"field", "coarse-grained Q and velocity on the grid (for sticks and arrows)", field_keys,
      "x y Qxx Qxy q theta vx vy   (a blank line after each grid row)",
@@ -1151,6 +1277,13 @@ static const cmd_t commands[] = {
      "Extruded cells (T2) are skipped: no polygon, no centroid row.  vx, vy, speed\n"
      "are NaN for a cell extruded before the next frame.",
      run_snapshot},
+    {"check", "scan every frame: a valid tissue, and its twisted (self-intersecting) cells",
+     check_keys, "frame time cells twisted first_twisted (-1: none)",
+     "Each frame is read as every command reads it (refused with exit 2 when it is\n"
+     "not a tessellation of the box, trajio.h); then each cell's polygon, laid out\n"
+     "by minimum-image edges, is tested for two non-adjacent edges that meet.  A\n"
+     "last comment line gives the total.",
+     run_check},
     {"summary", "one row: the steady-state summary of a run (means, errors, <v>, k_T1, T2s)",
      summary_keys,
      "from to frames blocks, X X_se for each observable below, cells_end N_T2,\n"
@@ -1164,6 +1297,15 @@ static const cmd_t commands[] = {
      "during the window.  fmax, gamma: means over the /series rows inside the\n"
      "window (NaN without /series).",
      run_summary},
+    {"edges", "histogram of edge lengths over the window's frames", edges_keys,
+     "l count density   (header: total_edges, below_0.01, below_0.03)",
+     "Every edge of every frame in the window counts once (from its lower vertex\n"
+     "index to the higher), its length the minimum-image distance of its vertices\n"
+     "as the T1 test measures it.  Bin k holds floor(length / bin) = k, from 0 to\n"
+     "the longest edge; density integrates to 1.  below_X counts the edges shorter\n"
+     "than X = 0.01 (vmsim's default t1_threshold) and 0.03.  T2 extrusions: an\n"
+     "extruded cell's two freed vertices have no edges (3 edges per live cell).",
+     run_edges},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
      "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"
@@ -1249,8 +1391,14 @@ int main(int argc, char **argv)
         for (const key_t_ *k = cmd->keys; k->key; k++) known |= !strcmp(k->key, kbuf[a.n]);
         if (cmd->run == run_synth) known = 1; /* model keys are checked by params_set */
         if (!known) {
-            fprintf(stderr, "vmanalyze %s: %s: unknown key (see vmanalyze %s --help)\n",
-                    cmd->name, kbuf[a.n], cmd->name);
+            const char *names[64], *near;
+            int nn = 0;
+            for (const key_t_ *k = cmd->keys; k->key && nn < 63; k++) names[nn++] = k->key;
+            names[nn] = NULL;
+            near = params_closest(kbuf[a.n], names);
+            fprintf(stderr, "vmanalyze %s: %s: unknown key%s%s%s (see vmanalyze %s --help)\n",
+                    cmd->name, kbuf[a.n], near ? ", did you mean " : "", near ? near : "",
+                    near ? "?" : "", cmd->name);
             return AN_EINPUT;
         }
         for (int j = 0; j < a.n; j++)
