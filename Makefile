@@ -7,6 +7,8 @@
 #   make fuzz       the fuzzer on the sanitizer build, FUZZ_BUDGET=5000 inputs
 #   make figN       one figure of the paper (recipes/figN.mk); make figures: all
 #   make help       every target, one line each
+#   make figN RUNNER=slurm   its runs as a SLURM job array (recipes/slurm.mk)
+#   make check-slurm   the SLURM test: a one-node cluster on this machine
 #
 # Figure targets take SCALE=paper (default) or SCALE=quick.
 
@@ -108,10 +110,12 @@ help:
 	  'make movie RUN=F.h5 MOVIE=OUT.mp4   a movie of any run [FPS=10 QMAX=1.2]' \
 	  'make videoS1 .. videoS4 the paper'"'"'s Videos S1-S4 (recipes/video.mk); make videos: all four' \
 	  'make clean              remove build/, bin/ and the SCALE=quick outputs' \
+	  'make check-slurm        the SLURM test: a one-node cluster on this machine (tests/slurm.sh)' \
 	  'make help               this list' \
 	  '' \
 	  'Figure and video targets take SCALE=paper (default, the paper'"'"'s sizes) or SCALE=quick' \
 	  '(small, seconds); runs go to data/runs/SCALE/.  Use make -j2 to run two jobs at a time;' \
 	  'RUNNER=slurm submits the runs of a sweep as a SLURM job array (recipes/sweep.mk).'
 
--include $(wildcard recipes/*.mk)
+# RUNNER=slurm: GOALS go to SLURM, and nothing else is read (recipes/slurm.mk)
+-include $(if $(and $(filter slurm,$(RUNNER)),$(filter command line,$(origin RUNNER))),recipes/slurm.mk,$(wildcard recipes/*.mk))

@@ -8,6 +8,8 @@ PKGS="$PKGS ffmpeg"
 # Python access and the tests that open our files with other tools'
 # readers: examples/read_trajectory.py (numpy + h5py), vmanalyze vtk (VTK)
 PKGS="$PKGS python3 python3-numpy python3-h5py python3-vtk9"
+# make check-slurm: a one-node SLURM cluster (tests/slurm.sh)
+PKGS="$PKGS slurm-wlm munge"
 missing=""
 for p in $PKGS; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

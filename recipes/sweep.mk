@@ -15,8 +15,11 @@
 #   NAME_DIR, NAME_TSV   default $(RUN_DIR)/NAME/ and $(DATA_DIR)/NAME/sweep.tsv
 #   $(call vm_sweep,NAME)
 #
+# Every point sets the same keys, in the same order; $(call vm_join,0 0.6 1.2)
+# gives 0,0.6,1.2 for an axis made from a make list.
 # A grid point may set any vmsim key (dt, seed, N, P0, t1_threshold, ...),
-# overriding NAME_FIXED, and two keys of the template's own:
+# overriding NAME_FIXED, and (there or in NAME_FIXED) two keys of the
+# template's own:
 #   ab=X            alpha = beta = -sqrt(X)  (alpha_beta=X is the same)
 #   init=relaxed    start from the relaxed tissue of N and seed
 #                   ($(RUN_DIR)/relaxed_N<N>_s<seed>.h5, recipes/runs.mk)
@@ -26,7 +29,9 @@
 #   NAME_DIR/STEM.h5         the run: vmsim $(cat STEM.h5.args) out=STEM.h5
 #   NAME_DIR/STEM.h5.args    its arguments, one per line, rewritten only when
 #                            they change: a changed key reruns exactly the runs
-#                            it affects (the run depends on this file)
+#                            it affects (the run depends on this file); a run
+#                            found without one is kept if its root attributes
+#                            equal the arguments (recipes/sweep_adopt.sh)
 #   NAME_DIR/STEM.h5.failed  instead of the run when vmsim failed numerically
 #                            (exit 3, recipes/runs.mk): the row says run_ok = 0
 #   NAME_DIR/STEM.h5.row     its summary row: the grid columns (the point's
@@ -42,6 +47,7 @@
 # the expanded grid, fixed keys, summary keys and columns) differs from the
 # declaration's, so a changed grid remakes it, reusing every row still valid.
 # A TSV without that line (made before this template) is taken as it is.
+# Committed data made from a remade TSV (through vm_data_deps) is remade too.
 #
 # Runs that stop: exit 3 is recorded (above).  Any other failure stops make;
 # an interrupted run (SIGTERM, time limit) is made again by the same command,
@@ -88,6 +94,16 @@ vm-sweep-check: ;
 vm_write_if_changed = @mkdir -p $(dir $(1)); printf '%s\n' $(2) > $(1).tmp; \
     if cmp -s $(1).tmp $(1); then rm -f $(1).tmp; else mv $(1).tmp $(1); fi
 
+# $(call vm_sweep_args,RUN,ARGS): RUN.args, rewritten only when ARGS change.
+# A run that exists without one (made before the template, or .args deleted)
+# is adopted when its root attributes equal ARGS (recipes/sweep_adopt.sh):
+# the new file gets the run's date, so the run is not made again.
+vm_sweep_args = @if [ ! -f $(1).args ] && [ -f $(1) ]; then \
+      mkdir -p $(dir $(1)); printf '%s\n' $(2) > $(1).args; \
+      if sh recipes/sweep_adopt.sh $(1) $(1).args; then touch -r $(1) $(1).args; \
+        echo "sweep: $(1): kept (made with these arguments)"; fi; \
+    else $(patsubst @%,%,$(call vm_write_if_changed,$(1).args,$(2))); fi
+
 # progress lines only on a terminal; the state of this make in RUN_DIR/.progress/PID
 vm_sweep_tty := $(shell [ -t 2 ] && echo 1)
 ifeq ($(vm_sweep_tty),1)
@@ -101,6 +117,8 @@ vm_sw_f = $(subst |, ,$(2))
 vm_sw_run = $($(1)_DIR)/$(firstword $(vm_sw_f)).h5
 vm_sw_args = $(subst @RUN_DIR@,$(RUN_DIR),$(wordlist 4,100000,$(vm_sw_f)))
 vm_sw_init = $(patsubst init=%,%,$(filter init=%,$(vm_sw_args)))
+# what stands for run R: R.failed when vmsim failed on it (and not FORCE=1), else R
+vm_sw_made = $(if $(and $(wildcard $(1).failed),$(filter-out 1,$(FORCE))),$(1).failed,$(1))
 
 # $(call vm_sweep_simulate,NAME,RUN): the recipe of one run
 vm_sweep_simulate = @mkdir -p $(dir $(2)); \
@@ -130,11 +148,12 @@ define vm_sweep_run_rules
 $(1)_RUNS += $(call vm_sw_run,$(1),$(2))
 $(1)_ROWS += $(call vm_sw_run,$(1),$(2)).row
 $(call vm_sw_run,$(1),$(2)).args: vm-sweep-check
-	$$(call vm_write_if_changed,$$@,$(call vm_sw_args,$(1),$(2)))
+	$$(call vm_sweep_args,$(call vm_sw_run,$(1),$(2)),$(call vm_sw_args,$(1),$(2)))
 $(call vm_sw_run,$(1),$(2)) $(call vm_sw_run,$(1),$(2)).failed: $(call vm_sw_run,$(1),$(2)).args \
     $$(VM_FORCE) | $$(VMSIM) $(call vm_sw_init,$(1),$(2))
 	$$(call vm_sweep_simulate,$(1),$(call vm_sw_run,$(1),$(2)))
-$(call vm_sw_run,$(1),$(2)).row: $(if $(and $(wildcard $(call vm_sw_run,$(1),$(2)).failed),$(filter-out 1,$(FORCE))),$(call vm_sw_run,$(1),$(2)).failed,$(call vm_sw_run,$(1),$(2))) \
+$(1)_MADE += $(call vm_sw_made,$(call vm_sw_run,$(1),$(2)))
+$(call vm_sw_run,$(1),$(2)).row: $(call vm_sw_made,$(call vm_sw_run,$(1),$(2))) \
     $($(1)_DIR)/summary.args $$(VMANALYZE)
 	$$(call vm_sweep_analyse,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)))
 endef
@@ -142,12 +161,12 @@ endef
 # the sweep's own rules ($1 NAME)
 define vm_sweep_rules
 .PHONY: $(1)-runs $(1)-rows $(1)-data
-$(1)-runs: $($(1)_RUNS)
+$(1)-runs: $($(1)_MADE)
 $(1)-rows: $($(1)_ROWS)
 $(1)-data: $($(1)_TSV)
 $($(1)_DIR)/summary.args: vm-sweep-check
 	$$(call vm_write_if_changed,$$@,$($(1)_SUMMARY))
-$($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$($(1)_ROWS) recipes/sweep_cat.awk,$(call vm_data_deps,$($(1)_TSV),$($(1)_ROWS) recipes/sweep_cat.awk))
+$($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$(eval VM_STALE_DATA += $($(1)_TSV))$($(1)_ROWS) recipes/sweep_cat.awk,$(call vm_data_deps,$($(1)_TSV),$($(1)_ROWS) recipes/sweep_cat.awk))
 	@mkdir -p $$(@D)
 	@echo '$(1): $(words $($(1)_ROWS)) rows -> $$@'
 	@{ $$(call vm_provenance,$$($(1)_TITLE),recipes/sweep.mk (sweep $(1))); \
@@ -191,10 +210,11 @@ $(1)_DIR := $(or $($(1)_DIR),$(RUN_DIR)/$(1))
 $(1)_TSV := $(or $($(1)_TSV),$(DATA_DIR)/$(1)/sweep.tsv)
 $(1)_TITLE := $(or $($(1)_TITLE),sweep $(1))
 $(1)_RUNS :=
+$(1)_MADE :=
 $(1)_ROWS :=
 $(1)_LINES := $(shell awk -v sweep='$(1)' -v axes='$(strip $($(1)_AXES))' -v grid='$(strip $($(1)_GRID))' \
     -v fixed='$(strip $($(1)_FIXED))' -v namekeys='$(strip $($(1)_NAME))' -f recipes/sweep_expand.awk \
-    $($(1)_GRID_TSV) || echo VM_SWEEP_ERROR)
+    $($(1)_GRID_TSV) </dev/null || echo VM_SWEEP_ERROR)
 endef
 
 # the runs still to make (for the progress line) and the declaration's checksum

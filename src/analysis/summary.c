@@ -121,8 +121,8 @@ static int t1_rate(const frames_t *f, int k0, int k1, const int *alive, int bloc
     int ni = k1 - k0, nb = blocks < ni ? blocks : ni;
     double se = NAN;
     if (nb >= 2) {
-        double kb[1024], sum = 0.0, var = 0.0;
-        if (nb > 1024) nb = 1024;
+        double *kb = malloc(sizeof(double) * (size_t)nb), sum = 0.0, var = 0.0;
+        if (!kb) return oom(err, errlen);
         for (int b = 0; b < nb; b++) {
             int lo = (int)((long)b * ni / nb), hi = (int)((long)(b + 1) * ni / nb);
             long long c = f->t1[k0 + hi] - f->t1[k0 + lo];
@@ -132,6 +132,7 @@ static int t1_rate(const frames_t *f, int k0, int k1, const int *alive, int bloc
         double mean = sum / nb;
         for (int b = 0; b < nb; b++) var += (kb[b] - mean) * (kb[b] - mean);
         se = sqrt(var / (nb - 1) / nb);
+        free(kb);
     }
     put(r, "N_T1", (double)n);
     put(r, "k_T1", t1rate_rate(n, f->time[k1] - f->time[k0], Nm));
@@ -297,4 +298,38 @@ done:
     free(alive);
     frames_close(f);
     return rc;
+}
+
+int summary_parse_window(const char *w, summary_opts_t *o, char *err, int errlen)
+{
+    const char *c = strchr(w, ':');
+    char part[2][64];
+    if (!c || (size_t)(c - w) >= sizeof part[0] || strlen(c + 1) >= sizeof part[1]) {
+        snprintf(err, (size_t)errlen, "window: '%s' is not FROM:TO", w);
+        return AN_EINPUT;
+    }
+    snprintf(part[0], sizeof part[0], "%.*s", (int)(c - w), w);
+    snprintf(part[1], sizeof part[1], "%s", c + 1);
+    for (int i = 0; i < 2; i++) {
+        if (!part[i][0]) continue;
+        char *end;
+        double d = strtod(part[i], &end);
+        if (*end || !isfinite(d)) {
+            snprintf(err, (size_t)errlen, "window: '%s' is not a finite number", part[i]);
+            return AN_EINPUT;
+        }
+        if (i == 0) o->has_from = 1, o->from = d;
+        else o->has_to = 1, o->to = d;
+    }
+    return AN_OK;
+}
+
+void summary_print(FILE *out, const summary_row_t *r)
+{
+    fprintf(out, "# steady-state summary over the window (vmanalyze summary --help): X, X_se = "
+                 "mean and block standard error; units: lengths sqrt(A0), time nu/(Ka A0), "
+                 "stresses Ka A0, energy Ka A0^2, v sqrt(A0) Ka A0/nu, k_T1 per cell per unit "
+                 "time\n");
+    for (int i = 0; i < r->n; i++) fprintf(out, "%s%c", r->name[i], i + 1 < r->n ? '\t' : '\n');
+    for (int i = 0; i < r->n; i++) fprintf(out, "%.10g%c", r->value[i], i + 1 < r->n ? '\t' : '\n');
 }

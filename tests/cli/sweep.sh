@@ -12,7 +12,8 @@
 #     next make, unless its arguments changed (a stand-in for vmsim that
 #     keeps the contract: first call writes OUT.ckpt and exits 4);
 #   - summary's numbers are those of obs mean=1, velocity and t1rate.
-# Prints "PASS: name" / "FAIL: name" lines.  Environment: BIN (default bin).
+# Prints "PASS: name" / "FAIL: name" lines.  Environment: BIN (default bin)
+# and SAN (from tests/run.sh).
 set -u
 cd "$(dirname "$0")/../.."
 BIN=${BIN:-bin}
@@ -22,7 +23,8 @@ unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
 pass() { echo "PASS: sweep.sh:$1"; }
 fail() { echo "FAIL: sweep.sh:$1${2:+: $2}"; }
 check() { local name=$1; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
-mk() { make --no-print-directory -s -f Makefile -f tests/cli/sweep_test.mk BIN="$BIN" \
+# SAN, not BIN: the Makefile derives BIN (and how to build it) from SAN
+mk() { make --no-print-directory -s -f Makefile -f tests/cli/sweep_test.mk SAN="${SAN:-}" \
            SCALE=quick DATA_DIR="$T/data" RUN_DIR="$T/runs" "$@"; }
 R=$T/runs/swt
 TSV=$T/data/swt/sweep.tsv
@@ -33,7 +35,7 @@ changed() { find "$R" -newer "$T/marker" -name '*.h5' -printf '%f ' | tr ' ' '\n
 mark() { sleep 0.05; touch "$T/marker"; sleep 0.05; }
 
 # ---- a sweep from nothing
-if mk -j2 swt-data >"$T/log" 2>&1; then pass make; else fail make "$(tail -5 "$T/log")"; exit 0; fi
+if mk -j2 swt-data swt-count >"$T/log" 2>&1; then pass make; else fail make "$(tail -5 "$T/log")"; exit 0; fi
 check grid_order test "$(col ab) / $(col seed)" = "0.5 0.5 2 2  / 1 2 1 2 "
 check all_ok test "$(col run_ok)" = "1 1 1 1 "
 check args_file grep -qx 'alpha=-0.70710678118654757' "$R/ab0.5_s2.h5.args"
@@ -43,9 +45,18 @@ check spec_line grep -q '^# sweep spec: [0-9]' "$TSV"
 # ---- nothing to do
 mark
 mk -j2 swt-data >"$T/log" 2>&1
-check second_make_idle test -z "$(cat "$T/log")$(find "$T/runs" "$T/data" -newer "$T/marker" -type f)"
+check second_make_idle test -z "$(cat "$T/log")$(find "$T/runs" "$T/data" -newer "$T/marker" -type f)" -a \
+    "$(cat "$T/data/swt/count.txt")" = 5
 
-# ---- a changed key reruns exactly the runs it affects
+# ---- a run without its .args file is kept when its attributes match
+mark
+rm "$R/ab0.5_s1.h5.args"
+mk -j2 swt-runs swt-data >"$T/log" 2>&1
+check adopted_when_equal test -z "$(changed)" -a -f "$R/ab0.5_s1.h5.args" -a \
+    "$(grep -c 'kept (made with these arguments)' "$T/log")" = 1
+rm "$R/ab2_s2.h5.args"
+
+# ---- a changed key reruns exactly the runs it affects (ab2_s2 with no .args)
 mark
 mk -j2 swt-data SWT_T2=5 >"$T/log" 2>&1
 check changed_key_reruns_two test "$(changed)" = "ab0.5_s2.h5 ab2_s2.h5 "
@@ -54,9 +65,10 @@ check changed_key_rows test "$(find "$R" -newer "$T/marker" -name '*.row' | wc -
 
 # ---- a new point: one run, one analysis
 mark
-mk -j2 swt-data SWT_T2=5 SWT_EXTRA=ab=1,seed=1,t_end=6,inject_nan_step=-1 >"$T/log" 2>&1
+mk -j2 swt-data swt-count SWT_T2=5 SWT_EXTRA=ab=1,seed=1,t_end=6,inject_nan_step=-1 >"$T/log" 2>&1
 check new_point_one_run test "$(changed)" = "ab1_s1.h5 "
 check new_point_row test "$(col ab)" = "0.5 0.5 2 2 1 "
+check data_from_tsv_follows test "$(cat "$T/data/swt/count.txt")" = 6
 
 # ---- a numerical failure is recorded, and the sweep goes on
 mark
@@ -66,10 +78,19 @@ check failure_marker test -f "$R/ab2_s1.h5.failed" -a ! -f "$R/ab2_s1.h5"
 check failure_row test "$(col run_ok) / $(col q | cut -d' ' -f3)" = "1 1 0 1  / nan"
 check failure_noted grep -q '^# failed run .*ab2_s1' "$TSV"
 mark
-mk -j2 swt-data SWT_T2=5 SWT_NAN=30 >"$T/log" 2>&1
+mk -j2 swt-runs swt-data SWT_T2=5 SWT_NAN=30 >"$T/log" 2>&1
 check failure_not_retried test -z "$(changed)"
 mk -j2 swt-data SWT_T2=5 >"$T/log" 2>&1
 check failure_retried_on_change test -f "$R/ab2_s1.h5" -a ! -f "$R/ab2_s1.h5.failed" -a "$(col run_ok)" = "1 1 1 1 "
+
+# ---- the progress line: on a terminal only
+check no_progress_off_terminal test -z "$(grep 'running, ETA' "$T/log")"
+if command -v script >/dev/null; then
+    script -qec "make --no-print-directory -s -f Makefile -f tests/cli/sweep_test.mk SAN='${SAN:-}' \
+        SCALE=quick DATA_DIR='$T/data' RUN_DIR='$T/runs' swt-data SWT_T2=4.5" /dev/null >"$T/tty" 2>&1
+    check progress_on_terminal grep -Eq '^swt: run 2/2 done, 0 running, ETA [0-9]+s' "$T/tty"
+    mk -j2 swt-data SWT_T2=5 >"$T/log" 2>&1
+fi
 
 # ---- committed data: the TSV stands without its runs; FORCE=1 remakes them
 cp "$TSV" "$T/tsv.before"
@@ -98,6 +119,27 @@ check other_args_not_resumed test ! -s "$T/resumed"
 for i in 1 2 3 4 5; do mk swt-data SWT_T2=3 VMSIM="$T/fakevmsim" >"$T/log" 2>&1 && break; done
 check resumed_to_the_end test "$(col t_end)" = "6 3 6 3 " -a "$(sort -u "$T/resumed" | wc -l)" = 2
 check resumed_cleans_up test -z "$(ls "$R"/*.ckpt "$R"/*.started 2>/dev/null)"
+
+# ---- the three ways of declaring a grid give the same runs; bad ones fail
+X=recipes/sweep_expand.awk
+printf '# a grid\nab\tseed\n0.5\t1\n0.5\t2\n2\t1\n2\t2\n' >"$T/grid.tsv"
+a=$(awk -v sweep=t -v axes='ab=0.5,2 seed=1,2' -v fixed='N=30 init=relaxed' -f $X </dev/null)
+g=$(awk -v sweep=t -v grid='ab=0.5,seed=1 ab=0.5,seed=2 ab=2,seed=1 ab=2,seed=2' -v fixed='N=30 init=relaxed' -f $X </dev/null)
+f=$(awk -v sweep=t -v fixed='N=30 init=relaxed' -f $X "$T/grid.tsv")
+check grid_forms_agree test -n "$a" -a "$a" = "$g" -a "$a" = "$f"
+badgrid() { # name word awk-args...
+    local name=$1 word=$2; shift 2
+    if awk -v sweep=t "$@" -f $X </dev/null >/dev/null 2>"$T/err"; then fail "$name" "accepted"
+    elif grep -q "$word" "$T/err"; then pass "$name"; else fail "$name" "$(cat "$T/err")"; fi
+}
+badgrid bad_grid_keys 'other keys' -v grid='ab=1,seed=1 ab=2'
+badgrid bad_grid_duplicate 'two points' -v grid='ab=1 ab=1'
+badgrid bad_grid_ab_alpha 'one or the other' -v grid='ab=1' -v fixed='alpha=-1'
+badgrid bad_grid_init 'needs N' -v grid='ab=1' -v fixed='init=relaxed'
+badgrid bad_grid_out 'template' -v grid='ab=1' -v fixed='out=x.h5'
+badgrid bad_grid_two_forms 'exactly one' -v grid='ab=1' -v axes='ab=1'
+mk swt-data swt_GRID='ab=1,seed=1 ab=2' >"$T/log" 2>&1
+check bad_grid_stops_make test $? -ne 0 -a "$(grep -c 'sweep swt' "$T/log")" -ge 1
 
 # ---- summary = the separate commands over the same window
 A=$BIN/vmanalyze
