@@ -12,6 +12,10 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__GNUC__) && defined(__x86_64__)
+#define CORR_AVX2 1 /* four-lane twins of the pair loop, chosen at run time */
+#include <immintrin.h>
+#endif
 
 #define NACC 4      /* interleaved histograms: consecutive pairs rarely wait on one another */
 #define NCHUNK 64   /* most work units of a frame (independent of the thread count) */
@@ -30,7 +34,8 @@ struct corr_ws {
     double *scr;    /* [threads][NACC][nbins + 1][HW]: one scratch per thread */
     int scr_threads;
     double *X, *Y;  /* [N] positions in block order */
-    double *VQX, *VQY;  /* [2N] (vx, Qxx) and (vy, Qxy) pairs in block order */
+    double *P1, *P2;    /* [4N] (vx, Qxx, 1, 0) and (vy, Qxy, 0, 0) in block order */
+    int avx2;           /* use the AVX2 twins (corr_use_avx2) */
     int *blk;       /* [N] block of each cell */
     int *start;     /* [nblk + 1] */
     int nblk_cap;
@@ -57,15 +62,16 @@ corr_ws_t *corr_ws_alloc(int N, double dr, double rmax)
     w->nbins = (int)floor(rmax / dr + 1e-9);
     w->rmax = w->nbins * dr;
     w->threads = 1;
+    corr_use_avx2(w, 1);
     size_t h = (size_t)HW * (size_t)(w->nbins + 1);
     w->part = malloc(sizeof(double) * NCHUNK * h);
     w->tot = malloc(sizeof(double) * h);
     w->X = malloc(sizeof(double) * (size_t)N);
     w->Y = malloc(sizeof(double) * (size_t)N);
-    w->VQX = malloc(sizeof(double) * 2 * (size_t)N);
-    w->VQY = malloc(sizeof(double) * 2 * (size_t)N);
+    w->P1 = malloc(sizeof(double) * 4 * (size_t)N);
+    w->P2 = malloc(sizeof(double) * 4 * (size_t)N);
     w->blk = malloc(sizeof(int) * (size_t)N);
-    if (!w->part || !w->tot || !w->X || !w->Y || !w->VQX || !w->VQY || !w->blk ||
+    if (!w->part || !w->tot || !w->X || !w->Y || !w->P1 || !w->P2 || !w->blk ||
         build_bin_table(w)) {
         corr_ws_free(w);
         return NULL;
@@ -81,8 +87,8 @@ void corr_ws_free(corr_ws_t *w)
     free(w->scr);
     free(w->X);
     free(w->Y);
-    free(w->VQX);
-    free(w->VQY);
+    free(w->P1);
+    free(w->P2);
     free(w->blk);
     free(w->start);
     free(w->thr);
@@ -100,6 +106,18 @@ int corr_cores(void)
 #else
     return 1;
 #endif
+}
+
+int corr_use_avx2(corr_ws_t *w, int on)
+{
+#ifdef CORR_AVX2
+    __builtin_cpu_init();
+    w->avx2 = on && __builtin_cpu_supports("avx2");
+#else
+    (void)on;
+    w->avx2 = 0;
+#endif
+    return w->avx2;
 }
 
 void corr_set_threads(corr_ws_t *w, int threads)
@@ -236,24 +254,46 @@ int corr_bin(const corr_ws_t *w, double r2)
     return r2 > 0.0 ? b : w->nbins;
 }
 
-/* r^2 and table cells of the run of partners j = 0..n-1 (positions Xj, Yj)
- * of one cell at (xi, yi): the minimum image of each difference when mi
- * (geom_min_image_wrapped, two lanes at a time with the same IEEE
- * operations), else the plain difference. */
+/* The squared distance a pair is binned by: r^2 = 0 (only for coincident
+ * centroids) is replaced by r2hi, whose bin is the overflow, so that the
+ * table needs no test for it. */
+static inline double binned_r2(const corr_ws_t *w, double r2) { return r2 > 0.0 ? r2 : w->r2hi; }
+
+/* r^2 (as binned_r2) and table cells of the run of partners j = 0..n-1
+ * (positions Xj, Yj) of one cell at (xi, yi): the minimum image of each
+ * difference when mi (geom_min_image_wrapped, lane by lane with the same
+ * IEEE operations), else the plain difference.  Two lanes at a time with
+ * SSE2; run_r2_avx2 is the four-lane twin. */
+static void run_r2_tail(const corr_ws_t *w, const box_t *b, int mi, const double *Xj,
+                        const double *Yj, double xi, double yi, int t, int n, double *r2, int *gc)
+{
+    for (; t < n; t++) {
+        double dx = Xj[t] - xi, dy = Yj[t] - yi;
+        if (mi) geom_min_image_wrapped(b, &dx, &dy);
+        r2[t] = binned_r2(w, dx * dx + dy * dy);
+        gc[t] = cell_of(w, r2[t]);
+    }
+}
+
+#ifdef __SSE2__
+static inline __m128d sel(__m128d m, __m128d a, __m128d b)
+{
+    return _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b));
+}
+#endif
+
 static void run_r2(const corr_ws_t *w, const box_t *b, int mi, const double *Xj,
                    const double *Yj, double xi, double yi, int n, double *r2, int *gc)
 {
     int t = 0;
-    const int tabbed = w->ntab > 0;
 #ifdef __SSE2__
     const __m128d vxi = _mm_set1_pd(xi), vyi = _mm_set1_pd(yi), one = _mm_set1_pd(1.0);
     const __m128d hx = _mm_set1_pd(0.5 * b->Lx), hy = _mm_set1_pd(0.5 * b->Ly);
     const __m128d mhx = _mm_set1_pd(-(0.5 * b->Lx)), mhy = _mm_set1_pd(-(0.5 * b->Ly));
     const __m128d Lx = _mm_set1_pd(b->Lx), Ly = _mm_set1_pd(b->Ly), sh = _mm_set1_pd(b->shift);
-    const __m128d lo = _mm_set1_pd(w->r2lo), hi = _mm_set1_pd(w->r2hi);
-    const __m128i base = _mm_set1_epi64x(w->tbase);
-    const int tsh = w->tshift;
-    for (; tabbed && t + 2 <= n; t += 2) {
+    const __m128d lo = _mm_set1_pd(w->r2lo), hi = _mm_set1_pd(w->r2hi), zero = _mm_setzero_pd();
+    const __m128i base = _mm_set1_epi64x(w->tbase), tsh = _mm_cvtsi32_si128(w->tshift);
+    for (; t + 2 <= n; t += 2) {
         __m128d dx = _mm_sub_pd(_mm_loadu_pd(Xj + t), vxi);
         __m128d dy = _mm_sub_pd(_mm_loadu_pd(Yj + t), vyi);
         if (mi) {
@@ -266,40 +306,127 @@ static void run_r2(const corr_ws_t *w, const box_t *b, int mi, const double *Xj,
             dx = _mm_sub_pd(dx, _mm_mul_pd(nx, Lx));
         }
         __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+        d2 = sel(_mm_cmpgt_pd(d2, zero), d2, hi);
         _mm_storeu_pd(r2 + t, d2);
         __m128i u = _mm_castpd_si128(_mm_min_pd(_mm_max_pd(d2, lo), hi));
-        u = _mm_sub_epi64(_mm_srli_epi64(u, tsh), base);
+        u = _mm_sub_epi64(_mm_srl_epi64(u, tsh), base);
         _mm_storel_epi64((__m128i *)(void *)(gc + t), _mm_shuffle_epi32(u, _MM_SHUFFLE(2, 0, 2, 0)));
     }
 #endif
-    for (; t < n; t++) {
-        double dx = Xj[t] - xi, dy = Yj[t] - yi;
-        if (mi) geom_min_image_wrapped(b, &dx, &dy);
-        r2[t] = dx * dx + dy * dy;
-        gc[t] = tabbed ? cell_of(w, r2[t]) : 0;
-    }
+    run_r2_tail(w, b, mi, Xj, Yj, xi, yi, t, n, r2, gc);
 }
 
-/* Pair t of a run into histogram copy a, bin k: v.v = vxi vxj + vyi vyj and
- * Q:Q/2 = Qxxi Qxxj + Qxyi Qxyj side by side in the two lanes (the same
- * IEEE operations as the scalar form), and the count. */
+/* Bin offset (HW * bin) of a run's pair t from its table cell. */
+static inline int pair_bin(const int *tab, const double *nxt, const double *r2, const int *gc,
+                           int t)
+{
+    return HW * (tab[gc[t]] + (r2[t] >= nxt[gc[t]]));
+}
+
+/* Add the run's pairs to the histogram copies hc (pair t to copy t mod
+ * NACC, so that consecutive pairs in one bin do not wait on each other):
+ * v.v = vxi vxj + vyi vyj and Q:Q/2 = Qxxi Qxxj + Qxyi Qxyj side by side
+ * in two lanes (the same IEEE operations as the scalar form), then the
+ * count.  P1, P2: the run's (vx, Qxx, 1, 0) and (vy, Qxy, 0, 0). */
+static void add_run(double *const hc[NACC], const double *ci, const double *P1,
+                    const double *P2, const int *tab, const double *nxt, const double *r2,
+                    const int *gc, int n)
+{
 #ifdef __SSE2__
-#define ADD_PAIR(a, t, k)                                                              \
+    const __m128d c1 = _mm_loadu_pd(ci), c2 = _mm_loadu_pd(ci + 4);
+#define ADD_PAIR(a, t)                                                                 \
     do {                                                                               \
-        double *p_ = (a) + HW * (k);                                                   \
-        __m128d d_ = _mm_add_pd(_mm_mul_pd(ci1, _mm_loadu_pd(P1 + 2 * (t))),           \
-                                _mm_mul_pd(ci2, _mm_loadu_pd(P2 + 2 * (t))));          \
+        double *p_ = (a) + pair_bin(tab, nxt, r2, gc, t);                              \
+        __m128d d_ = _mm_add_pd(_mm_mul_pd(c1, _mm_loadu_pd(P1 + 4 * (t))),            \
+                                _mm_mul_pd(c2, _mm_loadu_pd(P2 + 4 * (t))));           \
         _mm_storeu_pd(p_, _mm_add_pd(_mm_loadu_pd(p_), d_));                           \
         p_[2] += 1.0;                                                                  \
     } while (0)
 #else
-#define ADD_PAIR(a, t, k)                                                              \
+#define ADD_PAIR(a, t)                                                                 \
     do {                                                                               \
-        double *p_ = (a) + HW * (k);                                                   \
-        p_[0] += cc[0] * P1[2 * (t)] + cc[2] * P2[2 * (t)];                            \
-        p_[1] += cc[1] * P1[2 * (t) + 1] + cc[3] * P2[2 * (t) + 1];                    \
+        double *p_ = (a) + pair_bin(tab, nxt, r2, gc, t);                              \
+        p_[0] += ci[0] * P1[4 * (t)] + ci[4] * P2[4 * (t)];                            \
+        p_[1] += ci[1] * P1[4 * (t) + 1] + ci[5] * P2[4 * (t) + 1];                    \
         p_[2] += 1.0;                                                                  \
     } while (0)
+#endif
+    int t = 0;
+    for (; t + NACC <= n; t += NACC) {
+        ADD_PAIR(hc[0], t);
+        ADD_PAIR(hc[1], t + 1);
+        ADD_PAIR(hc[2], t + 2);
+        ADD_PAIR(hc[3], t + 3);
+    }
+    for (; t < n; t++) ADD_PAIR(hc[t & (NACC - 1)], t);
+#undef ADD_PAIR
+}
+
+#ifdef CORR_AVX2
+/* Four-lane twins of run_r2 and add_run (the same IEEE operations, so the
+ * same bits; no FMA), used when the CPU has AVX2.  add_run_avx2 adds
+ * (v.v, Q:Q/2, 1, 0) = c1 * P1 + c2 * P2 to a bin in one operation. */
+__attribute__((target("avx2"))) static void run_r2_avx2(const corr_ws_t *w, const box_t *b,
+                                                        int mi, const double *Xj,
+                                                        const double *Yj, double xi, double yi,
+                                                        int n, double *r2, int *gc)
+{
+    int t = 0;
+    const __m256d vxi = _mm256_set1_pd(xi), vyi = _mm256_set1_pd(yi), one = _mm256_set1_pd(1.0);
+    const __m256d hx = _mm256_set1_pd(0.5 * b->Lx), hy = _mm256_set1_pd(0.5 * b->Ly);
+    const __m256d mhx = _mm256_set1_pd(-(0.5 * b->Lx)), mhy = _mm256_set1_pd(-(0.5 * b->Ly));
+    const __m256d Lx = _mm256_set1_pd(b->Lx), Ly = _mm256_set1_pd(b->Ly);
+    const __m256d sh = _mm256_set1_pd(b->shift), zero = _mm256_setzero_pd();
+    const __m256d lo = _mm256_set1_pd(w->r2lo), hi = _mm256_set1_pd(w->r2hi);
+    const __m256i base = _mm256_set1_epi64x(w->tbase), low32 = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
+    const __m128i tsh = _mm_cvtsi32_si128(w->tshift);
+    for (; t + 4 <= n; t += 4) {
+        __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(Xj + t), vxi);
+        __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(Yj + t), vyi);
+        if (mi) {
+            __m256d ny = _mm256_sub_pd(_mm256_and_pd(_mm256_cmp_pd(dy, hy, _CMP_GT_OQ), one),
+                                       _mm256_and_pd(_mm256_cmp_pd(dy, mhy, _CMP_LT_OQ), one));
+            dy = _mm256_sub_pd(dy, _mm256_mul_pd(ny, Ly));
+            dx = _mm256_sub_pd(dx, _mm256_mul_pd(ny, sh));
+            __m256d nx = _mm256_sub_pd(_mm256_and_pd(_mm256_cmp_pd(dx, hx, _CMP_GT_OQ), one),
+                                       _mm256_and_pd(_mm256_cmp_pd(dx, mhx, _CMP_LT_OQ), one));
+            dx = _mm256_sub_pd(dx, _mm256_mul_pd(nx, Lx));
+        }
+        __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+        d2 = _mm256_blendv_pd(hi, d2, _mm256_cmp_pd(d2, zero, _CMP_GT_OQ));
+        _mm256_storeu_pd(r2 + t, d2);
+        __m256i u = _mm256_castpd_si256(_mm256_min_pd(_mm256_max_pd(d2, lo), hi));
+        u = _mm256_sub_epi64(_mm256_srl_epi64(u, tsh), base);
+        u = _mm256_permutevar8x32_epi32(u, low32);
+        _mm_storeu_si128((__m128i *)(void *)(gc + t), _mm256_castsi256_si128(u));
+    }
+    run_r2_tail(w, b, mi, Xj, Yj, xi, yi, t, n, r2, gc);
+}
+
+__attribute__((target("avx2"))) static void add_run_avx2(double *const hc[NACC],
+                                                         const double *ci, const double *P1,
+                                                         const double *P2, const int *tab,
+                                                         const double *nxt, const double *r2,
+                                                         const int *gc, int n)
+{
+    const __m256d c1 = _mm256_loadu_pd(ci), c2 = _mm256_loadu_pd(ci + 4);
+#define ADD_PAIR(a, t)                                                                 \
+    do {                                                                               \
+        double *p_ = (a) + pair_bin(tab, nxt, r2, gc, t);                              \
+        __m256d d_ = _mm256_add_pd(_mm256_mul_pd(c1, _mm256_loadu_pd(P1 + 4 * (t))),   \
+                                   _mm256_mul_pd(c2, _mm256_loadu_pd(P2 + 4 * (t))));  \
+        _mm256_storeu_pd(p_, _mm256_add_pd(_mm256_loadu_pd(p_), d_));                  \
+    } while (0)
+    int t = 0;
+    for (; t + NACC <= n; t += NACC) {
+        ADD_PAIR(hc[0], t);
+        ADD_PAIR(hc[1], t + 1);
+        ADD_PAIR(hc[2], t + 2);
+        ADD_PAIR(hc[3], t + 3);
+    }
+    for (; t < n; t++) ADD_PAIR(hc[t & (NACC - 1)], t);
+#undef ADD_PAIR
+}
 #endif
 
 /* Pairs (i in [i0, i1), j in [j0, j1), j > i when same) into the scratch
@@ -308,54 +435,51 @@ static void run_r2(const corr_ws_t *w, const box_t *b, int mi, const double *Xj,
  * within rmax is then within it only through that image, which is
  * therefore its minimum image); else each pair takes its own minimum
  * image.  For each i, r^2 of a run of up to RUN partners is computed
- * first, two at a time, then the run is binned and added in order, pair t
- * of the run to histogram copy t mod NACC (so that consecutive pairs in
- * one bin do not wait on each other). */
+ * first, several at a time, then the run is binned and added in order. */
 static void pairs(const corr_ws_t *w, double *h, const box_t *b, int i0, int i1, int j0, int j1,
                   int same, int fixed, double ox, double oy)
 {
     /* locals: the SIMD stores may alias anything, so fields would be reloaded */
-    const double *X = w->X, *Y = w->Y, *VQX = w->VQX, *VQY = w->VQY, *nxt = w->nxt;
-    const int *tab = w->tab;
+    const double *X = w->X, *Y = w->Y, *P1 = w->P1, *P2 = w->P2, *nxt = w->nxt;
+    const int *tab = w->tab, avx2 = w->avx2;
     const double inv = 1.0 / w->dr;
     const int nb = w->nbins, tabbed = w->ntab > 0;
     const size_t stride = (size_t)HW * (size_t)(nb + 1);
     double *const hc[NACC] = {h, h + stride, h + 2 * stride, h + 3 * stride};
     double r2[RUN];
     int gc[RUN];
+    (void)avx2;
     for (int i = i0; i < i1; i++) {
-        const double cc[4] = {VQX[2 * (size_t)i], VQX[2 * (size_t)i + 1], VQY[2 * (size_t)i],
-                              VQY[2 * (size_t)i + 1]};
-#ifdef __SSE2__
-        const __m128d ci1 = _mm_loadu_pd(cc), ci2 = _mm_loadu_pd(cc + 2);
-#endif
+        /* (vx, Qxx, 1, 0, vy, Qxy, 0, 0) of cell i */
+        const double ci[8] = {P1[4 * (size_t)i], P1[4 * (size_t)i + 1], 1.0, 0.0,
+                              P2[4 * (size_t)i], P2[4 * (size_t)i + 1], 0.0, 0.0};
+        const double xi = fixed ? X[i] - ox : X[i], yi = fixed ? Y[i] - oy : Y[i];
         for (int js = same ? i + 1 : j0; js < j1; js += RUN) {
             const int n = j1 - js < RUN ? j1 - js : RUN;
-            if (fixed) run_r2(w, b, 0, X + js, Y + js, X[i] - ox, Y[i] - oy, n, r2, gc);
-            else run_r2(w, b, 1, X + js, Y + js, X[i], Y[i], n, r2, gc);
-            const double *P1 = VQX + 2 * (size_t)js, *P2 = VQY + 2 * (size_t)js;
-            if (tabbed) {
-#define TAB_PAIR(c, t)                                                   \
-    do {                                                                 \
-        const int g_ = gc[t];                                            \
-        int k_ = tab[g_] + (r2[t] >= nxt[g_]);                           \
-        ADD_PAIR(hc[c], t, r2[t] > 0.0 ? k_ : nb);                       \
-    } while (0)
-                int t = 0;
-                for (; t + NACC <= n; t += NACC) {
-                    TAB_PAIR(0, t);
-                    TAB_PAIR(1, t + 1);
-                    TAB_PAIR(2, t + 2);
-                    TAB_PAIR(3, t + 3);
+            const double *p1 = P1 + 4 * (size_t)js, *p2 = P2 + 4 * (size_t)js;
+            if (!tabbed) { /* the plain rule, one pair at a time */
+                for (int t = 0; t < n; t++) {
+                    double dx = X[js + t] - xi, dy = Y[js + t] - yi;
+                    if (!fixed) geom_min_image_wrapped(b, &dx, &dy);
+                    double *p = hc[t & (NACC - 1)] + HW * bin_sqrt(dx * dx + dy * dy, inv, nb);
+                    p[0] += ci[0] * p1[4 * t] + ci[4] * p2[4 * t];
+                    p[1] += ci[1] * p1[4 * t + 1] + ci[5] * p2[4 * t + 1];
+                    p[2] += 1.0;
                 }
-                for (; t < n; t++) TAB_PAIR(t & (NACC - 1), t);
-#undef TAB_PAIR
-            } else
-                for (int t = 0; t < n; t++) ADD_PAIR(hc[t & (NACC - 1)], t, bin_sqrt(r2[t], inv, nb));
+                continue;
+            }
+#ifdef CORR_AVX2
+            if (avx2) {
+                run_r2_avx2(w, b, !fixed, X + js, Y + js, xi, yi, n, r2, gc);
+                add_run_avx2(hc, ci, p1, p2, tab, nxt, r2, gc, n);
+                continue;
+            }
+#endif
+            run_r2(w, b, !fixed, X + js, Y + js, xi, yi, n, r2, gc);
+            add_run(hc, ci, p1, p2, tab, nxt, r2, gc, n);
         }
     }
 }
-#undef ADD_PAIR
 
 /* A cell takes part: its position is known (not extruded) and, with
  * need_v, its velocity too (alive in both frames of the difference). */
@@ -426,10 +550,14 @@ static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const doubl
         int slot = w->start[w->blk[c]]++;
         w->X[slot] = x[c];
         w->Y[slot] = y[c];
-        w->VQX[2 * slot] = vx ? vx[c] : 0.0;
-        w->VQX[2 * slot + 1] = Qxx ? Qxx[c] : 0.0;
-        w->VQY[2 * slot] = vy ? vy[c] : 0.0;
-        w->VQY[2 * slot + 1] = Qxy ? Qxy[c] : 0.0;
+        double *p1 = w->P1 + 4 * (size_t)slot, *p2 = w->P2 + 4 * (size_t)slot;
+        p1[0] = vx ? vx[c] : 0.0;
+        p1[1] = Qxx ? Qxx[c] : 0.0;
+        p1[2] = 1.0;
+        p1[3] = 0.0;
+        p2[0] = vy ? vy[c] : 0.0;
+        p2[1] = Qxy ? Qxy[c] : 0.0;
+        p2[2] = p2[3] = 0.0;
     }
     for (int k = nblk; k > 0; k--) w->start[k] = w->start[k - 1];
     w->start[0] = 0;

@@ -64,6 +64,10 @@ int corr_bin(const corr_ws_t *w, double r2);
 void corr_set_threads(corr_ws_t *w, int threads);
 /* Cores available (1 without OpenMP). */
 int corr_cores(void);
+/* The pair loop runs four lanes wide (AVX2) when the CPU has it, else two
+ * (SSE2), with the same IEEE operations, so with the same results; on = 0
+ * forces the two-lane form (for tests).  Returns whether AVX2 is used. */
+int corr_use_avx2(corr_ws_t *w, int on);
 
 /* Correlations of one frame: positions x, y [N] (wrapped into box b),
  * velocities vx, vy and Q (Qxx, Qxy); either pair may be NULL, and then

@@ -146,7 +146,8 @@ static void bin_table_is_the_rule(void)
     gsl_rng_free(r);
 }
 
-/* C(R) is the same bit for bit for 1, 2, 3 and 5 threads: random
+/* C(R) is the same bit for bit for 1, 2, 3 and 5 threads, and with the
+ * two-lane (SSE2) form of the pair loop instead of AVX2: random
  * positions in plain and sheared boxes, rmax = L/2 and less, some cells
  * extruded (NaN position) and some without a velocity (NaN). */
 static void threads_give_identical_results(void)
@@ -175,15 +176,16 @@ static void threads_give_identical_results(void)
         memset(ref, 0, sizeof ref);
         memset(out, 0, sizeof out);
         int nb = 0;
-        int threads[4] = {1, 2, 3, 5};
-        for (int h = 0; h < 4; h++) {
+        int threads[5] = {1, 2, 3, 5, 2};
+        for (int h = 0; h < 5; h++) {
             corr_ws_t *w = corr_ws_alloc(N, cases[t].dr, cases[t].rmax);
             corr_set_threads(w, threads[h]);
+            if (h == 4) corr_use_avx2(w, 0); /* the two-lane form: the same bits */
             nb = corr_nbins(w);
             double(*o)[64] = h ? out : ref;
             CHECK(corr_frame(w, &b, x, y, vx, vy, qx, qy, o[0], o[1], o[2]) == 0, "corr_frame");
-            if (h) CHECK(memcmp(ref, out, sizeof ref) == 0, "case %zu: %d threads differ from 1",
-                         t, threads[h]);
+            if (h) CHECK(memcmp(ref, out, sizeof ref) == 0, "case %zu: %d threads%s differ from 1",
+                         t, threads[h], h == 4 ? " without AVX2" : "");
             corr_ws_free(w);
         }
         double pairs = 0;
