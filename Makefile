@@ -24,7 +24,7 @@ ifeq ($(SAN),1)
 else
   BUILD := build/opt
   BIN := bin
-  OPT := -O2 -g
+  OPT := -O3 -fno-math-errno -g
 endif
 CFLAGS := $(CSTD) $(OPT) -fopenmp $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
 LDFLAGS := $(SANFLAGS) -fopenmp

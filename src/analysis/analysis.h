@@ -23,6 +23,7 @@
  *   snapshot.h      snap_     cells as whole polygons for drawing
  *   edges.h         edges_    edge lengths, their histogram over frames
  *   synth.h         synth_    synthetic trajectories with known answers
+ *   summary.h       summary_  the one-row steady-state summary of a run (sweeps)
  *   geom.h          geom_     the branch-free minimum image of the pair loops
  *
  * T2 extrusions: an extruded cell (vmsim t2_area; nv = 0, all -1 list)
@@ -49,6 +50,7 @@
 #include "observables.h"
 #include "snapshot.h"
 #include "stats.h"
+#include "summary.h"
 #include "synth.h"
 #include "t1rate.h"
 #include "velocity.h"

@@ -31,6 +31,10 @@ const param_info_t params_table[] = {
     {"relax_ftol", PT_DOUBLE, "1e-6",
      "initial relaxation ends when the largest vertex force is below this"},
     {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},
+    {"relax_t2_area", PT_DOUBLE, "0.001",
+     "during the initial relaxation, extrude (T2) a cell whose area falls below this "
+     "(the tiny cells of a random Voronoi tissue collapse under the tension of P0 < 0); "
+     "0: never"},
     {"seed", PT_ULONG, "1", "random seed of the initial Voronoi points"},
     {"init_lloyd", PT_INT, "0",
      "Lloyd iterations applied to the random points before the initial relaxation"},
@@ -44,6 +48,8 @@ const param_info_t params_table[] = {
      "start from the last frame of this vmsim file (its tissue, Q, time, strain) "
      "instead of a new relaxed Voronoi tissue"},
     {"quiet", PT_INT, "0", "1: no progress line on stderr"},
+    {"threads", PT_INT, "1",
+     "threads of the step loop (OpenMP); the trajectory is bit-identical for every count"},
     {"inject_nan_step", PT_LONG, "-1", "testing only: make vertex 0 NaN at this step"},
     {NULL, PT_INT, NULL, NULL},
 };
@@ -60,9 +66,9 @@ static void *field(params_t *p, const char *key)
 {
 #define F(name) if (strcmp(key, #name) == 0) return &p->name
     F(N); F(Ka); F(A0); F(Kp); F(P0); F(alpha); F(beta); F(m); F(tau_q); F(nu);
-    F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(seed);
+    F(dt); F(t1_threshold); F(t1_new_len); F(t2_area); F(relax_ftol); F(relax_tmax); F(relax_t2_area); F(seed);
     F(shear_dgamma); F(shear_every); F(t_end); F(frame_every); F(series_every);
-    F(out); F(init); F(quiet); F(inject_nan_step); F(init_lloyd);
+    F(out); F(init); F(quiet); F(threads); F(inject_nan_step); F(init_lloyd);
 #undef F
     if (strcmp(key, "align") == 0) return &p->align;
     if (strcmp(key, "align_weight") == 0) return &p->align_area_weights;
@@ -205,6 +211,7 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (!(p->t2_area >= 0)) BAD("t2_area", "must not be negative");
     if (!(p->relax_ftol > 0)) BAD("relax_ftol", "must be positive");
     if (!(p->relax_tmax >= 0)) BAD("relax_tmax", "must not be negative");
+    if (!(p->relax_t2_area >= 0)) BAD("relax_t2_area", "must not be negative");
     if (!(p->t_end >= 0)) BAD("t_end", "must not be negative");
     if (!(p->frame_every > 0)) BAD("frame_every", "must be positive");
     if (!(p->series_every > 0)) BAD("series_every", "must be positive");
@@ -212,6 +219,7 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (p->out[0] == '\0') BAD("out", "must name a file");
     if (p->quiet != 0 && p->quiet != 1) BAD("quiet", "must be 0 or 1");
     if (p->init_lloyd < 0 || p->init_lloyd > 1000) BAD("init_lloyd", "must be 0..1000");
+    if (p->threads < 1 || p->threads > 256) BAD("threads", "must be 1..256");
 #undef BAD
     return 0;
 }

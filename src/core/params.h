@@ -24,6 +24,7 @@ typedef struct {
     double dt, t1_threshold, t1_new_len;
     double t2_area;            /* triangles below this area are extruded (0: never) */
     double relax_ftol, relax_tmax;
+    double relax_t2_area;      /* T2 threshold during the initial relaxation (0: never) */
     unsigned long seed;
     int init_lloyd;            /* Lloyd iterations of the initial Voronoi points */
     /* shear protocol (Appendix C) */
@@ -32,6 +33,7 @@ typedef struct {
     double t_end, frame_every, series_every;
     char out[PARAMS_PATH_MAX], init[PARAMS_PATH_MAX];
     int quiet;
+    int threads;               /* OpenMP threads of the step loop */
     long inject_nan_step;      /* testing: poison a vertex at this step (-1: never) */
 } params_t;
 
