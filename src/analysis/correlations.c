@@ -328,7 +328,7 @@ static inline int pair_bin(const int *tab, const double *nxt, const double *r2, 
  * v.v = vxi vxj + vyi vyj and Q:Q/2 = Qxxi Qxxj + Qxyi Qxyj side by side
  * in two lanes (the same IEEE operations as the scalar form), then the
  * count.  P1, P2: the run's (vx, Qxx, 1, 0) and (vy, Qxy, 0, 0). */
-static void add_run(double *const hc[NACC], const double *ci, const double *P1,
+static void add_run(double *const *hc, const double *ci, const double *P1,
                     const double *P2, const int *tab, const double *nxt, const double *r2,
                     const int *gc, int n)
 {
@@ -352,12 +352,8 @@ static void add_run(double *const hc[NACC], const double *ci, const double *P1,
     } while (0)
 #endif
     int t = 0;
-    for (; t + NACC <= n; t += NACC) {
-        ADD_PAIR(hc[0], t);
-        ADD_PAIR(hc[1], t + 1);
-        ADD_PAIR(hc[2], t + 2);
-        ADD_PAIR(hc[3], t + 3);
-    }
+    for (; t + NACC <= n; t += NACC)
+        for (int c = 0; c < NACC; c++) ADD_PAIR(hc[c], t + c);
     for (; t < n; t++) ADD_PAIR(hc[t & (NACC - 1)], t);
 #undef ADD_PAIR
 }
@@ -403,7 +399,7 @@ __attribute__((target("avx2"))) static void run_r2_avx2(const corr_ws_t *w, cons
     run_r2_tail(w, b, mi, Xj, Yj, xi, yi, t, n, r2, gc);
 }
 
-__attribute__((target("avx2"))) static void add_run_avx2(double *const hc[NACC],
+__attribute__((target("avx2"))) static void add_run_avx2(double *const *hc,
                                                          const double *ci, const double *P1,
                                                          const double *P2, const int *tab,
                                                          const double *nxt, const double *r2,
@@ -418,12 +414,8 @@ __attribute__((target("avx2"))) static void add_run_avx2(double *const hc[NACC],
         _mm256_storeu_pd(p_, _mm256_add_pd(_mm256_loadu_pd(p_), d_));                  \
     } while (0)
     int t = 0;
-    for (; t + NACC <= n; t += NACC) {
-        ADD_PAIR(hc[0], t);
-        ADD_PAIR(hc[1], t + 1);
-        ADD_PAIR(hc[2], t + 2);
-        ADD_PAIR(hc[3], t + 3);
-    }
+    for (; t + NACC <= n; t += NACC)
+        for (int c = 0; c < NACC; c++) ADD_PAIR(hc[c], t + c);
     for (; t < n; t++) ADD_PAIR(hc[t & (NACC - 1)], t);
 #undef ADD_PAIR
 }
@@ -445,7 +437,8 @@ static void pairs(const corr_ws_t *w, double *h, const box_t *b, int i0, int i1,
     const double inv = 1.0 / w->dr;
     const int nb = w->nbins, tabbed = w->ntab > 0;
     const size_t stride = (size_t)HW * (size_t)(nb + 1);
-    double *const hc[NACC] = {h, h + stride, h + 2 * stride, h + 3 * stride};
+    double *hc[NACC];
+    for (int c = 0; c < NACC; c++) hc[c] = h + (size_t)c * stride;
     double r2[RUN];
     int gc[RUN];
     (void)avx2;
