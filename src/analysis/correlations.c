@@ -39,6 +39,9 @@ struct corr_ws {
     int *blk;       /* [N] block of each cell */
     int *start;     /* [nblk + 1] */
     int nblk_cap;
+    int *cand;      /* [threads][cand_cap]: blocks B near a block A (near_blocks) */
+    size_t cand_cap;
+    int cand_threads;
     /* the bin of a squared distance without a sqrt (see build_bin_table) */
     double *thr;    /* [nbins + 2]: thr[k], k = 1..nbins, smallest r^2 of bin >= k;
                        thr[nbins + 1] = inf */
@@ -91,6 +94,7 @@ void corr_ws_free(corr_ws_t *w)
     free(w->P2);
     free(w->blk);
     free(w->start);
+    free(w->cand);
     free(w->thr);
     free(w->tab);
     free(w->nxt);
@@ -474,6 +478,44 @@ static void pairs(const corr_ws_t *w, double *h, const box_t *b, int i0, int i1,
     }
 }
 
+static int by_int(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
+/* The blocks B >= A that may have an image within rmax of block A, in
+ * increasing order, into list (room for nblk); returns their number, or -1
+ * when the reach covers the whole box (then every B >= A is a candidate).
+ * A superset of those near_images accepts: the rows within ry = ceil(rmax /
+ * wy) + 1 of A's (each through one vertical image n, since 2 ry + 1 < nby),
+ * and in each the columns within ceil(rmax / wx) + 1 of A's column moved by
+ * -n shift / wx, the x offset of that image.  So the pairs visited, and
+ * their order, are those of the scan over every B >= A. */
+static int near_blocks(const box_t *b, int A, int nbx, int nby, double wx, double wy,
+                       double rmax, int *list)
+{
+    int ry = (int)ceil(rmax / wy) + 1, rx = (int)ceil(rmax / wx) + 1;
+    if (2 * ry + 1 >= nby || 2 * rx + 3 >= nbx) return -1;
+    int ia = A % nbx, ja = A / nbx, n = 0;
+    for (int dj = -ry; dj <= ry; dj++) {
+        int jj = ja + dj, img = 0;
+        if (jj < 0) jj += nby, img = -1;
+        else if (jj >= nby) jj -= nby, img = 1;
+        double c0 = ia - img * b->shift / wx;
+        int i0 = (int)floor(c0) - rx - 1, i1 = (int)ceil(c0) + rx + 1;
+        for (int ii = i0; ii <= i1; ii++) {
+            int B = jj * nbx + ((ii % nbx) + nbx) % nbx;
+            if (B >= A) list[n++] = B;
+        }
+    }
+    qsort(list, (size_t)n, sizeof(int), by_int);
+    int u = 0;
+    for (int k = 0; k < n; k++)
+        if (u == 0 || list[k] != list[u - 1]) list[u++] = list[k];
+    return u;
+}
+
 /* A cell takes part: its position is known (not extruded) and, with
  * need_v, its velocity too (alive in both frames of the difference). */
 static inline int takes_part(int c, const double *x, const double *y, const double *vx,
@@ -483,15 +525,23 @@ static inline int takes_part(int c, const double *x, const double *y, const doub
     return !need_v || (isfinite(vx[c]) && isfinite(vy[c]));
 }
 
-/* Per-thread scratch for the current thread count.  0, or -2. */
-static int ensure_scratch(corr_ws_t *w)
+/* Per-thread scratch for the current thread count and nblk blocks.  0, or -2. */
+static int ensure_scratch(corr_ws_t *w, int nblk)
 {
-    if (w->scr && w->scr_threads >= w->threads) return 0;
-    size_t n = (size_t)w->threads * NACC * HW * (size_t)(w->nbins + 1);
-    double *s = realloc(w->scr, sizeof(double) * n);
-    if (!s) return -2;
-    w->scr = s;
-    w->scr_threads = w->threads;
+    if (!w->scr || w->scr_threads < w->threads) {
+        size_t n = (size_t)w->threads * NACC * HW * (size_t)(w->nbins + 1);
+        double *s = realloc(w->scr, sizeof(double) * n);
+        if (!s) return -2;
+        w->scr = s;
+        w->scr_threads = w->threads;
+    }
+    if (!w->cand || w->cand_threads < w->threads || w->cand_cap < (size_t)nblk) {
+        int *c = realloc(w->cand, sizeof(int) * (size_t)w->threads * (size_t)nblk);
+        if (!c) return -2;
+        w->cand = c;
+        w->cand_cap = (size_t)nblk;
+        w->cand_threads = w->threads;
+    }
     return 0;
 }
 
@@ -508,8 +558,12 @@ static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const doubl
                       int need_v)
 {
     int N = w->N, nb = w->nbins;
-    /* blocks of side ~ max(1, rmax/6) */
+    /* blocks of side ~ max(1, rmax/6); when rmax is below a quarter of the
+     * box (only nearby blocks are visited), at least 2, so that a block holds
+     * a few cells (at unit density) and the work per block pair stays above
+     * its overhead */
     double bs = fmax(1.0, w->rmax / 6.0);
+    if (w->rmax < 0.25 * fmin(b->Lx, b->Ly)) bs = fmax(bs, 2.0);
     int nbx = (int)(b->Lx / bs), nby = (int)(b->Ly / bs);
     if (nbx < 1) nbx = 1;
     if (nby < 1) nby = 1;
@@ -522,7 +576,7 @@ static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const doubl
         w->start = s;
         w->nblk_cap = nblk + 1;
     }
-    if (ensure_scratch(w)) return -2;
+    if (ensure_scratch(w, nblk)) return -2;
     double wx = b->Lx / nbx, wy = b->Ly / nby;
     memset(w->start, 0, sizeof(int) * (size_t)(nblk + 1));
     for (int c = 0; c < N; c++) {
@@ -566,13 +620,16 @@ static int accumulate(corr_ws_t *w, const box_t *b, const double *x, const doubl
         tid = omp_get_thread_num();
 #endif
         double *h = cw->scr + (size_t)tid * NACC * hsz;
+        int *list = cw->cand + (size_t)tid * cw->cand_cap;
         memset(h, 0, sizeof(double) * NACC * hsz);
         /* blocks A of unit u: an even split of 0..nblk-1 */
         int a0 = (int)((long long)u * nblk / nunit), a1 = (int)((long long)(u + 1) * nblk / nunit);
         for (int A = a0; A < a1; A++) {
             if (cw->start[A] == cw->start[A + 1]) continue;
             double ax0 = (A % nbx) * wx, ay0 = (A / nbx) * wy;
-            for (int B = A; B < nblk; B++) {
+            int nl = near_blocks(b, A, nbx, nby, wx, wy, cw->rmax, list);
+            for (int l = 0; l < (nl < 0 ? nblk - A : nl); l++) {
+                int B = nl < 0 ? A + l : list[l];
                 if (cw->start[B] == cw->start[B + 1]) continue;
                 double bx0 = (B % nbx) * wx, by0 = (B / nbx) * wy, ox[9], oy[9];
                 int ni = near_images(b, ax0, ay0, ax0 + wx, ay0 + wy, bx0, by0, bx0 + wx,

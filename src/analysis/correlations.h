@@ -21,9 +21,11 @@
  * (vmanalyze averages the per-frame C(R) over the window's frames).
  *
  * Speed: the cells are sorted into a grid of blocks.  A pair of blocks is
- * skipped when no image of one comes within rmax of the other (so with
- * rmax < L/2 only the blocks near each other are visited, ~ N rmax^2
- * pairs); when exactly one image does, all its pairs use that one offset
+ * skipped when no image of one comes within rmax of the other; when rmax
+ * is small enough against the box, only the blocks within reach of each
+ * block are enumerated at all (rows and columns around it, the rows across
+ * the Lees-Edwards edge at the shifted columns), so the cost is ~ N rmax^2,
+ * not ~ (number of blocks)^2; when exactly one image does, all its pairs use that one offset
  * (it is their minimum image whenever they are within rmax); otherwise
  * every pair takes its own minimum image.  Every pair is still looked at
  * exactly (no sampling): with rmax = L/2 that is ~ (pi/4) N^2/2 pairs.  The

@@ -1,5 +1,8 @@
 /* Correlation functions: the block-pair search against a brute-force
- * double loop, and known answers (rigid translation, uniform and random Q). */
+ * double loop (rmax = L/2 and well below, sheared boxes), the sqrt-free
+ * binning against the rule, the same bits for any thread count and with
+ * or without AVX2, and known answers (rigid translation, uniform and
+ * random Q). */
 #define _POSIX_C_SOURCE 200809L
 #include "testlib.h"
 
@@ -57,6 +60,10 @@ static void block_search_equals_brute_force(void)
         {20, 20, 0.0, 1.0, 10.0, 400},  {20, 20, 0.37, 1.0, 10.0, 400},
         {31, 17, -0.8, 0.5, 8.5, 500},  {30, 30, 0.1, 1.0, 4.0, 900},
         {6, 6, 0.5, 1.0, 3.0, 30},      {50, 40, 0.05, 2.0, 20.0, 1500},
+        /* rmax well below L/2: only the blocks near each block are visited,
+         * rows across the Lees-Edwards edge at the shifted columns */
+        {40, 40, 0.37, 1.0, 5.0, 1600}, {45, 30, -0.45, 0.5, 4.0, 1350},
+        {60, 60, 0.5, 1.0, 3.0, 3600},  {60, 48, -0.21, 1.0, 8.0, 2880},
     };
     for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {
         int N = cases[t].N;
