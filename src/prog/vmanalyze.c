@@ -15,6 +15,7 @@
  * this file parses keys, runs the library over the frames and prints. */
 #define _POSIX_C_SOURCE 200809L /* isatty, for the progress line */
 #include "analysis.h"
+#include "mesh_simple.h"
 #include "obsdef.h"
 
 #include <errno.h>
@@ -495,6 +496,12 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
     if (!(rmax >= dr) || rmax > half * (1 + 1e-12)) {
         snprintf(err, (size_t)errlen, "rmax: %g must lie between dr = %g and half the box (%g)",
                  rmax, dr, half);
+        rc = AN_EINPUT;
+        goto done;
+    }
+    if (rmax / dr > 1e6) { /* the histograms: refused by name, not as "out of memory" */
+        snprintf(err, (size_t)errlen, "dr: %g gives %.3g bins up to rmax = %g; at most 1e6", dr,
+                 rmax / dr, rmax);
         rc = AN_EINPUT;
         goto done;
     }
@@ -1086,6 +1093,39 @@ static int run_synth(const args_t *a, FILE *out, char *err, int errlen)
     return AN_OK;
 }
 
+/* ---- check: twisted cells in every frame --------------------------- */
+
+static const key_t_ check_keys[] = {
+    {"from", "first frame", "start of the time window"},
+    {"to", "last frame", "end of the time window"},
+    {NULL, NULL, NULL},
+};
+
+static int run_check(const args_t *a, FILE *out, char *err, int errlen)
+{
+    int k0, k1, rc;
+    frames_t *f = NULL;
+    if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    long total = 0;
+    int frames_bad = 0;
+    print_command(a, f, out);
+    fprintf(out, "# every frame is a valid tissue (trajio.h); twisted = cells whose boundary "
+                 "crosses itself (mesh_simple.h)\n");
+    fprintf(out, "frame\ttime\tcells\ttwisted\tfirst_twisted\n");
+    for (int k = k0; k <= k1; k++) {
+        if ((rc = frames_load(f, k, err, errlen))) goto done;
+        int first, n = mesh_count_twisted(f->m, &first);
+        total += n;
+        frames_bad += n > 0;
+        fprintf(out, "%d\t%.10g\t%d\t%d\t%d\n", k, f->t, f->alive, n, first);
+    }
+    fprintf(out, "# total: %ld twisted cells in %d of %d frames\n", total, frames_bad,
+            k1 - k0 + 1);
+done:
+    frames_close(f);
+    return rc;
+}
+
 /* ---- summary (src/analysis/summary.h) ------------------------------- */
 
 static const key_t_ summary_keys[] = {
@@ -1266,15 +1306,13 @@ static const cmd_t commands[] = {
      "Extruded cells (T2) are skipped: no polygon, no centroid row.  vx, vy, speed\n"
      "are NaN for a cell extruded before the next frame.",
      run_snapshot},
-    {"edges", "histogram of edge lengths over the window's frames", edges_keys,
-     "l count density   (header: total_edges, below_0.01, below_0.03)",
-     "Every edge of every frame in the window counts once (from its lower vertex\n"
-     "index to the higher), its length the minimum-image distance of its vertices\n"
-     "as the T1 test measures it.  Bin k holds floor(length / bin) = k, from 0 to\n"
-     "the longest edge; density integrates to 1.  below_X counts the edges shorter\n"
-     "than X = 0.01 (vmsim's default t1_threshold) and 0.03.  T2 extrusions: an\n"
-     "extruded cell's two freed vertices have no edges (3 edges per live cell).",
-     run_edges},
+    {"check", "scan every frame: a valid tissue, and its twisted (self-intersecting) cells",
+     check_keys, "frame time cells twisted first_twisted (-1: none)",
+     "Each frame is read as every command reads it (refused with exit 2 when it is\n"
+     "not a tessellation of the box, trajio.h); then each cell's polygon, laid out\n"
+     "by minimum-image edges, is tested for two non-adjacent edges that meet.  A\n"
+     "last comment line gives the total.",
+     run_check},
     {"summary", "one row: the steady-state summary of a run (means, errors, <v>, k_T1, T2s)",
      summary_keys,
      "from to frames blocks, X X_se for each observable below, cells_end N_T2,\n"
@@ -1288,6 +1326,15 @@ static const cmd_t commands[] = {
      "during the window.  fmax, gamma: means over the /series rows inside the\n"
      "window (NaN without /series).",
      run_summary},
+    {"edges", "histogram of edge lengths over the window's frames", edges_keys,
+     "l count density   (header: total_edges, below_0.01, below_0.03)",
+     "Every edge of every frame in the window counts once (from its lower vertex\n"
+     "index to the higher), its length the minimum-image distance of its vertices\n"
+     "as the T1 test measures it.  Bin k holds floor(length / bin) = k, from 0 to\n"
+     "the longest edge; density integrates to 1.  below_X counts the edges shorter\n"
+     "than X = 0.01 (vmsim's default t1_threshold) and 0.03.  T2 extrusions: an\n"
+     "extruded cell's two freed vertices have no edges (3 edges per live cell).",
+     run_edges},
     {"synth", "write FILE.h5: a synthetic trajectory with known answers (for tests)", synth_keys,
      "(writes FILE, prints nothing)",
      "Frame k is the tissue moved rigidly by (vx, vy) t_k; Q is fixed per cell.\n"
@@ -1373,8 +1420,14 @@ int main(int argc, char **argv)
         for (const key_t_ *k = cmd->keys; k->key; k++) known |= !strcmp(k->key, kbuf[a.n]);
         if (cmd->run == run_synth) known = 1; /* model keys are checked by params_set */
         if (!known) {
-            fprintf(stderr, "vmanalyze %s: %s: unknown key (see vmanalyze %s --help)\n",
-                    cmd->name, kbuf[a.n], cmd->name);
+            const char *names[64], *near;
+            int nn = 0;
+            for (const key_t_ *k = cmd->keys; k->key && nn < 63; k++) names[nn++] = k->key;
+            names[nn] = NULL;
+            near = params_closest(kbuf[a.n], names);
+            fprintf(stderr, "vmanalyze %s: %s: unknown key%s%s%s (see vmanalyze %s --help)\n",
+                    cmd->name, kbuf[a.n], near ? ", did you mean " : "", near ? near : "",
+                    near ? "?" : "", cmd->name);
             return AN_EINPUT;
         }
         for (int j = 0; j < a.n; j++)
