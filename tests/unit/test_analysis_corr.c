@@ -1,5 +1,8 @@
 /* Correlation functions: the block-pair search against a brute-force
- * double loop, and known answers (rigid translation, uniform and random Q). */
+ * double loop (rmax = L/2 and well below, sheared boxes), the sqrt-free
+ * binning against the rule, the same bits for any thread count and with
+ * or without AVX2, and known answers (rigid translation, uniform and
+ * random Q). */
 #define _POSIX_C_SOURCE 200809L
 #include "testlib.h"
 
@@ -57,6 +60,10 @@ static void block_search_equals_brute_force(void)
         {20, 20, 0.0, 1.0, 10.0, 400},  {20, 20, 0.37, 1.0, 10.0, 400},
         {31, 17, -0.8, 0.5, 8.5, 500},  {30, 30, 0.1, 1.0, 4.0, 900},
         {6, 6, 0.5, 1.0, 3.0, 30},      {50, 40, 0.05, 2.0, 20.0, 1500},
+        /* rmax well below L/2: only the blocks near each block are visited,
+         * rows across the Lees-Edwards edge at the shifted columns */
+        {40, 40, 0.37, 1.0, 5.0, 1600}, {45, 30, -0.45, 0.5, 4.0, 1350},
+        {60, 60, 0.5, 1.0, 3.0, 3600},  {60, 48, -0.21, 1.0, 8.0, 2880},
     };
     for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {
         int N = cases[t].N;
@@ -146,7 +153,8 @@ static void bin_table_is_the_rule(void)
     gsl_rng_free(r);
 }
 
-/* C(R) is the same bit for bit for 1, 2, 3 and 5 threads: random
+/* C(R) is the same bit for bit for 1, 2, 3 and 5 threads, and with the
+ * two-lane (SSE2) form of the pair loop instead of AVX2: random
  * positions in plain and sheared boxes, rmax = L/2 and less, some cells
  * extruded (NaN position) and some without a velocity (NaN). */
 static void threads_give_identical_results(void)
@@ -175,15 +183,16 @@ static void threads_give_identical_results(void)
         memset(ref, 0, sizeof ref);
         memset(out, 0, sizeof out);
         int nb = 0;
-        int threads[4] = {1, 2, 3, 5};
-        for (int h = 0; h < 4; h++) {
+        int threads[5] = {1, 2, 3, 5, 2};
+        for (int h = 0; h < 5; h++) {
             corr_ws_t *w = corr_ws_alloc(N, cases[t].dr, cases[t].rmax);
             corr_set_threads(w, threads[h]);
+            if (h == 4) corr_use_avx2(w, 0); /* the two-lane form: the same bits */
             nb = corr_nbins(w);
             double(*o)[64] = h ? out : ref;
             CHECK(corr_frame(w, &b, x, y, vx, vy, qx, qy, o[0], o[1], o[2]) == 0, "corr_frame");
-            if (h) CHECK(memcmp(ref, out, sizeof ref) == 0, "case %zu: %d threads differ from 1",
-                         t, threads[h]);
+            if (h) CHECK(memcmp(ref, out, sizeof ref) == 0, "case %zu: %d threads%s differ from 1",
+                         t, threads[h], h == 4 ? " without AVX2" : "");
             corr_ws_free(w);
         }
         double pairs = 0;
