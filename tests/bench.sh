@@ -18,7 +18,7 @@ REPS=${BENCH_REPS:-3}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 AB=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
-MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9 quiet=1"
+MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9"
 TIME=/usr/bin/time
 [ -x $TIME ] || TIME=
 
@@ -54,7 +54,7 @@ row() {
 printf "%-30s %7s %7s %12s %14s\n" workload N threads us/step ns/vertex-step
 row "(a) active ab=2.4" 1000 1 100000 $MODEL
 row "(b) passive P0=3.8 Kp=1" 1000 1 10000 Ka=1 Kp=1 P0=3.8 alpha=0 beta=0 \
-    frame_every=1e9 series_every=1e9 quiet=1
+    frame_every=1e9 series_every=1e9
 row "(c) active ab=2.4" 10000 1 5000 $MODEL
 row "(c) active ab=2.4" 100000 1 500 $MODEL
 row "(d) active ab=2.4" 10000 2 5000 $MODEL
