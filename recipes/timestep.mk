@@ -106,14 +106,14 @@ $(call vm_sweep,dtconv)
 
 # runs in the order of importance, for `make -j2 -k timestep-runs`: the
 # dtconv points at dt = 0.01 and 0.02 first (they are Fig. 3 runs), then
-# the mechanism check, dt = 0.005, the rest of Fig. 3 at both steps, the
-# weighting, the seeds
+# the mechanism check, dt = 0.005, the weighting, the rest of Fig. 3 at both
+# steps, the seeds
 ts_pick = $(filter $(foreach ab,$(2),%/ab$(ab)_s1.h5),$($(1)_RUNS))
 .PHONY: timestep-runs
 timestep-runs: $(call ts_pick,fig3,$(TS_AB)) $(call ts_pick,fig3c,$(TS_AB)) \
     $(filter %t1_threshold0.03_align_weightarea.h5,$(dtconv_RUNS)) \
     $(filter %dt0.005_t1_threshold0.01_align_weightarea.h5,$(dtconv_RUNS)) \
-    $(fig3_RUNS) $(fig3c_RUNS) $(dtconv_RUNS) $(fig3s_RUNS)
+    $(dtconv_RUNS) $(fig3_RUNS) $(fig3c_RUNS) $(fig3s_RUNS)
 
 # ---- dtconv: the data behind the figure (committed at SCALE=paper)
 #
