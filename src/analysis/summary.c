@@ -1,5 +1,7 @@
 #include "summary.h"
 
+#include "mesh_simple.h"
+
 #include "anerr.h"
 #include "correlations.h"
 #include "frames.h"
@@ -53,7 +55,7 @@ static const char *se_name(int id)
 static int frame_means(frames_t *f, int k0, int k1, const summary_opts_t *o, summary_row_t *r,
                        int *alive, char *err, int errlen)
 {
-    int nf = k1 - k0 + 1, rc, used = 0;
+    int nf = k1 - k0 + 1, rc, used = 0, twisted = 0, twisted_frames = 0;
     mech_params_t mp;
     double alpha;
     if ((rc = frames_params(f, &mp, &alpha, err, errlen))) return rc;
@@ -82,10 +84,16 @@ static int frame_means(frames_t *f, int k0, int k1, const summary_opts_t *o, sum
         v[OBSDEF_SHAPE_INDEX] = ob.shape_index;
         v[OBSDEF_CELLS] = ob.cells;
         alive[k - k0] = ob.cells;
+        /* self-intersecting ("bow-tie") cells: valid areas, wrong shapes */
+        int first, nt = mesh_count_twisted(f->m, &first);
+        twisted += nt;
+        twisted_frames += nt > 0;
     }
     put(r, "from", f->time[k0]);
     put(r, "to", f->time[k1]);
     put(r, "frames", nf);
+    put(r, "twisted", twisted);
+    put(r, "twisted_frames", twisted_frames);
     int at_blocks = r->n;
     put(r, "blocks", 0);
     for (int id = 0; id < OBSDEF_COUNT; id++) {

@@ -1326,7 +1326,8 @@ static const cmd_t commands[] = {
      run_vtk},
     {"summary", "one row: the steady-state summary of a run (means, errors, <v>, k_T1, T2s)",
      summary_keys,
-     "from to frames blocks, X X_se for each observable below, cells_end N_T2,\n"
+     "from to frames twisted twisted_frames blocks, X X_se for each observable below,\n"
+     "  cells_end N_T2,\n"
      "  v v_se tau n_t0, N_T1 k_T1 k_T1_se N, Y Y_se for fmax and gamma (/series),\n"
      "  Cv (cv=1)",
      "One program call per run for a sweep: the same numbers as obs mean=1 (X, X_se),\n"
@@ -1335,7 +1336,9 @@ static const cmd_t commands[] = {
      "error of the rates of `blocks` contiguous blocks of frame intervals.\n"
      "cells_end: live cells in the window's last frame; N_T2: cells extruded\n"
      "during the window.  fmax, gamma: means over the /series rows inside the\n"
-     "window (NaN without /series).",
+     "window (NaN without /series).  twisted: self-intersecting cells summed over\n"
+     "the window's frames (mesh_simple.h, as vmanalyze check), twisted_frames: the\n"
+     "frames that have any.",
      run_summary},
     {"edges", "histogram of edge lengths over the window's frames", edges_keys,
      "l count density   (header: total_edges, below_0.01, below_0.03)",

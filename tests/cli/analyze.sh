@@ -251,4 +251,18 @@ bad no_file_given "FILE" obs
 bad corr_one_frame_file "two frames" corr "$T/one.h5"
 printf 'not hdf5\n' >"$T/text.h5"
 bad obs_not_hdf5 "not an HDF5 file" obs "$T/text.h5"
+# summary's twisted count equals vmanalyze check's over the same window: a
+# plastic run at dt = 0.02 (where short edges swing and cells twist)
+T2D=$(mktemp -d)
+$BIN/vmsim N=200 seed=1 alpha=-1.7 beta=-1.7 t2_area=0.001 t_end=1000 frame_every=5 series_every=10 \
+    out=$T2D/tw.h5 quiet=1 2>/dev/null
+ctot=$($BIN/vmanalyze check $T2D/tw.h5 from=100 2>/dev/null | sed -n 's/^# total: \([0-9]*\) twisted cells in \([0-9]*\) of.*/\1 \2/p')
+stot=$($BIN/vmanalyze summary $T2D/tw.h5 from=100 2>/dev/null | awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next } { print $c["twisted"], $c["twisted_frames"] }')
+if [ -n "$ctot" ] && [ "${ctot%% *}" -gt 0 ] && [ "$ctot" = "$stot" ]; then
+    echo "PASS: analyze.sh:summary_twisted_equals_check ($ctot)"
+else
+    echo "FAIL: analyze.sh:summary_twisted_equals_check: check '$ctot', summary '$stot'"
+fi
+rm -rf "$T2D"
+
 exit 0
