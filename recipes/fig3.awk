@@ -32,6 +32,9 @@
 #                                    kT1_thr) such that every larger ab is above too
 #   q_rises_above1, s_rises_above1   1 if q (s) increases from each grid point
 #                                    with ab >= 1 to the next
+#   notmade_runs                     the ab of runs not made yet (run_ok = -1 in a
+#                                    partial sweep), "none" if none; left out like
+#                                    failed runs
 #   failed_runs                      the ab of runs that failed numerically
 #                                    (run_ok = 0), "none" if none; their rows
 #                                    are left out of every key above, and an
@@ -55,6 +58,11 @@ function f3(x) { return sprintf("%.3f", x) }
     for (k in need) if (!(need[k] in col)) fail(FILENAME ": no column " need[k])
     header = 1; next
 }
+$col["run_ok"] == -1 {   # a partial sweep (recipes/sweep.mk): not made yet
+    notmade = notmade (notmade == "" ? "" : " ") $col["ab"]
+    fab[$col["ab"] + 0] = 1
+    next
+}
 $col["run_ok"] != 1 {
     failed = failed (failed == "" ? "" : " ") $col["ab"]
     fab[$col["ab"] + 0] = 1
@@ -72,6 +80,7 @@ END {
     print "key", "value"
     print prefix "rows", n
     print prefix "failed_runs", (failed == "" ? "none" : failed)
+    print prefix "notmade_runs", (notmade == "" ? "none" : notmade)
     print prefix "N", N0; print prefix "from", d[1, "from"]; print prefix "to", d[1, "to"]
     print prefix "tau", d[1, "tau"]
     print prefix "v_thr", v_thr; print prefix "kT1_thr", kT1_thr
