@@ -243,3 +243,8 @@ $(FIG_DIR)/fig3c.pdf: $(F3C_PLOT_DEPS)
 	$(call vm_plot,recipes/fig3c.gp,$(basename $@),pdf,$(F3C_D))
 $(FIG_DIR)/fig3c.png: $(F3C_PLOT_DEPS)
 	$(call vm_plot,recipes/fig3c.gp,$(basename $@),png,$(F3C_D))
+
+# the runs behind the dtconv points (for partial studies: recipes/timestep.mk header)
+.PHONY: print-dtconv-runs
+print-dtconv-runs:
+	@echo $(foreach p,$(DTC_POINTS),$(call dtc_run,$(call dtc_ab,$(p)),$(call dtc_l,$(p))))

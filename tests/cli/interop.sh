@@ -124,7 +124,7 @@ help=$(make --no-print-directory -s help 2>&1)
 missing=
 for t in $(sed -n 's/^\.PHONY: *//p' Makefile recipes/*.mk); do
     case $t in
-        vm-force | print-figures | print-run-dir | vm-sweep-check) continue ;;     # internal
+        vm-force | print-figures | print-run-dir | print-dtconv-runs | vm-sweep-check) continue ;;  # internal
         '$(VM_SLURM_GOALS)') continue ;;                           # RUNNER=slurm: the goals given
         '$(1)-'*)                                                  # a sweep's, by name
             echo "$help" | grep -q "NAME-${t#'$(1)-'}" && continue ;;
