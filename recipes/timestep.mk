@@ -100,7 +100,10 @@ dtconv_GRID := \
     $(foreach ab,$(TS_EQUAL_AB),ab=$(ab),dt=0.01,$(TS_T1_PAPER),align_weight=equal,t_end=$(TS_TEND))
 dtconv_NAME := ab dt t1_threshold align_weight
 dtconv_FIXED := $(filter-out t_end=%,$(TS_FIXED)) seed=1
-dtconv_SUMMARY := $(TS_SUMMARY)
+# the sweep's own TSV (data/dtconv/sweep.tsv) takes every row from t = 1e4
+# (the dt = 0.005 runs end at 2e4); data/dtconv/summary.tsv, which the
+# figure and the report use, takes [2e4, 4e4] except for dt = 0.005
+dtconv_SUMMARY := from=$(TS_FROM_005) tau=$(TS_TAU)
 dtconv_TITLE := time-step study: dt = 0.005, raised T1 lengths at dt = 0.02, equal weights at dt = 0.01; N = $(TS_N); window [$(TS_FROM), $(TS_TEND)]
 $(call vm_sweep,dtconv)
 
