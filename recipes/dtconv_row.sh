@@ -1,7 +1,8 @@
 #!/bin/sh
 # recipes/dtconv_row.sh - one row of data/dtconv/summary.tsv.
 #
-#   sh recipes/dtconv_row.sh VMANALYZE RUN AB DT VARIANT FROM TAU [header]
+#   sh recipes/dtconv_row.sh VMANALYZE RUN AB DT VARIANT FROM TAU
+#   sh recipes/dtconv_row.sh --header         the header line alone
 #
 # RUN is a vmsim trajectory; when it is missing the row is NaN with
 # run_ok = 0 if RUN.failed says it failed numerically, and run_ok = -1 if
@@ -12,12 +13,13 @@
 # k_T1_se cells_end, and t2_count (extrusions over the whole run: N_T2 of
 # `summary from=0`), t2_rate (t2_count per unit time).
 set -eu
-A=$1 RUN=$2 AB=$3 DT=$4 VAR=$5 FROM=$6 TAU=$7 HEADER=${8:-}
 COLS="q q_se s s_se v v_se N_T1 k_T1 k_T1_se cells_end"
-if [ -n "$HEADER" ]; then
+if [ "${1:-}" = --header ]; then
     printf 'alpha_beta\tdt\tvariant\tt1_threshold\talign_weight\trun_ok'
     for c in $COLS t2_count t2_rate; do printf '\t%s' $c; done; echo
+    exit 0
 fi
+A=$1 RUN=$2 AB=$3 DT=$4 VAR=$5 FROM=$6 TAU=$7
 case $VAR in
     t1_raised) th=0.03 wt=area ;;
     equal_weights) th=0.01 wt=equal ;;

@@ -170,7 +170,6 @@ $(DTC_D)/series_ab$(1)_$(2).tsv: $$(call vm_data_deps,$(DTC_D)/series_ab$(1)_$(2
 	  && sh recipes/dtconv_series.sh $$(VMANALYZE) $(call dtc_run,$(1),$(2)) $(TS_TAU) $(DTC_BLOCK); } > $$@.tmp
 	@mv $$@.tmp $$@
 endef
-comma := ,
 $(foreach p,$(DTC_POINTS),$(eval $(call dtc_point_rules,$(call dtc_ab,$(p)),$(call dtc_l,$(p)))))
 
 define dtc_edges_rule
@@ -187,7 +186,7 @@ $(DTC_D)/summary.tsv: $(call vm_data_deps,$(DTC_D)/summary.tsv,$(DTC_ROWS) recip
 	{ $(call vm_provenance,time-step study: the Fig. 3 protocol at dt = 0.02; 0.01; 0.005 and two variants; N = $(TS_N),recipes/timestep.mk) \
 	  && echo '# runs: dt0.02 = $(RUN_DIR)/fig3/ab<ab>_s1.h5, dt0.01 = $(RUN_DIR)/fig3c/ab<ab>_s1.h5, the rest $(RUN_DIR)/dtconv/; seed 1, N = $(TS_N), t_end = $(TS_TEND)' \
 	  && echo '# window [$(TS_FROM), $(TS_TEND)] (vmanalyze summary from=$(TS_FROM) tau=$(TS_TAU)), for dt = 0.005 [$(TS_FROM_005), $(TS_TEND_005)]; t2_count: extrusions over the whole run, t2_rate per unit time' \
-	  && sh recipes/dtconv_row.sh true /nonexistent 0 0 paper 0 0 header | head -1 \
+	  && sh recipes/dtconv_row.sh --header \
 	  && cat $(DTC_ROWS); } > $@.tmp
 	mv $@.tmp $@
 

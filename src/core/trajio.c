@@ -197,6 +197,20 @@ static int append(hid_t d, hid_t memt, int rank, hsize_t n, hsize_t d1, hsize_t 
     return e < 0 ? -1 : 0;
 }
 
+/* The out-of-memory exit of traj_create and traj_reopen: free the
+ * half-made writer (no file is open yet), say so, NULL. */
+static traj_writer_t *writer_oom(traj_writer_t *w, char *err, int errlen)
+{
+    snprintf(err, (size_t)errlen, "out of memory");
+    if (w) {
+        free(w->cellbuf);
+        free(w->vbuf);
+        free(w->qbuf);
+        free(w);
+    }
+    return NULL;
+}
+
 traj_writer_t *traj_create(const char *path, const params_t *p, const traj_provenance_t *prov,
                            int N, int V, int nseries, const char *const *series_names,
                            char *err, int errlen)
@@ -294,14 +308,7 @@ traj_writer_t *traj_create(const char *path, const params_t *p, const traj_prove
     }
     return w;
 oom:
-    snprintf(err, (size_t)errlen, "out of memory");
-    if (w) {
-        free(w->cellbuf);
-        free(w->vbuf);
-        free(w->qbuf);
-        free(w);
-    }
-    return NULL;
+    return writer_oom(w, err, errlen);
 }
 
 int traj_write_frame(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
@@ -818,14 +825,7 @@ traj_writer_t *traj_reopen(const char *path, int N, int V, int nseries,
     w->nrows = rows;
     return w;
 oom:
-    snprintf(err, (size_t)errlen, "out of memory");
-    if (w) {
-        free(w->cellbuf);
-        free(w->vbuf);
-        free(w->qbuf);
-        free(w);
-    }
-    return NULL;
+    return writer_oom(w, err, errlen);
 }
 
 long traj_nframes_written(const traj_writer_t *w) { return (long)w->nframes; }
