@@ -30,9 +30,18 @@ mech_ws_t *mech_ws_alloc(int N, int V)
     w->hm = malloc(sizeof(double) * 3 * (size_t)N);
     w->tp = malloc(sizeof(double) * (size_t)N);
     w->vedge = malloc(sizeof(int) * 3 * (size_t)V);
+    w->ejl = malloc(sizeof(int) * ne);
+    w->vst = calloc((size_t)V, sizeof(unsigned));
+    w->est = calloc(ne, sizeof(unsigned));
+    w->cst = calloc((size_t)N, sizeof(unsigned));
+    w->wl = malloc(sizeof(int) * (size_t)V);
+    w->xl = malloc(sizeof(int) * (size_t)V);
+    w->fl = malloc(sizeof(int) * ne);
+    w->cl = malloc(sizeof(int) * (size_t)N);
     if (!w->area || !w->perim || !w->nb || !w->sidx || !w->ssg || !w->eu || !w->ev || !w->ecl ||
         !w->ecr || !w->ex || !w->ey || !w->el || !w->ei || !w->fe || !w->te || !w->hm ||
-        !w->tp || !w->vedge) {
+        !w->tp || !w->vedge || !w->ejl || !w->vst || !w->est || !w->cst || !w->wl || !w->xl ||
+        !w->fl || !w->cl) {
         mech_ws_free(w);
         return NULL;
     }
@@ -60,6 +69,14 @@ void mech_ws_free(mech_ws_t *w)
     free(w->hm);
     free(w->tp);
     free(w->vedge);
+    free(w->ejl);
+    free(w->vst);
+    free(w->est);
+    free(w->cst);
+    free(w->wl);
+    free(w->xl);
+    free(w->fl);
+    free(w->cl);
     free(w);
 }
 
@@ -94,6 +111,7 @@ void mech_update_topology(const mesh_t *m, mech_ws_t *w)
             w->ev[E] = v;
             w->ecl[E] = c;
             w->ecr[E] = c;  /* stays so only in a broken mesh (mesh_check): no reads out of range */
+            w->ejl[E] = j;
             w->sidx[(size_t)c * K + j] = E;
             w->ssg[(size_t)c * K + j] = 1.0;
             if (d >= 0) {
@@ -117,6 +135,162 @@ void mech_update_topology(const mesh_t *m, mech_ws_t *w)
     }
     w->E = E;
     w->topology_ready = 1;
+}
+
+/* Where the full rebuild creates edge e: its canonical rank. */
+static int edge_key(const mech_ws_t *w, int e) { return w->ecl[e] * MESH_KMAX + w->ejl[e]; }
+
+/* Add entry o (2e + end) to vertex v's first free one; -1 if none is free. */
+static int vedge_add(int *ve, int o)
+{
+    for (int k = 0; k < 3; k++)
+        if (ve[k] < 0) {
+            ve[k] = o;
+            return 0;
+        }
+    return -1;
+}
+
+/* The edge of cell c's slot u -> v among u's entries, or -1. */
+static int slot_edge(const mech_ws_t *w, int c, int u, int v)
+{
+    const int *ve = w->vedge + 3 * u;
+    for (int k = 0; k < 3; k++) {
+        if (ve[k] < 0) continue;
+        int e = ve[k] >> 1;
+        if (u < v ? (w->eu[e] == u && w->ev[e] == v && w->ecl[e] == c)
+                  : (w->eu[e] == v && w->ev[e] == u && w->ecr[e] == c))
+            return e;
+    }
+    return -1;
+}
+
+/* Vertex v's entries in canonical order (ascending edge_key); -1 if one
+ * is missing. */
+static int vedge_sort(mech_ws_t *w, int v)
+{
+    int *ve = w->vedge + 3 * v;
+    for (int k = 0; k < 3; k++)
+        if (ve[k] < 0) return -1;
+    for (int i = 1; i < 3; i++)
+        for (int j = i; j > 0 && edge_key(w, ve[j] >> 1) < edge_key(w, ve[j - 1] >> 1); j--) {
+            int t = ve[j];
+            ve[j] = ve[j - 1];
+            ve[j - 1] = t;
+        }
+    return 0;
+}
+
+static unsigned next_tag(mech_ws_t *w)
+{
+    if (++w->tag == 0) {  /* wrapped around: forget old stamps */
+        for (int v = 0; v < w->V; v++) w->vst[v] = 0;
+        for (int e = 0; e < 3 * w->V / 2 + 1; e++) w->est[e] = 0;
+        for (int c = 0; c < w->N; c++) w->cst[c] = 0;
+        w->tag = 1;
+    }
+    return w->tag;
+}
+
+/* The local update proper; -1 where the change was not T1s alone. */
+static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells)
+{
+    const int K = MESH_KMAX;
+    unsigned tag = next_tag(w);
+    int nw = 0, nx = 0, nf = 0, nc = 0;
+    /* W: every vertex of the changed cells; all whose neighbours or cells
+     * changed are among them, and the edges that changed are theirs */
+    for (int i = 0; i < ncells; i++) {
+        int c = cells[i];
+        if (m->nv[c] < 3) return -1;
+        for (int j = 0; j < m->nv[c]; j++) {
+            int v = m->cv[(size_t)c * K + j];
+            if (w->vst[v] != tag) {
+                w->vst[v] = tag;
+                w->wl[nw++] = v;
+            }
+        }
+    }
+    /* free the old edges of W (ids to reuse), and the entries that name
+     * them at their far ends outside W (the vertices X) */
+    for (int i = 0; i < nw; i++) {
+        int *ve = w->vedge + 3 * w->wl[i];
+        for (int k = 0; k < 3; k++) {
+            int o = ve[k];
+            if (o < 0) return -1;
+            ve[k] = -1;
+            int e = o >> 1;
+            if (w->est[e] == tag) continue;
+            w->est[e] = tag;
+            w->fl[nf++] = e;
+            int far = (o & 1) ? w->eu[e] : w->ev[e];
+            if (w->vst[far] == tag) continue;
+            int *vf = w->vedge + 3 * far;
+            if (vf[0] >= 0 && vf[1] >= 0 && vf[2] >= 0) w->xl[nx++] = far;
+            for (int q = 0; q < 3; q++)
+                if (vf[q] >= 0 && vf[q] >> 1 == e) vf[q] = -1;
+        }
+    }
+    /* the new edges of W, from the vertex view, under the freed ids */
+    int used = 0;
+    for (int i = 0; i < nw; i++) {
+        int u = w->wl[i];
+        for (int k = 0; k < 3; k++) {
+            int x = m->vn[3 * u + k];
+            if (x < 0) return -1;
+            if (w->vst[x] == tag && x < u) continue;  /* made from x */
+            if (used == nf) return -1;
+            int e = w->fl[used++];
+            /* the cell after u->x in the vertex view runs u -> x */
+            int left = m->vc[3 * u + k], right = m->vc[3 * u + (k + 2) % 3];
+            w->eu[e] = u < x ? u : x;
+            w->ev[e] = u < x ? x : u;
+            w->ecl[e] = u < x ? left : right;
+            w->ecr[e] = u < x ? right : left;
+            w->ejl[e] = -1;
+            if (vedge_add(w->vedge + 3 * u, 2 * e + (u > x)) != 0 ||
+                vedge_add(w->vedge + 3 * x, 2 * e + (x > u)) != 0)
+                return -1;
+        }
+    }
+    if (used != nf) return -1;
+    /* the slots of every cell at a vertex of W that touch W */
+    for (int i = 0; i < nw; i++)
+        for (int k = 0; k < 3; k++) {
+            int c = m->vc[3 * w->wl[i] + k];
+            if (w->cst[c] != tag) {
+                w->cst[c] = tag;
+                w->cl[nc++] = c;
+            }
+        }
+    for (int i = 0; i < nc; i++) {
+        int c = w->cl[i], n = m->nv[c];
+        const int *l = m->cv + (size_t)c * K;
+        for (int j = 0; j < n; j++) {
+            int u = l[j], v = l[j + 1 < n ? j + 1 : 0];
+            if (w->vst[u] != tag && w->vst[v] != tag) continue;
+            int e = slot_edge(w, c, u, v);
+            if (e < 0) return -1;
+            w->sidx[(size_t)c * K + j] = e;
+            w->ssg[(size_t)c * K + j] = u < v ? 1.0 : -1.0;
+            w->nb[(size_t)c * K + j] = u < v ? w->ecr[e] : w->ecl[e];
+            if (u < v) w->ejl[e] = j;
+        }
+    }
+    for (int i = 0; i < nf; i++)
+        if (w->ejl[w->fl[i]] < 0) return -1;
+    for (int i = 0; i < nw; i++)
+        if (vedge_sort(w, w->wl[i]) != 0) return -1;
+    for (int i = 0; i < nx; i++)
+        if (vedge_sort(w, w->xl[i]) != 0) return -1;
+    return 0;
+}
+
+int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells)
+{
+    if (w->topology_ready && update_local(m, w, cells, ncells) == 0) return 0;
+    mech_update_topology(m, w);
+    return 1;
 }
 
 /* The kernels below loop over a range [lo, hi) of edges, cells or
@@ -247,7 +421,8 @@ static void edges_force_stress(int lo, int hi, const int *restrict ecl, const in
     }
 }
 
-/* Vertices' forces: their edges' contributions in numbering order. */
+/* Vertices' forces: their edges' contributions in canonical order
+ * (ascending edge_key, as mech_update_topology numbers them). */
 static void vertices_force(int lo, int hi, const int *restrict vedge, const double *restrict fe,
                            double *restrict fx, double *restrict fy)
 {
@@ -327,12 +502,15 @@ void mech_elastic_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p,
 
 double mech_mean_tension(const mesh_t *m, const mech_ws_t *w, const mech_params_t *p)
 {
-    (void)m;
+    /* each edge once, at the slot that creates it, in canonical order
+     * (mech_update_topology) */
     double sum = 0.0;
-    for (int e = 0; e < w->E; e++) {
-        int c = w->ecl[e], d = w->ecr[e];
-        sum += p->Kp * (w->perim[c] + w->perim[d] - 2.0 * p->P0);
-    }
+    for (int c = 0; c < m->N; c++)
+        for (int j = 0; j < m->nv[c]; j++) {
+            if (!(w->ssg[(size_t)c * MESH_KMAX + j] > 0.0)) continue;
+            int e = w->sidx[(size_t)c * MESH_KMAX + j], cl = w->ecl[e], d = w->ecr[e];
+            sum += p->Kp * (w->perim[cl] + w->perim[d] - 2.0 * p->P0);
+        }
     return w->E ? sum / (double)w->E : 0.0;
 }
 

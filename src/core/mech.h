@@ -54,7 +54,11 @@ typedef struct {
     double *hm;             /* [3N] half of M_J = Ka (A - A0) I + alpha Q: xx, xy, yy */
     double *tp;             /* [N] Kp (P_J - P0) */
     int *vedge;             /* [3V] 2e + end (end 0: v = eu[e], 1: v = ev[e]); -1: no cell */
+    int *ejl;               /* [E] the slot of edge e in cell ecl[e] (where it runs eu -> ev) */
     int topology_ready;     /* mech_update_topology ran for the current mesh */
+    /* scratch of mech_update_topology_local: stamps and lists, no allocation per step */
+    unsigned tag, *vst, *est, *cst;   /* [V], [E], [N] */
+    int *wl, *xl, *fl, *cl;           /* [V], [V], [E], [N] */
 } mech_ws_t;
 
 mech_ws_t *mech_ws_alloc(int N, int V);
@@ -62,8 +66,26 @@ void mech_ws_free(mech_ws_t *w);
 
 /* The edge list, the slot tables, the cells across each edge and the
  * vertices' edges; call after any topology change (mech_geometry calls it
- * the first time). */
+ * the first time).
+ *
+ * Canonical order.  Edges are numbered here in the order of the cell
+ * lists (edge e is created at slot ejl[e] of cell ecl[e]), but nothing
+ * that the results depend on reads that numbering: each kernel is a map
+ * over edges, and the two sums over several edges take them in the order
+ * of this numbering without reading it: a vertex's forces in ascending
+ * (ecl, ejl), the mean tension over the cells' slots that create edges.
+ * So any numbering of the edges gives the same bits, which is what lets
+ * mech_update_topology_local reuse edge ids. */
 void mech_update_topology(const mesh_t *m, mech_ws_t *w);
+
+/* The same tables after T1s (mesh_t1_flip) that changed only the lists of
+ * the ncells cells in cells[] (any order, repeats allowed; a T1 changes
+ * its four cells), updated around those cells only: O(ncells), not O(N).
+ * The tables must describe the mesh as it was before those T1s.  Equal to
+ * mech_update_topology up to the numbering of edges, so every result is
+ * bit-identical (see above).  Returns 0, or 1 when it found the change
+ * was not one of T1s alone (a T2) and rebuilt everything instead. */
+int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells);
 
 /* Edge vectors, areas and perimeters.  Returns -1, or the first cell whose
  * area is not positive (or not finite). */

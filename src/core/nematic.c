@@ -12,6 +12,7 @@ nematic_ws_t *nematic_ws_alloc(int N)
     w->N = N;
     w->cap = 8 * N;
     w->start = malloc(sizeof(int) * (size_t)(N + 1));
+    w->end = malloc(sizeof(int) * (size_t)(N + 1));
     w->list = malloc(sizeof(int) * (size_t)w->cap);
     w->cx = malloc(sizeof(double) * (size_t)N);
     w->cy = malloc(sizeof(double) * (size_t)N);
@@ -19,7 +20,7 @@ nematic_ws_t *nematic_ws_alloc(int N)
     w->wdxx = malloc(sizeof(double) * (size_t)N);
     w->wdxy = malloc(sizeof(double) * (size_t)N);
     w->threads = 1;
-    if (!w->start || !w->list || !w->cx || !w->cy || !w->cell_next || !w->wdxx || !w->wdxy) {
+    if (!w->start || !w->end || !w->list || !w->cx || !w->cy || !w->cell_next || !w->wdxx || !w->wdxy) {
         nematic_ws_free(w);
         return NULL;
     }
@@ -30,6 +31,7 @@ void nematic_ws_free(nematic_ws_t *w)
 {
     if (!w) return;
     free(w->start);
+    free(w->end);
     free(w->list);
     free(w->cx);
     free(w->cy);
@@ -52,24 +54,35 @@ static int ensure_cap(nematic_ws_t *w, int need)
     return 0;
 }
 
+/* Cell c's edge neighbourhood into its room: c, then the cells across
+ * its edges in slot order, each once. */
+static void edge_neighbourhood(nematic_ws_t *w, const mesh_t *m, const mech_ws_t *mw, int c)
+{
+    int at = c * (MESH_KMAX + 1);
+    w->start[c] = at;
+    w->list[at++] = c;
+    const int *nb = mw->nb + (size_t)c * MESH_KMAX;
+    for (int j = 0; j < m->nv[c]; j++) {
+        int d = nb[j], dup = 0;
+        /* two cells may share more than one edge: count each once */
+        for (int q = w->start[c]; q < at; q++)
+            if (w->list[q] == d) dup = 1;
+        if (!dup) w->list[at++] = d;
+    }
+    w->end[c] = at;
+}
+
 int nematic_neighbourhood_edges(nematic_ws_t *w, const mesh_t *m, const mech_ws_t *mw)
 {
-    int at = 0;
     if (ensure_cap(w, m->N * (MESH_KMAX + 1)) != 0) return -1;
-    for (int c = 0; c < m->N; c++) {
-        w->start[c] = at;
-        w->list[at++] = c;
-        const int *nb = mw->nb + (size_t)c * MESH_KMAX;
-        for (int j = 0; j < m->nv[c]; j++) {
-            int d = nb[j], dup = 0;
-            /* two cells may share more than one edge: count each once */
-            for (int q = w->start[c]; q < at; q++)
-                if (w->list[q] == d) dup = 1;
-            if (!dup) w->list[at++] = d;
-        }
-    }
-    w->start[m->N] = at;
+    for (int c = 0; c < m->N; c++) edge_neighbourhood(w, m, mw, c);
     return 0;
+}
+
+void nematic_neighbourhood_edges_cells(nematic_ws_t *w, const mesh_t *m, const mech_ws_t *mw,
+                                       const int *cells, int ncells)
+{
+    for (int i = 0; i < ncells; i++) edge_neighbourhood(w, m, mw, cells[i]);
 }
 
 int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius)
@@ -81,9 +94,9 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
         if (ensure_cap(w, N) != 0) return -1;
         for (int c = 0; c < N; c++) {
             w->start[c] = c;
+            w->end[c] = c + 1;
             w->list[c] = c;
         }
-        w->start[N] = N;
         return 0;
     }
     /* bins at least radius wide; the Lees-Edwards shift makes the bin row
@@ -147,8 +160,8 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
             }
             at = keep;
         }
+        w->end[c] = at;
     }
-    w->start[N] = at;
     return 0;
 }
 
@@ -172,7 +185,8 @@ static void cells_weighted_deviator(int lo, int hi, const double *restrict area,
 
 /* Eq. 5's right-hand side for cells lo..hi-1, from the (weighted)
  * deviatoric stresses wdxx, wdxy of their neighbourhoods. */
-static void cells_rhs(int lo, int hi, const int *restrict start, const int *restrict list,
+static void cells_rhs(int lo, int hi, const int *restrict start, const int *restrict end,
+                      const int *restrict list,
                       const double *restrict wdxx, const double *restrict wdxy,
                       const double *restrict area, double m_coef, double beta, double inv_tau,
                       const double *restrict Qxx, const double *restrict Qxy,
@@ -180,7 +194,7 @@ static void cells_rhs(int lo, int hi, const int *restrict start, const int *rest
 {
     for (int c = lo; c < hi; c++) {
         double axx = 0.0, axy = 0.0;
-        int q0 = start[c], q1 = start[c + 1];
+        int q0 = start[c], q1 = end[c];
         if (beta != 0.0 && area) {
             double wsum = 0.0;
             for (int q = q0; q < q1; q++) {
@@ -218,10 +232,10 @@ void nematic_rhs(nematic_ws_t *w, const double *area, double m_coef, double beta
     double inv_tau = 1.0 / tau_q;
     int N = w->N, nth = w->threads;
     double *wdxx = w->wdxx, *wdxy = w->wdxy;
-    const int *start = w->start, *list = w->list;
+    const int *start = w->start, *end = w->end, *list = w->list;
     if (beta != 0.0)
         PAR_RANGE(nth, N, lo, hi, cells_weighted_deviator(lo, hi, area, sxx, sxy, syy, wdxx, wdxy));
     PAR_RANGE(nth, N, lo, hi,
-              cells_rhs(lo, hi, start, list, wdxx, wdxy, area, m_coef, beta, inv_tau, Qxx, Qxy,
+              cells_rhs(lo, hi, start, end, list, wdxx, wdxy, area, m_coef, beta, inv_tau, Qxx, Qxy,
                         dQxx, dQxy));
 }

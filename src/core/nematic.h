@@ -6,8 +6,9 @@
  * neighbourhood N_J is either J with the cells sharing an edge with it
  * (each distinct cell once, equal weights), or every cell whose centroid
  * lies within a radius of J's centroid (Appendix B; radius 0 is J alone).
- * Neighbourhoods are stored as CSR lists (start[N+1], list[]) and always
- * contain J itself. */
+ * Neighbourhood J is list[start[J] .. end[J]-1], J itself first.  Edge
+ * neighbourhoods have a fixed room of MESH_KMAX + 1 per cell, so that a
+ * T1 updates its cells' lists in place. */
 #ifndef VM_NEMATIC_H
 #define VM_NEMATIC_H
 
@@ -15,7 +16,7 @@
 
 typedef struct {
     int N;
-    int *start, *list;   /* CSR neighbourhoods */
+    int *start, *end, *list;  /* neighbourhoods [N], [N], [cap] */
     int cap;             /* capacity of list */
     double *cx, *cy;     /* centroids (radius mode) */
     int *cell_head, *cell_next, ncx, ncy;  /* bins for the radius search */
@@ -29,6 +30,13 @@ void nematic_ws_free(nematic_ws_t *w);
 /* Edge neighbourhoods from the workspace's cells-across-edges (mech_ws_t.nb,
  * see mech_update_topology).  Returns 0 or -1 when out of memory. */
 int nematic_neighbourhood_edges(nematic_ws_t *w, const mesh_t *m, const mech_ws_t *mw);
+
+/* The edge neighbourhoods of the ncells cells in cells[] (repeats
+ * allowed) made again after T1s changed them, the others kept; the same
+ * lists as nematic_neighbourhood_edges.  The workspace must hold edge
+ * neighbourhoods (from that function) and mw the new topology. */
+void nematic_neighbourhood_edges_cells(nematic_ws_t *w, const mesh_t *m, const mech_ws_t *mw,
+                                       const int *cells, int ncells);
 
 /* Disk neighbourhoods of the given radius around the cell centroids;
  * depends on positions, so it is recomputed every step.  0 or -1 (memory). */

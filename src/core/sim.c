@@ -26,6 +26,23 @@ static int refresh_topology(sim_t *s, char *err, int errlen)
     return SIM_OK;
 }
 
+/* The same after T1s alone, around the cells they changed (the last T1
+ * pass's); bit-identical to refresh_topology (mech.h, canonical order). */
+static int refresh_topology_t1(sim_t *s, char *err, int errlen)
+{
+    const int *ch = s->tw->changed, n = s->tw->nchanged;
+    if (mech_update_topology_local(s->m, s->mw, ch, n) != 0) {
+        /* not T1s alone after all: everything was rebuilt */
+        if (s->p.align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, s->m, s->mw) != 0) {
+            snprintf(err, (size_t)errlen, "out of memory");
+            return SIM_ENOMEM;
+        }
+        return SIM_OK;
+    }
+    if (s->p.align == ALIGN_NEIGHBOURS) nematic_neighbourhood_edges_cells(s->nw, s->m, s->mw, ch, n);
+    return SIM_OK;
+}
+
 sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double *Qxy, double t0,
                   long long t1_base)
 {
@@ -237,20 +254,20 @@ int sim_advance(sim_t *s, char *err, int errlen)
     /* only edges that were within reach of the threshold before the move:
      * no edge changed by more than twice the largest displacement */
     double slack = 2.0 * h * s->fmax * (1.0 + 1e-9) + 1e-12;
-    int changed = 0;
+    int flips = 0, t2 = 0;
     if (s->p.t1_threshold > 0.0)
-        changed += t1_pass_near(s->tw, m, s->mw, &s->mp, s->p.t1_threshold, slack,
-                                s->p.t1_new_len) > 0;
+        flips = t1_pass_near(s->tw, m, s->mw, &s->mp, s->p.t1_threshold, slack,
+                             s->p.t1_new_len);
     /* the T2 filter reads the state-k geometry, which the T1s above did
      * not touch (the workspace is refreshed only below) */
     if (s->p.t2_area > 0.0) {
-        int t2 = t2_pass(s, err, errlen);
+        t2 = t2_pass(s, err, errlen);
         if (t2 < 0) return -t2;
         s->t2_count += t2;
-        changed += t2 > 0;
     }
-    if (changed) {
-        int rc = refresh_topology(s, err, errlen);
+    /* a T2 (rare) rebuilds everything; T1s alone only around their cells */
+    if (t2 > 0 || flips > 0) {
+        int rc = t2 > 0 ? refresh_topology(s, err, errlen) : refresh_topology_t1(s, err, errlen);
         if (rc) return rc;
     }
     s->computed = 0;

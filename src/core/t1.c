@@ -9,9 +9,12 @@ t1_ws_t *t1_ws_alloc(int V)
     w->V = V;
     w->stamp = calloc((size_t)V, sizeof(unsigned));
     w->mark = calloc((size_t)V, sizeof(unsigned));
-    if (!w->stamp || !w->mark) {
+    /* a vertex flips at most once a pass: at most V/2 flips */
+    w->changed = malloc(sizeof(int) * (2 * (size_t)V + 4));
+    if (!w->stamp || !w->mark || !w->changed) {
         free(w->stamp);
         free(w->mark);
+        free(w->changed);
         free(w);
         return NULL;
     }
@@ -23,6 +26,7 @@ void t1_ws_free(t1_ws_t *w)
     if (!w) return;
     free(w->stamp);
     free(w->mark);
+    free(w->changed);
     free(w);
 }
 
@@ -57,6 +61,12 @@ static int try_edge(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, int b,
     double e1 = four_cell_energy(m, p, &t);
     if (e1 < e0) {
         w->stamp[a] = w->stamp[b] = w->pass;
+        int *ch = w->changed + w->nchanged;
+        ch[0] = t.c_lose_a;
+        ch[1] = t.c_lose_b;
+        ch[2] = t.c_gain_a;
+        ch[3] = t.c_gain_b;
+        w->nchanged += 4;
         return 1;
     }
     mesh_t1_undo(m, &u);
@@ -66,6 +76,7 @@ static int try_edge(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, int b,
 
 static unsigned next_pass(t1_ws_t *w)
 {
+    w->nchanged = 0;
     if (++w->pass == 0) {  /* wrapped around: forget old stamps */
         for (int v = 0; v < w->V; v++) w->stamp[v] = w->mark[v] = 0;
         w->pass = 1;

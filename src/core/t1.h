@@ -17,6 +17,8 @@ typedef struct {
     unsigned pass;
     long long flips, refused_topology, refused_energy;
     unsigned *mark;    /* pass in which a vertex had a candidate edge (t1_pass_near) */
+    int *changed;      /* the cells the last pass's flips changed, four a flip (repeats) */
+    int nchanged;
 } t1_ws_t;
 
 t1_ws_t *t1_ws_alloc(int V);

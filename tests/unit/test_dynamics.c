@@ -28,7 +28,10 @@ static void q_equation_fixed_point_under_uniform_stress(void)
     int N = 5;
     nematic_ws_t *w = nematic_ws_alloc(N);
     /* neighbourhoods: every cell sees all cells (uniform stress anyway) */
-    for (int c = 0; c <= N; c++) w->start[c] = c * N;
+    for (int c = 0; c < N; c++) {
+        w->start[c] = c * N;
+        w->end[c] = (c + 1) * N;
+    }
     for (int c = 0; c < N * N; c++) w->list[c] = c % N;
     double sxx[5], sxy[5], syy[5], qx[5] = {0}, qy[5] = {0}, dx[5], dy[5], area[5];
     for (int c = 0; c < N; c++) {
@@ -85,23 +88,23 @@ static void neighbourhoods_of_a_hexagonal_tissue(void)
     mech_update_topology(m, mw);
     CHECK(nematic_neighbourhood_edges(w, m, mw) == 0, "edges");
     for (int c = 0; c < m->N; c++) {
-        CHECK(w->start[c + 1] - w->start[c] == 7, "cell %d: %d in its edge neighbourhood", c,
-              w->start[c + 1] - w->start[c]);
+        CHECK(w->end[c] - w->start[c] == 7, "cell %d: %d in its edge neighbourhood", c,
+              w->end[c] - w->start[c]);
         CHECK(w->list[w->start[c]] == c, "neighbourhood does not start with the cell");
     }
     int expect[4] = {1, 7, 19, 37};
     for (int n = 0; n <= 3; n++) {
         CHECK(nematic_neighbourhood_radius(w, m, n * R0_HEX) == 0, "radius");
         for (int c = 0; c < m->N; c++)
-            CHECK(w->start[c + 1] - w->start[c] == expect[n], "n=%d cell %d: %d cells", n, c,
-                  w->start[c + 1] - w->start[c]);
+            CHECK(w->end[c] - w->start[c] == expect[n], "n=%d cell %d: %d cells", n, c,
+                  w->end[c] - w->start[c]);
     }
     /* under Lees-Edwards strain the disk neighbourhoods are still the same
      * cells: the shear moves whole rows of the lattice */
     box_shear_affine(&m->box, 0.37, m->x, m->y, m->V);
     nematic_neighbourhood_radius(w, m, 1.0);
     for (int c = 0; c < m->N; c++) {
-        double cnt = w->start[c + 1] - w->start[c];
+        double cnt = w->end[c] - w->start[c];
         CHECK(cnt >= 3 && cnt <= 7, "sheared, cell %d: %g cells within 1.0", c, cnt);
     }
     nematic_ws_free(w);

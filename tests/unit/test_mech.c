@@ -197,6 +197,90 @@ static void energy_is_sum_over_cells(void)
     mesh_free(m);
 }
 
+/* Edge e of workspace w as what it is, not its number. */
+static int same_edge(const mech_ws_t *a, int ea, const mech_ws_t *b, int eb)
+{
+    return a->eu[ea] == b->eu[eb] && a->ev[ea] == b->ev[eb] && a->ecl[ea] == b->ecl[eb] &&
+           a->ecr[ea] == b->ecr[eb] && a->ejl[ea] == b->ejl[eb];
+}
+
+static unsigned long lcg(unsigned long *s)
+{
+    *s = *s * 6364136223846793005UL + 1442695040888963407UL;
+    return *s >> 33;
+}
+
+/* After random T1s (several a round, often next to each other), the
+ * local update must give the full rebuild's tables up to the numbering of
+ * the edges, and so the same forces and mean tension to the last bit. */
+static void local_topology_update_matches_full_rebuild(void)
+{
+    mesh_t *m = voronoi_random(150, 4, err, sizeof err);
+    if (!m) return;
+    mech_ws_t *a = mech_ws_alloc(m->N, m->V), *b = mech_ws_alloc(m->N, m->V);
+    mech_params_t p = {1.0, 1.0, 0.1, -0.5};
+    double *fa = malloc(sizeof(double) * 4 * (size_t)m->V), *fb = fa + 2 * m->V;
+    double *qx = malloc(sizeof(double) * 2 * (size_t)m->N), *qy = qx + m->N;
+    unsigned long seed = 7;
+    for (int c = 0; c < m->N; c++) {
+        qx[c] = 0.001 * (double)(lcg(&seed) % 200) - 0.1;
+        qy[c] = 0.001 * (double)(lcg(&seed) % 200) - 0.1;
+    }
+    mech_update_topology(m, a);
+    int cells[4 * 8], bad_tables = 0, bad_bits = 0, fallbacks = 0, flips = 0;
+    for (int round = 0; round < 400; round++) {
+        int n = 0, want = 1 + (int)(lcg(&seed) % 8);
+        for (int tries = 0; tries < 50 && n < 4 * want; tries++) {
+            int u = (int)(lcg(&seed) % (unsigned long)m->V), v = m->vn[3 * u + lcg(&seed) % 3];
+            mesh_t1_cells_t t;
+            if (mesh_t1_cells(m, u, v, &t) != 0 || mesh_t1_flip(m, u, v, 0.015, NULL) != 0)
+                continue;
+            cells[n++] = t.c_lose_a;
+            cells[n++] = t.c_lose_b;
+            cells[n++] = t.c_gain_a;
+            cells[n++] = t.c_gain_b;
+            flips++;
+        }
+        fallbacks += mech_update_topology_local(m, a, cells, n);
+        mech_update_topology(m, b);
+        if (a->E != b->E) bad_tables++;
+        for (int c = 0; c < m->N; c++)
+            for (int j = 0; j < m->nv[c]; j++) {
+                size_t q = (size_t)c * MESH_KMAX + j;
+                if (!same_edge(a, a->sidx[q], b, b->sidx[q]) || a->ssg[q] != b->ssg[q] ||
+                    a->nb[q] != b->nb[q])
+                    bad_tables++;
+            }
+        for (int v = 0; v < 3 * m->V; v++) {
+            int oa = a->vedge[v], ob = b->vedge[v];
+            if ((oa & 1) != (ob & 1) || !same_edge(a, oa >> 1, b, ob >> 1)) bad_tables++;
+        }
+        mech_geometry(m, a);
+        mech_geometry(m, b);
+        mech_forces(m, a, &p, -1.3, qx, qy, fa, fa + m->V);
+        mech_forces(m, b, &p, -1.3, qx, qy, fb, fb + m->V);
+        for (int v = 0; v < 2 * m->V; v++)
+            if (fa[v] != fb[v]) bad_bits++;
+        if (mech_mean_tension(m, a, &p) != mech_mean_tension(m, b, &p)) bad_bits++;
+    }
+    CHECK(flips > 1000, "only %d flips", flips);
+    CHECK(fallbacks == 0, "%d local updates fell back to the full rebuild", fallbacks);
+    CHECK(bad_tables == 0, "%d table entries differ from the full rebuild", bad_tables);
+    CHECK(bad_bits == 0, "%d forces or tensions differ in bits", bad_bits);
+    /* the edge ids are a permutation: each made at exactly one slot */
+    int *seen = calloc((size_t)a->E, sizeof(int)), dup = 0;
+    for (int c = 0; c < m->N; c++)
+        for (int j = 0; j < m->nv[c]; j++)
+            if (a->ssg[(size_t)c * MESH_KMAX + j] > 0.0) dup += seen[a->sidx[(size_t)c * MESH_KMAX + j]]++ != 0;
+    CHECK(dup == 0, "%d edge ids used twice", dup);
+    free(seen);
+    free(fa);
+    free(qx);
+    mech_ws_free(a);
+    mech_ws_free(b);
+    mesh_free(m);
+}
+
 int main(void)
 {
     RUN(passive_forces_match_finite_differences);
@@ -204,5 +288,6 @@ int main(void)
     RUN(active_force_equals_edge_form);
     RUN(hexagon_stress_matches_closed_form);
     RUN(energy_is_sum_over_cells);
+    RUN(local_topology_update_matches_full_rebuild);
     TESTS_DONE();
 }
