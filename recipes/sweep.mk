@@ -9,6 +9,8 @@
 #   NAME_GRID_TSV := recipes/NAME.grid.tsv     a TSV: header of keys, a point a line
 #   NAME_FIXED   := N=100 init=relaxed P0=-0.5 t_end=1000 ...   every run's keys
 #   NAME_SUMMARY := from=500 tau=20            vmanalyze summary keys (all rows)
+#   NAME_ANALYSIS := rheology                  the vmanalyze command of the rows
+#                                              (default summary; its keys NAME_SUMMARY)
 #   NAME_COLUMNS := q q_se v v_se k_T1         summary columns kept (default all)
 #   NAME_NAME    := ab seed                    keys naming a run (default: the grid's)
 #   NAME_TITLE   := what the TSV is            its first comment line
@@ -130,6 +132,9 @@ vm_sweep_simulate = @mkdir -p $(dir $(2)); \
     $(call vm_run_recording_failure,$(2),$(VMSIM) $$(cat $(2).args) out=$(2) quiet=1); \
     rm -f $(2).started $(2).ckpt; $(call vm_sweep_progress,$(1),done,$(2))
 
+# the vmanalyze command of a sweep's rows (NAME_ANALYSIS, default summary)
+vm_sweep_command = $(or $(strip $($(1)_ANALYSIS)),summary)
+
 # $(call vm_sweep_analyse,NAME,RUN,COLS,VALS): the recipe of one row
 vm_sweep_analyse = @set -e; \
     c='$(subst :, ,$(3))'; v='$(subst :, ,$(4))'; \
@@ -137,7 +142,7 @@ vm_sweep_analyse = @set -e; \
       { printf '\# failed: %s\n' "$$(tr '\n' ' ' < $(2).failed)"; \
         printf '%s\t' $$c; echo run_ok; printf '%s\t' $$v; echo 0; } > $(2).row.tmp; \
     else \
-      $(VMANALYZE) summary $(2) $(strip $($(1)_SUMMARY)) > $(2).row.tmp.s; \
+      $(VMANALYZE) $(call vm_sweep_command,$(1)) $(2) $(strip $($(1)_SUMMARY)) > $(2).row.tmp.s; \
       awk -v c="$$c" -v v="$$v" 'BEGIN { gsub(/ /, "\t", c); gsub(/ /, "\t", v) } \
           /^\#/ { print; next } !h { print c "\trun_ok\t" $$0; h = 1; next } \
           { print v "\t1\t" $$0 }' $(2).row.tmp.s > $(2).row.tmp; rm -f $(2).row.tmp.s; \
@@ -165,7 +170,7 @@ $(1)-runs: $($(1)_MADE)
 $(1)-rows: $($(1)_ROWS)
 $(1)-data: $($(1)_TSV)
 $($(1)_DIR)/summary.args: vm-sweep-check
-	$$(call vm_write_if_changed,$$@,$($(1)_SUMMARY))
+	$$(call vm_write_if_changed,$$@,$(if $($(1)_ANALYSIS),analysis=$($(1)_ANALYSIS)) $($(1)_SUMMARY))
 $($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$(eval VM_STALE_DATA += $($(1)_TSV))$($(1)_ROWS) recipes/sweep_cat.awk,$(call vm_data_deps,$($(1)_TSV),$($(1)_ROWS) recipes/sweep_cat.awk))
 	@mkdir -p $$(@D)
 	@echo '$(1): $(words $($(1)_ROWS)) rows -> $$@'
@@ -173,7 +178,7 @@ $($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$(eval VM_STALE_DATA += $($(1)_TSV
 	   echo '# sweep spec: $($(1)_SPEC) (cksum of the expanded grid, fixed, summary keys and columns; recipes/sweep.mk)'; \
 	   echo '# run parameters (fixed keys of every run; the grid columns vary): $(strip $($(1)_FIXED))'; \
 	   echo '# runs, in grid order: $($(1)_DIR)/<name>.h5 (vmsim arguments in <name>.h5.args)'; \
-	   echo '# analysis: $(VMANALYZE) summary RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze summary --help)'; \
+	   echo '# analysis: $(VMANALYZE) $(call vm_sweep_command,$(1)) RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze $(call vm_sweep_command,$(1)) --help)'; \
 	   awk -v columns='$(strip $($(1)_COLUMNS))' -f recipes/sweep_cat.awk $($(1)_ROWS); } > $$@.tmp
 	@mv $$@.tmp $$@
 endef
@@ -194,7 +199,7 @@ $(1)-partial: $(foreach l,$($(1)_LINES),$(if $(wildcard $(call vm_sw_run,$(1),$(
 	  echo '# partial: rows with run_ok = -1 are runs not made yet (make $(1)-runs, then rm this file and remake it)'; \
 	  echo '# run parameters (fixed keys of every run; the grid columns vary): $(strip $($(1)_FIXED))'; \
 	  echo '# runs, in grid order: $($(1)_DIR)/<name>.h5 (vmsim arguments in <name>.h5.args)'; \
-	  echo '# analysis: $$(VMANALYZE) summary RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze summary --help)'; \
+	  echo '# analysis: $$(VMANALYZE) $(call vm_sweep_command,$(1)) RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze $(call vm_sweep_command,$(1)) --help)'; \
 	  awk -v columns='$(strip $($(1)_COLUMNS))' -f recipes/sweep_cat.awk $$$$rows; } > $($(1)_TSV).tmp; \
 	rm -rf $$$$t; mv $($(1)_TSV).tmp $($(1)_TSV); echo '$(1): partial sweep -> $($(1)_TSV)'
 endef
@@ -220,7 +225,7 @@ endef
 # the runs still to make (for the progress line) and the declaration's checksum
 define vm_sweep_count
 $(1)_TODO := $(words $(if $(filter 1,$(FORCE)),$($(1)_RUNS),$(foreach r,$($(1)_RUNS),$(if $(wildcard $(r) $(r).failed),,$(r)))))
-$(1)_SPEC := $(firstword $(shell printf '%s\n' $(subst |,/,$($(1)_LINES)) '$(strip $($(1)_SUMMARY))' '$(strip $($(1)_COLUMNS))' | cksum))
+$(1)_SPEC := $(firstword $(shell printf '%s\n' $(subst |,/,$($(1)_LINES)) '$(if $($(1)_ANALYSIS),analysis=$($(1)_ANALYSIS) )$(strip $($(1)_SUMMARY))' '$(strip $($(1)_COLUMNS))' | cksum))
 endef
 
 endif

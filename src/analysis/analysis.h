@@ -25,6 +25,8 @@
  *   edges.h         edges_    edge lengths, their histogram over frames
  *   synth.h         synth_    synthetic trajectories with known answers
  *   summary.h       summary_  the one-row steady-state summary of a run (sweeps)
+ *   rheology.h      rheo_     the stress-strain curve of a shear run, G0, gamma_c,
+ *                             sigma_max, sigma_py (reads /series, or the frames)
  *   geom.h          geom_     the branch-free minimum image of the pair loops
  *
  * T2 extrusions: an extruded cell (vmsim t2_area; nv = 0, all -1 list)
@@ -49,6 +51,7 @@
 #include "frames.h"
 #include "geom.h"
 #include "observables.h"
+#include "rheology.h"
 #include "snapshot.h"
 #include "stats.h"
 #include "summary.h"

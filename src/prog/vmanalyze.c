@@ -4,7 +4,7 @@
  *   bin/vmanalyze --help | COMMAND --help
  *
  * Commands: obs, velocity, t1rate, corr, defects, field, snapshot, edges,
- * vtk, summary (and
+ * vtk, summary, rheology (and
  * synth, which writes a synthetic trajectory with known answers).  Each
  * writes TSV to stdout: '#' comment lines (the command, units), one header
  * line naming every column, then rows.  The whole output is produced
@@ -944,6 +944,233 @@ done:
     return rc;
 }
 
+/* ---- rheology: the stress-strain curve of a shear run (rheology.h) -- */
+
+static const key_t_ rheology_keys[] = {
+    {"source", "series", "series: /series rows (every series_every); frames: recomputed from frames"},
+    {"g0_to", "0.05", "G0: least-squares slope over 0 <= gamma <= g0_to"},
+    {"smooth", "0.025", "half-width in strain of the running mean (sigma_max, gamma_c)"},
+    {"py_from", "2.5", "post-yield window: from this strain"},
+    {"py_to", "3", "to this strain"},
+    {"near", "2", "gamma_c: first strain within near * noise of sigma_max"},
+    {"summary", "0", "1: one row of the numbers instead of the curve"},
+    {NULL, NULL, NULL},
+};
+
+/* The sampled rows of a shear run: time, strain, total shear stress, q, s
+ * and T1 count, from /series or recomputed from every frame. */
+typedef struct {
+    long S;
+    double *t, *g, *sxy, *q, *s, *t1;
+} rheo_rows_t;
+
+static void rheo_rows_free(rheo_rows_t *r)
+{
+    free(r->t);
+    free(r->g);
+    free(r->sxy);
+    free(r->q);
+    free(r->s);
+    free(r->t1);
+}
+
+static int rheo_rows_alloc(rheo_rows_t *r, long S, char *err, int errlen)
+{
+    size_t b = sizeof(double) * (size_t)(S > 0 ? S : 1);
+    r->S = S;
+    r->t = malloc(b), r->g = malloc(b), r->sxy = malloc(b);
+    r->q = malloc(b), r->s = malloc(b), r->t1 = malloc(b);
+    if (!r->t || !r->g || !r->sxy || !r->q || !r->s || !r->t1) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        return AN_EFAIL;
+    }
+    return AN_OK;
+}
+
+static int rheo_rows_series(frames_t *f, rheo_rows_t *r, char *err, int errlen)
+{
+    const char *names[6] = {"time", "gamma", "sigma_xy", "q", "s", "t1_count"};
+    long S = traj_series_length(f->r, "time");
+    if (S < 1) {
+        snprintf(err, (size_t)errlen, "/series: missing or empty (source=frames recomputes the "
+                                      "stress from the frames)");
+        return AN_EINPUT;
+    }
+    int rc = rheo_rows_alloc(r, S, err, errlen);
+    if (rc) return rc;
+    double *dst[6] = {r->t, r->g, r->sxy, r->q, r->s, r->t1};
+    for (int i = 0; i < 6; i++) {
+        if (traj_series_length(f->r, names[i]) != S) {
+            snprintf(err, (size_t)errlen, "/series/%s: missing or not as long as /series/time",
+                     names[i]);
+            return AN_EINPUT;
+        }
+        if ((rc = traj_read_series(f->r, names[i], dst[i], err, errlen))) return rc;
+    }
+    for (long i = 1; i < S; i++)
+        if (!(r->t[i] > r->t[i - 1])) {
+            snprintf(err, (size_t)errlen, "/series/time: not increasing at row %ld", i);
+            return AN_EINPUT;
+        }
+    return AN_OK;
+}
+
+static int rheo_rows_frames(frames_t *f, rheo_rows_t *r, char *err, int errlen)
+{
+    mech_params_t mp;
+    double alpha;
+    int rc;
+    if ((rc = frames_params(f, &mp, &alpha, err, errlen))) return rc;
+    if ((rc = rheo_rows_alloc(r, f->F, err, errlen))) return rc;
+    obs_ws_t *w = obs_ws_alloc(f->N, f->V);
+    if (!w) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        return AN_EFAIL;
+    }
+    progress("rheology", 0, f->F);
+    for (int k = 0; k < f->F && !rc; k++) {
+        obs_t o;
+        char e2[256];
+        if ((rc = frames_load(f, k, err, errlen))) break;
+        if ((rc = obs_compute(w, f->m, f->Qxx, f->Qxy, &mp, alpha, &o, e2, sizeof e2))) {
+            snprintf(err, (size_t)errlen, "frame %d: %s", k, e2);
+            break;
+        }
+        r->t[k] = f->t;
+        r->g[k] = o.gamma;
+        r->sxy[k] = o.sigma_xy;
+        r->q[k] = o.q;
+        r->s[k] = o.s;
+        r->t1[k] = f->t1 ? (double)f->t1[k] : NAN;
+        progress("rheology", k + 1, f->F);
+    }
+    obs_ws_free(w);
+    return rc;
+}
+
+/* a root attribute that must be a finite number */
+static int attr_number(frames_t *f, const char *name, double *v, char *err, int errlen)
+{
+    if (traj_attr_double(f->r, name, v) != 0 || !isfinite(*v)) {
+        snprintf(err, (size_t)errlen, "attribute %s: missing or not a number", name);
+        return AN_EINPUT;
+    }
+    return AN_OK;
+}
+
+static int run_rheology(const args_t *a, FILE *out, char *err, int errlen)
+{
+    rheo_opts_t o;
+    int summary, rc, from_frames;
+    const char *source = raw(a, "source") ? raw(a, "source") : "series";
+    if ((rc = get_positive(a, "g0_to", 0.05, &o.g0_to, err, errlen)) ||
+        (rc = get_double(a, "smooth", 0.025, NULL, &o.smooth, err, errlen)) ||
+        (rc = get_double(a, "py_from", 2.5, NULL, &o.py_from, err, errlen)) ||
+        (rc = get_double(a, "py_to", 3.0, NULL, &o.py_to, err, errlen)) ||
+        (rc = get_double(a, "near", 2.0, NULL, &o.near, err, errlen)) ||
+        (rc = get_int(a, "summary", 0, 0, 1, &summary, err, errlen)))
+        return rc;
+    if (strcmp(source, "series") && strcmp(source, "frames")) {
+        snprintf(err, (size_t)errlen, "source: '%s' is neither series nor frames", source);
+        return AN_EINPUT;
+    }
+    if (o.smooth < 0 || o.near < 0 || !(o.py_to > o.py_from)) {
+        snprintf(err, (size_t)errlen, "%s", o.smooth < 0 ? "smooth: must be >= 0"
+                                            : o.near < 0 ? "near: must be >= 0"
+                                                         : "py_to: must exceed py_from");
+        return AN_EINPUT;
+    }
+    from_frames = !strcmp(source, "frames");
+    frames_t *f = NULL;
+    rheo_rows_t rows = {0, NULL, NULL, NULL, NULL, NULL, NULL};
+    long *idx = NULL;
+    double *cg = NULL, *cs = NULL, *sm = NULL;
+    double dgamma, every, sample;
+    if ((rc = frames_open(a->file, from_frames ? FRAMES_NEED_T1 : 0, &f, err, errlen))) return rc;
+    if ((rc = attr_number(f, "shear_dgamma", &dgamma, err, errlen)) ||
+        (rc = attr_number(f, "shear_every", &every, err, errlen)) ||
+        (rc = attr_number(f, from_frames ? "frame_every" : "series_every", &sample, err, errlen)))
+        goto done;
+    if (dgamma == 0.0) {
+        snprintf(err, (size_t)errlen, "attribute shear_dgamma: 0, not a shear run");
+        rc = AN_EINPUT;
+        goto done;
+    }
+    {
+        /* the last sample of an increment is its end only if the samples
+         * fall on the increments' times */
+        double ratio = every / sample;
+        if (!(sample > 0) || fabs(ratio - floor(ratio + 0.5)) > 1e-9 * ratio || ratio < 0.5) {
+            snprintf(err, (size_t)errlen,
+                     "attribute %s: %g does not divide shear_every = %g, so no sample falls on "
+                     "the end of an increment",
+                     from_frames ? "frame_every" : "series_every", sample, every);
+            rc = AN_EINPUT;
+            goto done;
+        }
+    }
+    if ((rc = from_frames ? rheo_rows_frames(f, &rows, err, errlen)
+                          : rheo_rows_series(f, &rows, err, errlen)))
+        goto done;
+    idx = malloc(sizeof(long) * (size_t)rows.S);
+    cg = malloc(sizeof(double) * (size_t)rows.S);
+    cs = malloc(sizeof(double) * (size_t)rows.S);
+    sm = malloc(sizeof(double) * (size_t)rows.S);
+    if (!idx || !cg || !cs || !sm) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        rc = AN_EFAIL;
+        goto done;
+    }
+    int n = rheo_increment_ends(rows.t, rows.g, rows.S, every, idx);
+    for (int i = 0; i < n; i++) {
+        cg[i] = rows.g[idx[i]];
+        cs[i] = rows.sxy[idx[i]];
+    }
+    rheo_result_t r;
+    if ((rc = rheo_measure(cg, cs, n, &o, sm, &r, err, errlen))) goto done;
+    print_command(a, f, out);
+    fprintf(out, "# shear run: dgamma %.10g every %.10g; the state at the end of each increment "
+                 "(the last %s sample of each strain), sigma_xy = <sigma_el_xy + alpha Qxy> over "
+                 "live cells (obsdef.h), stresses in Ka A0\n",
+            dgamma, every, source);
+    fprintf(out, "# G0: slope over gamma in [0, %g]; sigma_s: running mean over |dgamma| <= %g; "
+                 "sigma_py: mean over gamma in [%g, %g]; gamma_c: first strain with sigma_s >= "
+                 "sigma_max - %g noise (vmanalyze rheology --help)\n",
+            o.g0_to, o.smooth, o.py_from, o.py_to, o.near);
+    if (summary) {
+        fprintf(out, "G0\tG0_intercept\tG0_points\tgamma_c\tgamma_half\tgamma_peak\tpeak\t"
+                     "sigma_max\tsigma_py\tsigma_py_sd\tnoise\tsigma0\tpoints\tgamma_end\t"
+                     "dgamma\tshear_every\n");
+        double v[16] = {r.G0,         r.G0_intercept, r.G0_points, r.gamma_c,
+                        r.gamma_half, r.gamma_peak,   r.peak,      r.sigma_max,
+                        r.sigma_py,   r.sigma_py_sd,  r.noise,     r.sigma0,
+                        r.n,          cg[n - 1],      dgamma,      every};
+        for (int i = 0; i < 16; i++) pr(out, v[i], i == 15);
+    } else {
+        fprintf(out, "increment\tgamma\ttime\tsigma_xy\tsigma_smooth\tq\ts\tt1_count\n");
+        for (int i = 0; i < n; i++) {
+            long j = idx[i];
+            fprintf(out, "%d\t", i);
+            pr(out, cg[i], 0);
+            pr(out, rows.t[j], 0);
+            pr(out, cs[i], 0);
+            pr(out, sm[i], 0);
+            pr(out, rows.q[j], 0);
+            pr(out, rows.s[j], 0);
+            pr(out, rows.t1[j], 1);
+        }
+    }
+    rc = AN_OK;
+done:
+    free(idx);
+    free(cg);
+    free(cs);
+    free(sm);
+    rheo_rows_free(&rows);
+    frames_close(f);
+    return rc;
+}
+
 /* ---- edges --------------------------------------------------------- */
 
 static const key_t_ edges_keys[] = {
@@ -1340,6 +1567,25 @@ static const cmd_t commands[] = {
      "the window's frames (mesh_simple.h, as vmanalyze check), twisted_frames: the\n"
      "frames that have any.",
      run_summary},
+    {"rheology", "the stress-strain curve of a shear run, G0, gamma_c, sigma_max, sigma_py",
+     rheology_keys,
+     "increment gamma time sigma_xy sigma_smooth q s t1_count   (summary=1: G0 G0_intercept\n"
+     "  G0_points gamma_c gamma_half gamma_peak peak sigma_max sigma_py sigma_py_sd noise sigma0\n"
+     "  points gamma_end dgamma shear_every)",
+     "A shear run (vmsim shear_dgamma, shear_every; Appendix C) raises the strain right\n"
+     "after recording the state, so the last sample of each strain is the relaxed\n"
+     "state at the end of its increment: one point of the curve (a final increment\n"
+     "cut short is dropped).  sigma_xy is the mean total shear stress over live\n"
+     "cells (elastic plus active, obsdef.h).  G0: least-squares slope (free\n"
+     "intercept) over 0 <= gamma <= g0_to.  sigma_s: running mean of sigma over\n"
+     "|gamma' - gamma| <= smooth.  sigma_max = max sigma_s (at gamma_peak).\n"
+     "sigma_py: mean of sigma over [py_from, py_to], sigma_py_sd its standard\n"
+     "deviation; noise: the standard deviation of sigma_s there.  gamma_c: the first\n"
+     "strain with sigma_s >= sigma_max - near noise: the peak's strain where there is\n"
+     "a peak, the onset of the plateau where the stress rises into it; peak = 1 when\n"
+     "sigma_max - sigma_py > near noise.  gamma_half: the first strain at which sigma_s\n"
+     "has risen half-way from sigma_s(0) to sigma_max (src/analysis/rheology.h).",
+     run_rheology},
     {"edges", "histogram of edge lengths over the window's frames", edges_keys,
      "l count density   (header: total_edges, below_0.01, below_0.03)",
      "Every edge of every frame in the window counts once (from its lower vertex\n"

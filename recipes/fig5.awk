@@ -1,0 +1,48 @@
+# recipes/fig5.awk - Fig. 5(b): the shear numbers of each activity, averaged
+# over the seeds, from the sweep of shear runs (data/fig5/sweep.tsv: one row
+# per run, vmanalyze rheology summary=1 behind the grid columns).
+#
+#   awk -v dt=0.02 -v dgamma=0.01 -f recipes/fig5.awk sweep.tsv   one row per ab of that set
+#   awk -f recipes/fig5.awk sweep.tsv                             every (dt, dgamma, ab) group
+#
+# Columns: [dt dgamma] alpha_beta, then for X in G0 gamma_c sigma_max sigma_py
+# gamma_half: X X_se (mean over the seeds whose run finished, run_ok = 1, and
+# its standard error sd / sqrt(n); nan for one seed); peaks: seeds whose curve
+# has a stress overshoot (rheology peak = 1); seeds: runs averaged; failed:
+# runs that failed numerically (run_ok = 0; their rows hold nan).
+# Groups appear in the order of their first row.
+BEGIN { FS = OFS = "\t"; nq = split("G0 gamma_c sigma_max sigma_py gamma_half", Q, " ") }
+/^#/ { next }
+!h {
+    for (i = 1; i <= NF; i++) c[$i] = i
+    need = "ab dt shear_dgamma run_ok peak G0 gamma_c sigma_max sigma_py gamma_half"
+    n = split(need, nd, " ")
+    for (i = 1; i <= n; i++) if (!(nd[i] in c)) { print "fig5.awk: no column " nd[i] > "/dev/stderr"; exit 2 }
+    h = 1; next
+}
+{
+    if (dt != "" && ($c["dt"] + 0 != dt + 0 || $c["shear_dgamma"] + 0 != dgamma + 0)) next
+    g = $c["dt"] SUBSEP $c["shear_dgamma"] SUBSEP $c["ab"]
+    if (!(g in seen)) { seen[g] = 1; order[++ng] = g }
+    if ($c["run_ok"] != 1) { failed[g]++; next }
+    k = ++n_ok[g]
+    peaks[g] += $c["peak"]
+    for (q = 1; q <= nq; q++) val[g, q, k] = $c[Q[q]]
+}
+END {
+    if (!h) { print "fig5.awk: no header" > "/dev/stderr"; exit 2 }
+    hdr = (dt == "" ? "dt" OFS "dgamma" OFS : "") "alpha_beta"
+    for (q = 1; q <= nq; q++) hdr = hdr OFS Q[q] OFS Q[q] "_se"
+    print hdr, "peaks", "seeds", "failed"
+    for (i = 1; i <= ng; i++) {
+        g = order[i]; split(g, p, SUBSEP); n = n_ok[g] + 0
+        line = (dt == "" ? p[1] OFS p[2] OFS : "") p[3]
+        for (q = 1; q <= nq; q++) {
+            m = 0; for (k = 1; k <= n; k++) m += val[g, q, k]
+            if (n > 0) m /= n
+            v = 0; for (k = 1; k <= n; k++) v += (val[g, q, k] - m) ^ 2
+            line = line OFS (n > 0 ? sprintf("%.6g", m) : "nan") OFS (n > 1 ? sprintf("%.6g", sqrt(v / (n - 1) / n)) : "nan")
+        }
+        print line, peaks[g] + 0, n, failed[g] + 0
+    }
+}
