@@ -287,10 +287,14 @@ fig5_missing = $(if $(filter paper,$(SCALE)),$(filter-out $(wildcard $(1)),$(1))
 .PHONY: fig5 figS4 fig5-data figS4-data fig5-have-data figS4-have-data
 fig5-data: $(fig5_DATA)
 figS4-data: $(figS4_DATA)
+fig5_guard = $(if $(and $(call fig5_missing,$($(1)_DATA)),$(filter-out 1,$(FORCE))),echo '$(1): the \
+    paper-scale data is not made yet ($(words $(call fig5_missing,$($(1)_DATA))) files missing; first \
+    $(firstword $(call fig5_missing,$($(1)_DATA)))): make -j2 -k fig5-runs; then make $(1)-data \
+    (cost: make print-fig5-cost)' >&2; exit 2,true)
 fig5-have-data:
-	@$(if $(and $(call fig5_missing,$(fig5_DATA)),$(filter-out 1,$(FORCE))),echo 'fig5: the paper-scale data is not made yet ($(words $(call fig5_missing,$(fig5_DATA))) files missing, e.g. $(firstword $(call fig5_missing,$(fig5_DATA)))): make -j2 -k fig5-runs, then make fig5-data (cost: make print-fig5-cost)' >&2; exit 2,true)
+	@$(call fig5_guard,fig5)
 figS4-have-data:
-	@$(if $(and $(call fig5_missing,$(figS4_DATA)),$(filter-out 1,$(FORCE))),echo 'figS4: the paper-scale data is not made yet: make -j2 -k fig5-runs, then make figS4-data' >&2; exit 2,true)
+	@$(call fig5_guard,figS4)
 fig5: fig5-have-data
 	@$(MAKE) --no-print-directory $(FIG_DIR)/fig5.pdf $(FIG_DIR)/fig5.png
 figS4: figS4-have-data
