@@ -104,7 +104,9 @@ help:
 	  'make fig3c, make dtconv the time-step study: Fig. 3(b) at dt = 0.01, the convergence study' \
 	  '                        (recipes/timestep.mk; dtconv-data its TSVs)' \
 	  'make timestep-runs      the study'"'"'s runs, most important first (make -j2 -k timestep-runs)' \
-	  'make fig5, make figS4   shear rheology (recipes/fig5.mk); fig5-runs its runs in order, print-fig5-cost' \
+	  'make fig5, make figS4   Fig. 5 and S4, shear rheology (recipes/fig5.mk; figS4-data its TSVs)' \
+	  'make fig5-runs          their runs, most important first (make -j2 -k fig5-runs)' \
+	  'make print-fig5-cost, make print-fig5-runs   their run count and core-hours, the run list' \
 	  'make figures            every implemented figure' \
 	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
 	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \

@@ -284,20 +284,20 @@ $(FIGS4_SNAPS): $(FIGS4_D)/snapshot_ab%.tsv: $$(call vm_data_deps,$$@,$$(call fi
 
 # ---- the figures; at SCALE=paper only from data that exists
 fig5_missing = $(if $(filter paper,$(SCALE)),$(filter-out $(wildcard $(1)),$(1)))
-.PHONY: fig5 figS4 fig5-data figS4-data fig5-have-data figS4-have-data
+.PHONY: fig5 figS4 fig5-data figS4-data
 fig5-data: $(fig5_DATA)
 figS4-data: $(figS4_DATA)
 fig5_guard = $(if $(and $(call fig5_missing,$($(1)_DATA)),$(filter-out 1,$(FORCE))),echo '$(1): the \
     paper-scale data is not made yet ($(words $(call fig5_missing,$($(1)_DATA))) files missing; first \
     $(firstword $(call fig5_missing,$($(1)_DATA)))): make -j2 -k fig5-runs; then make $(1)-data \
     (cost: make print-fig5-cost)' >&2; exit 2,true)
-fig5-have-data:
+# the plots by a sub-make, after the guard, so that a missing paper-scale
+# TSV never starts its runs from here
+fig5:
 	@$(call fig5_guard,fig5)
-figS4-have-data:
-	@$(call fig5_guard,figS4)
-fig5: fig5-have-data
 	@$(MAKE) --no-print-directory $(FIG_DIR)/fig5.pdf $(FIG_DIR)/fig5.png
-figS4: figS4-have-data
+figS4:
+	@$(call fig5_guard,figS4)
 	@$(MAKE) --no-print-directory $(FIG_DIR)/figS4.pdf $(FIG_DIR)/figS4.png
 
 FIG5_PLOT_DEPS := $(FIG5_D)/summary.tsv $(FIG5_D)/checks.tsv $(FIG5_D)/curves.tsv $(FIG5_SNAPS) $(FIG5_CENTS) \
