@@ -1,5 +1,4 @@
 #include "mech.h"
-#include "par.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -424,17 +423,23 @@ static void edges_force_stress(int lo, int hi, const int *restrict ecl, const in
 /* Vertices' forces: their edges' contributions in canonical order
  * (ascending edge_key, as mech_update_topology numbers them). */
 static void vertices_force(int lo, int hi, const int *restrict vedge, const double *restrict fe,
-                           double *restrict fx, double *restrict fy)
+                           double *restrict fx, double *restrict fy, double *restrict f2max)
 {
+    double big = 0.0;
     for (int v = lo; v < hi; v++) {
         int o0 = vedge[3 * v], o1 = vedge[3 * v + 1], o2 = vedge[3 * v + 2];
         if (o0 < 0) {  /* a vertex freed by a T2 */
             fx[v] = fy[v] = 0.0;
             continue;
         }
-        fx[v] = fe[2 * o0] + fe[2 * o1] + fe[2 * o2];
-        fy[v] = fe[2 * o0 + 1] + fe[2 * o1 + 1] + fe[2 * o2 + 1];
+        double gx = fe[2 * o0] + fe[2 * o1] + fe[2 * o2];
+        double gy = fe[2 * o0 + 1] + fe[2 * o1 + 1] + fe[2 * o2 + 1];
+        fx[v] = gx;
+        fy[v] = gy;
+        double f2 = gx * gx + gy * gy;
+        if (f2 > big) big = f2;
     }
+    *f2max = big;
 }
 
 /* Cells' elastic stress (Eq. 6) from their edges' tension tensors. */
@@ -480,7 +485,14 @@ void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, do
     PAR_RANGE(nth, w->E, lo, hi, edges_force_stress(lo, hi, ecl, ecr, ex, ey, ei, hm, tp, fe, te));
     if (fx) {
         const int *vedge = w->vedge;
-        PAR_RANGE(nth, m->V, lo, hi, vertices_force(lo, hi, vedge, fe, fx, fy));
+        double *f2part = w->f2part;
+        for (int t = 0; t < nth; t++) f2part[t] = 0.0;  /* a smaller team leaves some unset */
+        PAR_RANGE(nth, m->V, lo, hi,
+                  vertices_force(lo, hi, vedge, fe, fx, fy, f2part + par_thread()));
+        double big = 0.0;
+        for (int t = 0; t < nth; t++)
+            if (f2part[t] > big) big = f2part[t];
+        w->f2max = big;
     }
     if (sxx) {
         const int *nv = m->nv, *sidx = w->sidx;

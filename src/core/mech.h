@@ -32,6 +32,7 @@
 #define VM_MECH_H
 
 #include "mesh.h"
+#include "par.h"
 
 typedef struct {
     double Ka, A0, Kp, P0;
@@ -55,6 +56,8 @@ typedef struct {
     double *tp;             /* [N] Kp (P_J - P0) */
     int *vedge;             /* [3V] 2e + end (end 0: v = eu[e], 1: v = ev[e]); -1: no cell */
     int *ejl;               /* [E] the slot of edge e in cell ecl[e] (where it runs eu -> ev) */
+    double f2max;           /* largest |f|^2 of the forces mech_force_stress last computed */
+    double f2part[PAR_MAX_THREADS];   /* the same per thread */
     int topology_ready;     /* mech_update_topology ran for the current mesh */
     /* scratch of mech_update_topology_local: stamps and lists, no allocation per step */
     unsigned tag, *vst, *est, *cst;   /* [V], [E], [N] */
@@ -91,7 +94,8 @@ int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, 
  * area is not positive (or not finite). */
 int mech_geometry(const mesh_t *m, mech_ws_t *w);
 
-/* Forces on every vertex (if fx, fy are not NULL) and the elastic stress
+/* Forces on every vertex (if fx, fy are not NULL; w->f2max is then the
+ * largest |f|^2 over the vertices) and the elastic stress
  * of every cell (Eq. 6, if sxx, sxy, syy are not NULL), from the geometry
  * in w, in one pass over the edges:
  *   f = -dE/dr - sum_J (alpha Q_J) . dA_J/dr.

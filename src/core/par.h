@@ -4,7 +4,9 @@
  * only the outputs of element i (an edge, a cell or a vertex) from inputs
  * nobody writes in the loop, so the result is bit-identical for every
  * thread count and schedule.  Sums over elements (energies, observables)
- * stay serial, in index order.
+ * stay serial, in index order; a maximum may be taken per thread (into
+ * an array indexed by par_thread) and then over the threads, since it
+ * does not depend on the order.
  *
  * PAR_RANGE(nth, n, lo, hi, call): run `call` once per thread on its
  * contiguous share [lo, hi) of 0..n-1 (lo and hi are declared by the macro;
@@ -19,6 +21,18 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+
+#define PAR_MAX_THREADS 256   /* the threads= key's bound */
+
+/* The calling thread's number in the current team (0 outside one). */
+static inline int par_thread(void)
+{
+#ifdef _OPENMP
+    return omp_get_thread_num();
+#else
+    return 0;
+#endif
+}
 
 /* This thread's share [*lo, *hi) of 0..n-1 in the current team. */
 static inline void par_share(int n, int *lo, int *hi)

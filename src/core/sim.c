@@ -170,11 +170,10 @@ static int t2_pass(sim_t *s, char *err, int errlen)
     /* a vertex moved at most d this step, so a cell's area changed by at
      * most P d + n d^2: the state-k area is a safe filter (small cells
      * can swing with period two, so no looser rule will do) */
-    double d = s->p.dt / s->p.nu * s->fmax * (1.0 + 1e-9) + 1e-15;
+    double d = s->p.dt / s->p.nu * s->fmax * (1.0 + 1e-9) + 1e-15, d2 = d * d;
+    const double *area = s->mw->area, *perim = s->mw->perim, t2_area = s->p.t2_area;
     for (int c = 0; c < m->N; c++) {
-        if (m->nv[c] == 0 ||
-            !(s->mw->area[c] - s->mw->perim[c] * d - m->nv[c] * d * d < s->p.t2_area))
-            continue;
+        if (m->nv[c] == 0 || !(area[c] - perim[c] * d - m->nv[c] * d2 < t2_area)) continue;
         double a, per;
         mesh_cell_area_perimeter(m, c, &a, &per);
         if (!(a < s->p.t2_area)) continue;
@@ -237,7 +236,8 @@ int sim_advance(sim_t *s, char *err, int errlen)
     double h = s->p.dt / s->p.nu, dt = s->p.dt;
     int nth = s->p.threads, V = m->V, N = m->N;
     const double *fx = s->fx, *fy = s->fy;
-    s->fmax = max_force(s);  /* of state k: the T1 and T2 filters need it */
+    /* of state k, found by the force loop: the T1 and T2 filters need it */
+    s->fmax = sqrt(s->mw->f2max);
     PAR_RANGE(nth, V, lo, hi, vertices_move(lo, hi, h, fx, fy, m->box, m->x, m->y));
     double *Qxx = s->Qxx, *Qxy = s->Qxy, qsum = 0.0;
     const double *dQxx = s->dQxx, *dQxy = s->dQxy;
