@@ -53,11 +53,12 @@
 #   $(DATA_DIR)/fig3/summary.tsv holds the numbers the report quotes
 #   (recipes/fig3.awk lists them); paper/src/fig3.md sets them beside the claims.
 #   Outcome at SCALE=paper (paper/report.md): q <= 0.11 below ab = 1, q and s
-#   rise monotonically above; <v> <= 4e-5 and at most 3 T1s in the window for
+#   rise monotonically above; <v> <= 4e-5 and at most 1 T1 in the window for
 #   ab = 1.2-1.8; marginal, bursty flow at 2.0-2.2; sustained flow from 2.4
-#   (<v> ~ 2e-3-1.6e-2, k_T1 ~ 1e-4-2e-3); q and s level off at 3.0.  T2
-#   extrusions: 0 for ab <= 1, 2-8 per run up to 2.4, 18, 74 and 250 (of 1000)
-#   at 2.6, 2.8 and 3.0.
+#   (<v> ~ 1e-3-1.5e-2, k_T1 ~ 7e-5-2e-3); q and s level off at 3.0.  T2
+#   extrusions by t = 4e4 (of 1000): 0 for ab <= 1, 2-7 per run up to 2.4, 91
+#   and 242 at 2.8 and 3.0 (data/fig3/summary.tsv).  All at dt = 0.02, which
+#   is not converged above ab ~ 1.5 (the report's "Time step" section).
 #
 # Time: SCALE=paper 2.5-3 min per run on one core (2e6 steps), 16 runs: about
 #   45 min with make -j1, 27 min with make -j2 (measured); the analysis of
