@@ -186,7 +186,13 @@ int frames_open(const char *path, unsigned need, frames_t **out, char *err, int 
     f->Qxy = malloc(sizeof(double) * (size_t)f->N);
     f->cx = malloc(sizeof(double) * (size_t)f->N);
     f->cy = malloc(sizeof(double) * (size_t)f->N);
-    if (!f->m || !f->Qxx || !f->Qxy || !f->cx || !f->cy) {
+    f->has_vel = traj_has_velocity(f->r);
+    f->vel_saved = f->has_vel;
+    if (f->has_vel) {
+        f->vx = malloc(sizeof(double) * (size_t)f->N);
+        f->vy = malloc(sizeof(double) * (size_t)f->N);
+    }
+    if (!f->m || !f->Qxx || !f->Qxy || !f->cx || !f->cy || (f->has_vel && (!f->vx || !f->vy))) {
         snprintf(err, (size_t)errlen, "out of memory");
         frames_close(f);
         return AN_EFAIL;
@@ -206,7 +212,34 @@ void frames_close(frames_t *f)
     free(f->Qxy);
     free(f->cx);
     free(f->cy);
+    free(f->vx);
+    free(f->vy);
     free(f);
+}
+
+int frames_velocity_source(frames_t *f, int source, char *err, int errlen)
+{
+    if (source == FRAMES_V_SAVED && !f->has_vel) {
+        snprintf(err, (size_t)errlen,
+                 "velocities: saved asked for, but the file has no /frames/velocity (made before "
+                 "trajectory format 1.2); use velocities=frames");
+        return AN_EINPUT;
+    }
+    f->vel_saved = source == FRAMES_V_FRAMES ? 0 : f->has_vel;
+    f->k = -1;  /* the next load reads the velocities (or not) */
+    return AN_OK;
+}
+
+int frames_parse_velocity_source(const char *s, int *source, char *err, int errlen)
+{
+    if (!s || strcmp(s, "auto") == 0) *source = FRAMES_V_AUTO;
+    else if (strcmp(s, "saved") == 0) *source = FRAMES_V_SAVED;
+    else if (strcmp(s, "frames") == 0) *source = FRAMES_V_FRAMES;
+    else {
+        snprintf(err, (size_t)errlen, "velocities: '%s' is not auto, saved or frames", s);
+        return AN_EINPUT;
+    }
+    return AN_OK;
 }
 
 int frames_load(frames_t *f, int k, char *err, int errlen)
@@ -251,6 +284,22 @@ int frames_load(frames_t *f, int k, char *err, int errlen)
         box_wrap(&f->m->box, &f->m->x[v], &f->m->y[v]);
     }
     for (int c = 0; c < f->N; c++) mesh_cell_centroid(f->m, c, &f->cx[c], &f->cy[c]);
+    if (f->vel_saved) {
+        rrc = traj_read_velocity(f->r, k, f->vx, f->vy, e2, sizeof e2);
+        if (rrc != 0) {
+            snprintf(err, (size_t)errlen, "%s", e2);
+            return rrc == TRAJ_EREAD ? AN_EFAIL : AN_EINPUT;
+        }
+        for (int c = 0; c < f->N; c++) {
+            if (f->m->nv[c] == 0) {
+                f->vx[c] = f->vy[c] = NAN;  /* extruded: no velocity, whatever is stored */
+            } else if (!isfinite(f->vx[c]) || !isfinite(f->vy[c])) {
+                snprintf(err, (size_t)errlen, "frame %d: /frames/velocity of cell %d is not finite",
+                         k, c);
+                return AN_EINPUT;
+            }
+        }
+    }
     f->k = k;
     f->t = t;
     f->alive = alive;

@@ -153,7 +153,7 @@ static int mean_speed(frames_t *f, int k0, int k1, const summary_opts_t *o, summ
                       char *err, int errlen)
 {
     int L, rc;
-    if ((rc = vel_lag_frames(f, k0, k1, o->has_tau, o->tau, &L, err, errlen))) return rc;
+    if ((rc = vel_window_lag(f, k0, k1, o->has_tau, o->tau, &L, err, errlen))) return rc;
     int *orig = malloc(sizeof(int) * (size_t)o->n_t0);
     double *v = malloc(sizeof(double) * (size_t)o->n_t0);
     if (!orig || !v) {
@@ -280,6 +280,8 @@ int summary_compute(const char *path, const summary_opts_t *o, summary_row_t *ro
     row->n = 0;
     row->provenance[0] = '\0';
     if ((rc = frames_open(path, FRAMES_NEED_T1, &f, err, errlen))) return rc;
+    if ((rc = frames_velocity_source(f, o->vsource, err, errlen))) goto done;
+    row->vel_saved = f->vel_saved;
     frames_provenance(f, row->provenance, sizeof row->provenance);
     if ((rc = frames_window(f, o->has_from, o->from, o->has_to, o->to, &k0, &k1, err, errlen)))
         goto done;
@@ -338,6 +340,9 @@ void summary_print(FILE *out, const summary_row_t *r)
                  "mean and block standard error; units: lengths sqrt(A0), time nu/(Ka A0), "
                  "stresses Ka A0, energy Ka A0^2, v sqrt(A0) Ka A0/nu, k_T1 per cell per unit "
                  "time\n");
+    fprintf(out, "# velocities: %s\n",
+            r->vel_saved ? "saved (/frames/velocity): v is the instantaneous <|v_J|> (tau = 0)"
+                         : "frame differences: v = <|R_J(t0 + tau) - R_J(t0)|> / tau");
     for (int i = 0; i < r->n; i++) fprintf(out, "%s%c", r->name[i], i + 1 < r->n ? '\t' : '\n');
     for (int i = 0; i < r->n; i++) fprintf(out, "%.10g%c", r->value[i], i + 1 < r->n ? '\t' : '\n');
 }

@@ -15,7 +15,9 @@
  *                             extruded (T2) during the window
  *   v v_se tau n_t0           <v> (velocity.h) with lag tau (default one
  *                             frame interval) over n_t0 evenly spaced
- *                             origins, v_se the standard error over them
+ *                             origins, v_se the standard error over them;
+ *                             with saved velocities (vsource, frames.h)
+ *                             the instantaneous speed, and tau = 0
  *   N_T1 k_T1 k_T1_se N       T1s in the window (/frames/t1_count), the rate
  *                             k_T1 = N_T1 / ((to - from) N) (t1rate.h), N the
  *                             mean live cells over the window's frames;
@@ -55,6 +57,7 @@ typedef struct {
     int cv;                   /* 1: <C_v> */
     int cv_every;             /* every n-th frame for C_v (1) */
     double dr, Rlo, Rhi, vmin;   /* C_v bins (1) and range (2, 4), speed floor (5e-4) */
+    int vsource;              /* where velocities come from: FRAMES_V_AUTO (default), ... */
 } summary_opts_t;
 
 /* The defaults above. */
@@ -65,6 +68,7 @@ typedef struct {
     const char *name[SUMMARY_MAXCOL];
     double value[SUMMARY_MAXCOL];
     char provenance[512];     /* the input's origin (frames_provenance) */
+    int vel_saved;            /* v, Cv from /frames/velocity (1) or frame differences (0) */
 } summary_row_t;
 
 /* The summary of the trajectory at path.  AN_OK, or AN_EINPUT (bad file or

@@ -85,10 +85,20 @@ int vel_lag_frames(const frames_t *f, int k0, int k1, int has_tau, double tau, i
     return AN_OK;
 }
 
+int vel_window_lag(const frames_t *f, int k0, int k1, int has_tau, double tau, int *L,
+                   char *err, int errlen)
+{
+    if (f->vel_saved) {
+        *L = 0;
+        return AN_OK;
+    }
+    return vel_lag_frames(f, k0, k1, has_tau, tau, L, err, errlen);
+}
+
 int vel_origins(int k0, int k1, int L, int n_t0, int *o)
 {
     int avail = k1 - L - k0 + 1;
-    if (L < 1 || avail < 1 || n_t0 < 1) return 0;
+    if (L < 0 || avail < 1 || n_t0 < 1) return 0;
     if (avail <= n_t0) {
         for (int i = 0; i < avail; i++) o[i] = k0 + i;
         return avail;
@@ -114,6 +124,27 @@ int vel_mean_speed_cells(frames_t *f, int n, const int *o, int L, double *v, int
     int N = f->N, rc = AN_OK;
     *tau_mean = NAN;
     if (n < 1) return AN_OK;
+    if (L == 0) {  /* saved velocities: the instantaneous speed at each origin */
+        if (!f->vel_saved) {
+            snprintf(err, (size_t)errlen, "tau: a lag of 0 needs saved velocities");
+            return AN_EINPUT;
+        }
+        for (int i = 0; i < n; i++) {
+            if ((rc = frames_load(f, o[i], err, errlen))) return rc;
+            double sum = 0.0;
+            int used = 0;
+            for (int c = 0; c < N; c++) {
+                double s = sqrt(f->vx[c] * f->vx[c] + f->vy[c] * f->vy[c]);
+                if (isnan(s)) continue;  /* extruded */
+                sum += s;
+                used++;
+            }
+            v[i] = used ? sum / used : NAN;
+            if (cells) cells[i] = used;
+        }
+        *tau_mean = 0.0;
+        return AN_OK;
+    }
     int slots = n < L + 1 ? n : L + 1;
     /* unwrapped positions now (ux, uy), the previous wrapped centroids, and
      * one snapshot of (ux, uy) per active origin: origin i in slot i % slots
@@ -259,6 +290,21 @@ static void swap_ab(vel_ws_t *w)
 int vel_frame(vel_ws_t *w, frames_t *f, int k, char *err, int errlen)
 {
     int rc;
+    if (f->vel_saved) {  /* the file's own dR_J/dt at frame k */
+        if ((rc = frames_load(f, k, err, errlen))) return rc;
+        keep(w, f, 0);
+        size_t n = sizeof(double) * (size_t)w->N;
+        memcpy(w->vx, f->vx, n);
+        memcpy(w->vy, f->vy, n);
+        w->kb = -1;
+        w->cx = w->cxa;
+        w->cy = w->cya;
+        w->Qxx = w->Qxxa;
+        w->Qxy = w->Qxya;
+        w->box = w->boxa;
+        w->t = w->ta;
+        return AN_OK;
+    }
     if (f->F < 2) {
         snprintf(err, (size_t)errlen, "/frames: velocities need at least two frames (file has %d)",
                  f->F);

@@ -1,5 +1,21 @@
 /* velocity.h - cell velocities and the mean cell speed <v>.
  *
+ * Two sources (frames.h, frames_velocity_source): a file of format >= 1.2
+ * saves each cell's instantaneous centroid velocity dR_J/dt at every frame
+ * (/frames/velocity, cellvel.h); by default (velocities=auto in vmanalyze)
+ * every velocity below is then that saved one, exactly, and <v> is the
+ * instantaneous speed.  A file without them (older formats, foreign
+ * files), or FRAMES_V_FRAMES, uses the frame differences described next,
+ * which are dR/dt only when frames are close in time.
+ *
+ * Rule with saved velocities (f->vel_saved):
+ *   v_J(t_k) = the saved velocity of frame k (any number of frames, one
+ *              included; an extruded cell has none);
+ *   <v> = < |v_J(t0)| > over cells J and origins t0: lag L = 0
+ *         (vel_window_lag), tau ignored, tau_mean reported as 0; the
+ *         origins are n_t0 frames evenly spaced over the whole window.
+ *
+ * Frame differences (f->vel_saved = 0):
  * Positions are the cell centroids R_J (frames.h).  A displacement between
  * two frames a (earlier) and b (later) is the minimum image, in the box of
  * frame b, of R_J(b) - R_J(a) (geom.h).  This is the true displacement
@@ -56,13 +72,20 @@ int vel_unwrap(frames_t *f, int k0, int k1, double *ux, double *uy, char *err, i
 int vel_mean_speed(frames_t *f, int n, const int *o, int L, double *v, double *tau_mean,
                    char *err, int errlen);
 /* The same, and cells[i] (if not NULL) the number of cells in the mean
- * v[i] (alive at o_i and o_i + L); v[i] is NaN when there are none. */
+ * v[i] (alive at o_i and o_i + L); v[i] is NaN when there are none.
+ * L = 0 (saved velocities only, AN_EINPUT otherwise): v[i] = <|v_J(o_i)|>
+ * over the live cells, *tau_mean = 0. */
 int vel_mean_speed_cells(frames_t *f, int n, const int *o, int L, double *v, int *cells,
                          double *tau_mean, char *err, int errlen);
 
 /* The n_t0 origins of the window k0..k1 for lag L (see above) into o
- * [n_t0]; returns how many there are (0 when L > k1 - k0). */
+ * [n_t0]; returns how many there are (0 when L > k1 - k0).  L = 0 (saved
+ * velocities) spreads them over the whole window. */
 int vel_origins(int k0, int k1, int L, int n_t0, int *o);
+/* The lag of <v>: 0 with saved velocities (instantaneous speed; tau is not
+ * used), else vel_lag_frames. */
+int vel_window_lag(const frames_t *f, int k0, int k1, int has_tau, double tau, int *L,
+                   char *err, int errlen);
 
 /* The lag L in frames for a lag tau over the window k0..k1 (its mean frame
  * interval); has_tau = 0 means one frame interval.  AN_EINPUT naming "tau"
@@ -90,8 +113,9 @@ vel_ws_t *vel_ws_alloc(int N);
 void vel_ws_free(vel_ws_t *w);
 
 /* Fill w->cx, cy, Qxx, Qxy, box, t with frame k and w->vx, vy with its
- * velocities.  Needs at least two frames in the file (AN_EINPUT
- * otherwise).  The frame left loaded in f is unspecified. */
+ * velocities: the saved ones when f->vel_saved, else the frame
+ * differences above, which need at least two frames in the file
+ * (AN_EINPUT otherwise).  The frame left loaded in f is unspecified. */
 int vel_frame(vel_ws_t *w, frames_t *f, int k, char *err, int errlen);
 
 #endif

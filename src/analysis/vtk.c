@@ -226,7 +226,7 @@ int vtk_export(frames_t *f, const char *path, const char *dir, int k0, int k1, i
         mp = (mech_params_t){1.0, 1.0, 0.1, 0.0};
         alpha = 0.0;
     }
-    int vel = f->F >= 2;
+    int vel = f->vel_saved || f->F >= 2;
     int total = (k1 - k0) / every + 1, done = 0, rc = AN_OK;
     buf_t b;
     memset(&b, 0, sizeof b);

@@ -14,6 +14,7 @@ struct traj_writer {
     int N, V;
     hsize_t nframes, nrows;
     hid_t d_time, d_box, d_vert, d_cells, d_Q, d_t1;
+    hid_t d_vel;             /* /frames/velocity, or -1: a file without velocities */
     int nseries;
     hid_t d_series[MAX_SERIES];
     int *cellbuf;
@@ -23,6 +24,7 @@ struct traj_writer {
 struct traj_reader {
     hid_t file;
     int F, N, V, K;
+    int has_vel;             /* /frames/velocity exists (format 1.2) */
     int *cellbuf;
     double *vbuf, *qbuf;
 };
@@ -141,6 +143,11 @@ static const traj_meta_t frames_meta[] = {
      2, {"Qxx", "Qxy"}},
     {"t1_count", "1 (count)", "frame", "T1 transitions since t = 0 (cumulative over restarts)",
      0, {NULL}},
+    {"velocity", TRAJ_UNIT_LENGTH " Ka A0/nu", "frame, cell, column",
+     "velocity of each cell's area centroid at the frame's state, dR_J/dt = sum_i "
+     "(dR_J/dr_i) f_i/nu (overdamped vertex velocities f_i/nu, differentiated exactly, no "
+     "finite difference); NaN for an extruded cell",
+     2, {"vx", "vy"}},
 };
 #define TRAJ_PADDING_RULE                                                                      \
     "each row lists its vertices first and is padded with -1 to the width K of the dataset "   \
@@ -224,6 +231,7 @@ traj_writer_t *traj_create(const char *path, const params_t *p, const traj_prove
     if (!w) goto oom;
     w->N = N;
     w->V = V;
+    w->d_vel = -1;
     w->cellbuf = malloc(sizeof(int) * (size_t)N * MESH_KMAX);
     w->vbuf = malloc(sizeof(double) * 2 * (size_t)V);
     w->qbuf = malloc(sizeof(double) * 2 * (size_t)N);
@@ -311,9 +319,42 @@ oom:
     return writer_oom(w, err, errlen);
 }
 
+int traj_enable_velocity(traj_writer_t *w, char *err, int errlen)
+{
+    if (w->d_vel >= 0) return 0;
+    if (w->nframes > 0) {
+        snprintf(err, (size_t)errlen, "velocities must be enabled before the first frame");
+        return -1;
+    }
+    hid_t gf = H5Gopen2(w->file, "/frames", H5P_DEFAULT);
+    w->d_vel = gf < 0 ? -1 : make_ext(gf, "velocity", H5T_IEEE_F64LE, 3, (hsize_t)w->N, 2, 1);
+    if (gf >= 0) H5Gclose(gf);
+    if (w->d_vel < 0 ||
+        write_meta(w->d_vel, frames_meta, (int)(sizeof frames_meta / sizeof frames_meta[0]),
+                   "velocity") != 0) {
+        snprintf(err, (size_t)errlen, "cannot create /frames/velocity");
+        return -1;
+    }
+    return 0;
+}
+
+int traj_writer_has_velocity(const traj_writer_t *w) { return w->d_vel >= 0; }
+
 int traj_write_frame(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
                      double time, long long t1_count, char *err, int errlen)
 {
+    return traj_write_frame_v(w, m, Qxx, Qxy, NULL, NULL, time, t1_count, err, errlen);
+}
+
+int traj_write_frame_v(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
+                       const double *vx, const double *vy, double time, long long t1_count,
+                       char *err, int errlen)
+{
+    if (w->d_vel >= 0 && (!vx || !vy)) {
+        snprintf(err, (size_t)errlen, "frame %llu: the file holds velocities but none were given",
+                 (unsigned long long)w->nframes);
+        return -1;
+    }
     for (int v = 0; v < w->V; v++) {
         w->vbuf[2 * v] = m->x[v];
         w->vbuf[2 * v + 1] = m->y[v];
@@ -332,6 +373,14 @@ int traj_write_frame(traj_writer_t *w, const mesh_t *m, const double *Qxx, const
     e |= append(w->d_cells, H5T_NATIVE_INT, 3, n, (hsize_t)w->N, MESH_KMAX, w->cellbuf);
     e |= append(w->d_Q, H5T_NATIVE_DOUBLE, 3, n, (hsize_t)w->N, 2, w->qbuf);
     e |= append(w->d_t1, H5T_NATIVE_LLONG, 1, n, 0, 0, &t1_count);
+    if (w->d_vel >= 0) {
+        /* the Q buffer is free again: interleave vx, vy in it */
+        for (int c = 0; c < w->N; c++) {
+            w->qbuf[2 * c] = vx[c];
+            w->qbuf[2 * c + 1] = vy[c];
+        }
+        e |= append(w->d_vel, H5T_NATIVE_DOUBLE, 3, n, (hsize_t)w->N, 2, w->qbuf);
+    }
     if (e) {
         snprintf(err, (size_t)errlen, "cannot write frame %llu (disk full?)",
                  (unsigned long long)n);
@@ -359,6 +408,7 @@ int traj_close(traj_writer_t *w, char *err, int errlen)
     hid_t ds[6] = {w->d_time, w->d_box, w->d_vert, w->d_cells, w->d_Q, w->d_t1};
     for (int i = 0; i < 6; i++)
         if (ds[i] > 0) e |= H5Dclose(ds[i]);
+    if (w->d_vel > 0) e |= H5Dclose(w->d_vel);
     for (int i = 0; i < w->nseries; i++)
         if (w->d_series[i] > 0) e |= H5Dclose(w->d_series[i]);
     if (w->file > 0) e |= H5Fclose(w->file);
@@ -444,6 +494,18 @@ traj_reader_t *traj_open(const char *path, char *err, int errlen)
                  path);
         traj_reader_close(r);
         return NULL;
+    }
+    /* the velocities are optional (format 1.2), and cover every frame and cell */
+    if (H5Lexists(r->file, "/frames/velocity", H5P_DEFAULT) > 0) {
+        hsize_t dvel[3];
+        if (dims_of(r->file, "/frames/velocity", dvel, 3) != 3 || dvel[0] != dt[0] ||
+            dvel[1] != dc[1] || dvel[2] != 2) {
+            snprintf(err, (size_t)errlen,
+                     "%s: /frames/velocity is not of shape [frames, cells, 2]", path);
+            traj_reader_close(r);
+            return NULL;
+        }
+        r->has_vel = 1;
     }
     double fmt = 0;
     if (traj_attr_double(r, "format", &fmt) == 0 && fmt > TRAJ_FORMAT) {
@@ -653,6 +715,31 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
     return 0;
 }
 
+int traj_has_velocity(const traj_reader_t *r) { return r->has_vel; }
+
+int traj_read_velocity(traj_reader_t *r, int k, double *vx, double *vy, char *err, int errlen)
+{
+    if (k < 0) k += r->F;
+    if (!r->has_vel) {
+        snprintf(err, (size_t)errlen, "the file holds no /frames/velocity");
+        return TRAJ_EBADFRAME;
+    }
+    if (k < 0 || k >= r->F) {
+        snprintf(err, (size_t)errlen, "frame %d does not exist (file has %d)", k, r->F);
+        return TRAJ_EBADFRAME;
+    }
+    if (read_rec(r->file, "/frames/velocity", H5T_NATIVE_DOUBLE, 3, (hsize_t)k, (hsize_t)r->N, 2,
+                 r->qbuf) < 0) {
+        snprintf(err, (size_t)errlen, "cannot read frame %d of /frames/velocity", k);
+        return TRAJ_EREAD;
+    }
+    for (int c = 0; c < r->N; c++) {
+        vx[c] = r->qbuf[2 * c];
+        vy[c] = r->qbuf[2 * c + 1];
+    }
+    return 0;
+}
+
 int traj_read_times(traj_reader_t *r, double *times, char *err, int errlen)
 {
     hid_t d = H5Dopen2(r->file, "/frames/time", H5P_DEFAULT);
@@ -786,7 +873,7 @@ traj_writer_t *traj_reopen(const char *path, int N, int V, int nseries,
     if (!w) goto oom;
     w->N = N;
     w->V = V;
-    w->file = w->d_time = w->d_box = w->d_vert = w->d_cells = w->d_Q = w->d_t1 = -1;
+    w->file = w->d_time = w->d_box = w->d_vert = w->d_cells = w->d_Q = w->d_t1 = w->d_vel = -1;
     w->cellbuf = malloc(sizeof(int) * (size_t)N * MESH_KMAX);
     w->vbuf = malloc(sizeof(double) * 2 * (size_t)V);
     w->qbuf = malloc(sizeof(double) * 2 * (size_t)N);
@@ -806,6 +893,12 @@ traj_writer_t *traj_reopen(const char *path, int N, int V, int nseries,
         bad = w->d_time < 0 || w->d_box < 0 || w->d_vert < 0 || w->d_cells < 0 || w->d_Q < 0 ||
               w->d_t1 < 0;
         for (int i = 1; i < 6; i++) bad |= n[i] != n[0];
+        /* a file made without velocities is continued without them */
+        if (!bad && H5Lexists(w->file, "/frames/velocity", H5P_DEFAULT) > 0) {
+            hsize_t nv = 0;
+            w->d_vel = open_ext(w->file, "/frames/velocity", 3, (hsize_t)N, 2, &nv);
+            bad = w->d_vel < 0 || nv != n[0];
+        }
         for (int i = 0; i < nseries && !bad; i++) {
             char name[128];
             hsize_t r;

@@ -12,6 +12,10 @@
  *                                          reader takes any K
  *   /frames/Q              float64 [F,N,2] Qxx, Qxy
  *   /frames/t1_count       int64   [F]     T1 transitions since t = 0
+ *   /frames/velocity       float64 [F,N,2] vx, vy of each cell's centroid at
+ *                                          the frame's state (cellvel.h);
+ *                                          optional (format 1.2; vmsim
+ *                                          writes it), NaN for an extruded cell
  *   /series/<name>         float64 [S]     one dataset per column
  *
  * Every dataset carries string attributes units, dimensions, description
@@ -23,7 +27,10 @@
  * Versions: format is the major version; a reader refuses a file of a
  * newer major version (a change readers cannot ignore), and reads every
  * minor version of its own (minor versions only add).  1.0 had no dataset
- * attributes and fixed-length ASCII strings; both are read. */
+ * attributes and fixed-length ASCII strings; both are read.  1.2 added
+ * /frames/velocity; files without it are read, and readers say so
+ * (traj_has_velocity) so that the analysis falls back to frame
+ * differences. */
 #ifndef VM_TRAJIO_H
 #define VM_TRAJIO_H
 
@@ -31,7 +38,7 @@
 #include "params.h"
 
 #define TRAJ_FORMAT 1        /* major */
-#define TRAJ_FORMAT_MINOR 1  /* 1: dataset attributes, UTF-8 strings */
+#define TRAJ_FORMAT_MINOR 2  /* 1: dataset attributes, UTF-8 strings; 2: /frames/velocity */
 
 typedef struct traj_writer traj_writer_t;
 typedef struct traj_reader traj_reader_t;
@@ -49,6 +56,17 @@ traj_writer_t *traj_create(const char *path, const params_t *p, const traj_prove
                            char *err, int errlen);
 int traj_write_frame(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
                      double time, long long t1_count, char *err, int errlen);
+/* Velocities: traj_enable_velocity (before the first frame) adds
+ * /frames/velocity; every frame is then written by traj_write_frame_v with
+ * the cells' velocities vx, vy [N] (traj_write_frame, which gives none,
+ * fails on such a file).  A writer without the dataset (not enabled, or a
+ * file continued by traj_reopen that has none) ignores vx, vy, so a file
+ * never holds velocities for only some of its frames. */
+int traj_enable_velocity(traj_writer_t *w, char *err, int errlen);
+int traj_writer_has_velocity(const traj_writer_t *w);
+int traj_write_frame_v(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
+                       const double *vx, const double *vy, double time, long long t1_count,
+                       char *err, int errlen);
 int traj_write_series(traj_writer_t *w, const double *row, char *err, int errlen);
 /* Flush and close; returns 0 or -1 with err.  w is freed either way. */
 int traj_close(traj_writer_t *w, char *err, int errlen);
@@ -77,6 +95,12 @@ int traj_nvertices(const traj_reader_t *r);
 enum { TRAJ_EREAD = -1, TRAJ_EBADFRAME = -2 };
 int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy,
                     double *time, long long *t1_count, char *err, int errlen);
+/* 1 when the file has /frames/velocity (checked by traj_open to be
+ * [F, N, 2]); traj_read_velocity reads frame k's (negative: from the end)
+ * into vx, vy [N] (NaN for extruded cells).  0, TRAJ_EREAD, or
+ * TRAJ_EBADFRAME (no such frame, or no velocities). */
+int traj_has_velocity(const traj_reader_t *r);
+int traj_read_velocity(traj_reader_t *r, int k, double *vx, double *vy, char *err, int errlen);
 /* All frame times [nframes] (caller's buffer). */
 int traj_read_times(traj_reader_t *r, double *times, char *err, int errlen);
 /* A root attribute: numeric (0 on success) or string; -1 when absent, of
@@ -91,7 +115,7 @@ int traj_read_series(traj_reader_t *r, const char *name, double *buf, char *err,
 
 /* Continuing a file (checkpoints, vmsim.c).  traj_reopen opens a file
  * made by traj_create and closed cleanly, for appending frames and series
- * rows after the ones it holds; NULL with err when its layout is not that
+ * rows after the ones it holds (with velocities when it has them); NULL with err when its layout is not that
  * of traj_create with these sizes and series.  traj_nframes_written and
  * traj_nrows_written count what the file holds. */
 traj_writer_t *traj_reopen(const char *path, int N, int V, int nseries,

@@ -163,6 +163,23 @@ static void progress(const char *what, int done, int total)
             el / done * (total - done));
 }
 
+/* velocities=auto|saved|frames (frames.h) applied to an opened file. */
+static int velocity_source(const args_t *a, frames_t *f, char *err, int errlen)
+{
+    int s, rc;
+    if ((rc = frames_parse_velocity_source(raw(a, "velocities"), &s, err, errlen))) return rc;
+    return frames_velocity_source(f, s, err, errlen);
+}
+
+/* What the velocities of f are, for a comment line. */
+static const char *velocity_note(const frames_t *f)
+{
+    return f->vel_saved ? "saved velocities (/frames/velocity: the instantaneous dR_J/dt of each "
+                          "cell's centroid at the frame)"
+                        : "frame differences (the file has no /frames/velocity, or "
+                          "velocities=frames)";
+}
+
 /* Open the file and find the window's frames. */
 static int open_window(const args_t *a, unsigned need, frames_t **f, int *k0, int *k1, char *err,
                        int errlen)
@@ -295,15 +312,9 @@ static const key_t_ velocity_keys[] = {
     {"tau", "one frame interval", "lag tau; must be a whole number of frame intervals"},
     {"n_t0", "10", "number of evenly spaced origins t0 in [from, to - tau]"},
     {"series", "0", "1: <v> over cells for every origin frame instead of the window mean"},
+    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
     {NULL, NULL, NULL},
 };
-
-/* Lag in frames for tau over the window's mean frame interval. */
-static int lag_frames(const frames_t *f, int k0, int k1, int has_tau, double tau, int *L,
-                      char *err, int errlen)
-{
-    return vel_lag_frames(f, k0, k1, has_tau, tau, L, err, errlen);
-}
 
 static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
 {
@@ -321,7 +332,9 @@ static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
     if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
     double *v = NULL;
     int *o = NULL, *nc = NULL;
-    if ((rc = lag_frames(f, k0, k1, htau, tau, &L, err, errlen))) goto done;
+    if ((rc = velocity_source(a, f, err, errlen)) ||
+        (rc = vel_window_lag(f, k0, k1, htau, tau, &L, err, errlen)))
+        goto done;
     int nmax = series ? k1 - k0 + 1 : n_t0;
     o = malloc(sizeof(int) * (size_t)nmax);
     v = malloc(sizeof(double) * (size_t)nmax);
@@ -338,10 +351,16 @@ static int run_velocity(const args_t *a, FILE *out, char *err, int errlen)
     for (int i = 0; i < n; i++) ncm += nc[i];
     ncm /= n;
     print_command(a, f, out);
-    fprintf(out, "# <v> = <|R_J(t0 + tau) - R_J(t0)| / tau> over cells J (and origins t0), R_J "
-                 "the unwrapped centroid; lengths in sqrt(A0), time in nu/(Ka A0)\n");
-    fprintf(out, "# cells: only those alive at both t0 and t0 + tau (N: their number, mean over "
-                 "the origins)\n");
+    fprintf(out, "# velocities: %s\n", velocity_note(f));
+    if (f->vel_saved)
+        fprintf(out, "# <v> = <|v_J(t0)|> over live cells J (and origins t0), the instantaneous "
+                     "speed (tau = 0: no lag); lengths in sqrt(A0), time in nu/(Ka A0)\n");
+    else {
+        fprintf(out, "# <v> = <|R_J(t0 + tau) - R_J(t0)| / tau> over cells J (and origins t0), "
+                     "R_J the unwrapped centroid; lengths in sqrt(A0), time in nu/(Ka A0)\n");
+        fprintf(out, "# cells: only those alive at both t0 and t0 + tau (N: their number, mean "
+                     "over the origins)\n");
+    }
     if (series) {
         fprintf(out, "t0\ttau\tv\tN\n");
         for (int i = 0; i < n; i++) {
@@ -468,6 +487,7 @@ static const key_t_ corr_keys[] = {
     {"vmin", "5e-4", "<C_v> is set to 0 when <v> is below this"},
     {"summary", "0", "1: one row (<v>, <C_v>, l_v, l_Q) instead of the table C(R)"},
     {"threads", "1", "threads for the pair sums (0: every core); output identical for any"},
+    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
     {NULL, NULL, NULL},
 };
 
@@ -490,7 +510,8 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
     corr_ws_t *cw = NULL;
     double *cv = NULL, *cq = NULL, *np = NULL, *sv = NULL, *sq = NULL, *sp = NULL;
     int *nv = NULL, *nq = NULL;
-    if ((rc = frames_load(f, k0, err, errlen))) goto done;
+    if ((rc = velocity_source(a, f, err, errlen)) || (rc = frames_load(f, k0, err, errlen)))
+        goto done;
     double half = 0.5 * fmin(f->m->box.Lx, f->m->box.Ly);
     if (!hrmax) rmax = floor(half / dr + 1e-9) * dr;
     if (!(rmax >= dr) || rmax > half * (1 + 1e-12)) {
@@ -571,9 +592,9 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
     double lv = corr_first_zero(cv, nb, dr), lq = corr_first_zero(cq, nb, dr);
     print_command(a, f, out);
     fprintf(out, "# C(R) over pairs with R - dR < r <= R (minimum-image centroid distance), the "
-                 "per-frame C averaged over %d frames; v_J from consecutive frames; lengths in "
-                 "sqrt(A0)\n",
+                 "per-frame C averaged over %d frames; lengths in sqrt(A0)\n",
             nframes);
+    fprintf(out, "# velocities: %s\n", velocity_note(f));
     if (summary) {
         fprintf(out, "# v: <|v_J|> over cells and frames; Cv_mean: <C_v> over R in [%g, %g] (0 "
                      "when v < %g); l_v, l_Q: first zero crossings (NaN: none up to rmax)\n",
@@ -733,6 +754,7 @@ static const key_t_ field_keys[] = {
     {"ny", "25", "grid points along y"},
     {"lw", "0.8", "Gaussian kernel width"},
     {"rcut", "3 lw", "kernel cutoff radius"},
+    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
     {NULL, NULL, NULL},
 };
 
@@ -749,7 +771,8 @@ static int run_field(const args_t *a, FILE *out, char *err, int errlen)
     vel_ws_t *vw = NULL;
     size_t ng = (size_t)p.nx * p.ny;
     double *gq = malloc(sizeof(double) * 4 * ng);
-    if ((rc = frames_index(f, K, &k, err, errlen))) goto done;
+    if ((rc = frames_index(f, K, &k, err, errlen)) || (rc = velocity_source(a, f, err, errlen)))
+        goto done;
     vw = vel_ws_alloc(f->N);
     if (!vw || !gq) {
         snprintf(err, (size_t)errlen, "out of memory");
@@ -759,7 +782,7 @@ static int run_field(const args_t *a, FILE *out, char *err, int errlen)
     const double *cx, *cy, *Qxx, *Qxy;
     box_t box;
     double t;
-    int have_v = f->F >= 2;
+    int have_v = f->vel_saved || f->F >= 2;
     if (have_v) {
         if ((rc = vel_frame(vw, f, k, err, errlen))) goto done;
         cx = vw->cx, cy = vw->cy, Qxx = vw->Qxx, Qxy = vw->Qxy, box = vw->box, t = vw->t;
@@ -776,9 +799,10 @@ static int run_field(const args_t *a, FILE *out, char *err, int errlen)
     }
     print_command(a, f, out);
     fprintf(out, "# frame %d, t = %.10g; Gaussian coarse-graining (lw %g, rcut %g) on a %d x %d "
-                 "grid; q = sqrt(Tr Q^2), theta = director angle (rad); v from consecutive "
-                 "frames (NaN with one frame); a blank line ends each grid row\n",
+                 "grid; q = sqrt(Tr Q^2), theta = director angle (rad); a blank line ends each "
+                 "grid row\n",
             k, t, p.kernel.lw, p.kernel.rcut, p.nx, p.ny);
+    fprintf(out, "# velocities: %s\n", have_v ? velocity_note(f) : "none (one frame)");
     fprintf(out, "x\ty\tQxx\tQxy\tq\ttheta\tvx\tvy\n");
     for (int j = 0; j < p.ny; j++) {
         for (int i = 0; i < p.nx; i++) {
@@ -808,6 +832,7 @@ static const key_t_ snapshot_keys[] = {
     {"frame", "-1", "frame K (negative: from the end)"},
     {"cols", "", "extra per-cell columns, comma-separated (see below)"},
     {"centroids", "0", "1: one row per cell at its centroid instead of polygons"},
+    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
     {NULL, NULL, NULL},
 };
 
@@ -866,7 +891,8 @@ static int run_snapshot(const args_t *a, FILE *out, char *err, int errlen)
     obs_ws_t *ow = NULL;
     mech_params_t mp = {1.0, 1.0, 0.1, 0.0};
     double alpha = 0.0;
-    if ((rc = frames_index(f, K, &k, err, errlen))) goto done;
+    if ((rc = frames_index(f, K, &k, err, errlen)) || (rc = velocity_source(a, f, err, errlen)))
+        goto done;
     if (frames_params(f, &mp, &alpha, err, errlen) != AN_OK) {
         if (need_p) {
             rc = AN_EINPUT;
@@ -1134,6 +1160,7 @@ static const key_t_ vtk_keys[] = {
     {"to", "last frame", "end of the time window"},
     {"frame", "(window)", "one frame K instead of a window (negative: from the end)"},
     {"every", "1", "write every n-th frame of the window"},
+    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
     {NULL, NULL, NULL},
 };
 
@@ -1150,6 +1177,10 @@ static int run_vtk(const args_t *a, FILE *out, char *err, int errlen)
     }
     if ((rc = get_int(a, "every", 1, 1, 2147483647, &every, err, errlen))) return rc;
     if ((rc = frames_or_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
+    if ((rc = velocity_source(a, f, err, errlen))) {
+        frames_close(f);
+        return rc;
+    }
     print_command(a, f, out);
     progress("vtk", 0, (k1 - k0) / every + 1);
     rc = vtk_export(f, a->file, dir, k0, k1, every, out, vtk_progress, err, errlen);
@@ -1172,6 +1203,7 @@ static const key_t_ summary_keys[] = {
     {"Rlo", "2", "C_v range, lower end"},
     {"Rhi", "4", "C_v range, upper end"},
     {"vmin", "5e-4", "Cv is 0 when <v> is below this"},
+    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
     {NULL, NULL, NULL},
 };
 
@@ -1190,7 +1222,8 @@ static int run_summary(const args_t *a, FILE *out, char *err, int errlen)
         (rc = get_positive(a, "dr", 1.0, &o.dr, err, errlen)) ||
         (rc = get_double(a, "Rlo", 2.0, NULL, &o.Rlo, err, errlen)) ||
         (rc = get_double(a, "Rhi", 4.0, NULL, &o.Rhi, err, errlen)) ||
-        (rc = get_double(a, "vmin", 5e-4, NULL, &o.vmin, err, errlen)))
+        (rc = get_double(a, "vmin", 5e-4, NULL, &o.vmin, err, errlen)) ||
+        (rc = frames_parse_velocity_source(raw(a, "velocities"), &o.vsource, err, errlen)))
         return rc;
     if (o.has_tau && !(o.tau > 0)) {
         snprintf(err, (size_t)errlen, "tau: must be positive");
@@ -1230,7 +1263,12 @@ static const cmd_t commands[] = {
      "counts nowhere, as in vmsim's /series.",
      run_obs},
     {"velocity", "mean cell speed <v> over cells and origins t0 (unwrapped centroids)",
-     velocity_keys, "from to tau n_t0 N v v_se   (series=1: t0 tau v)",
+     velocity_keys, "from to tau n_t0 N v v_se   (series=1: t0 tau v N)",
+     "Velocities (velocities=auto): a file that saves them (/frames/velocity, format\n"
+     "1.2, every vmsim run since) gives <v> = <|v_J(t0)|>, the instantaneous speed of\n"
+     "the cells' centroids at n_t0 frames spread over the window (series=1: every\n"
+     "frame), tau unused and printed as 0.  Otherwise (an older file, or\n"
+     "velocities=frames) <v> = <|R_J(t0 + tau) - R_J(t0)|> / tau, the paper's form:\n"
      "R_J are cell centroids unwrapped by adding the minimum-image displacements\n"
      "between consecutive frames (the Lees-Edwards shift included), which is right\n"
      "only if no cell moves half a box between two frames.  A change of strain\n"
@@ -1254,9 +1292,12 @@ static const cmd_t commands[] = {
      "R C_v C_Q pairs   (then '# v = ..; Cv_mean ..; l_v ..; l_Q ..')\n"
      "  summary=1: from to frames v Cv_mean l_v l_Q",
      "Bins (R - dR, R], labelled R, of minimum-image centroid distances, distinct\n"
-     "pairs.  v_J(t_k) = [R_J(t_k+1) - R_J(t_k)] / (t_k+1 - t_k), minimum image, from\n"
-     "the next frame of the file (the previous one for its last frame): frames must\n"
-     "be close enough that no cell moves half a box between them.  Each frame's C(R)\n"
+     "pairs.  v_J(t_k): the velocity the file saves for frame k (/frames/velocity,\n"
+     "dR_J/dt at that state; velocities=auto uses it when present), else (an older\n"
+     "file, or velocities=frames) [R_J(t_k+1) - R_J(t_k)] / (t_k+1 - t_k), minimum\n"
+     "image, from the next frame of the file (the previous one for its last frame):\n"
+     "frames must then be close enough that no cell moves half a box between them;\n"
+     "a '# velocities:' line says which was used.  Each frame's C(R)\n"
      "is normalised by that frame's <v.v> (<Q:Q>), then averaged over the frames.\n"
      "Cv_mean is the mean of C_v over the bins labelled Rlo..Rhi (2, 3, 4), 0 when\n"
      "v < vmin; l_v is the first zero crossing of C_v, linear interpolation from\n"
@@ -1290,7 +1331,8 @@ static const cmd_t commands[] = {
      run_defects},
     {"field", "coarse-grained Q and velocity on the grid (for sticks and arrows)", field_keys,
      "x y Qxx Qxy q theta vx vy   (a blank line after each grid row)",
-     "Grid and kernel as for defects; velocities as for corr (NaN with one frame).\n"
+     "Grid and kernel as for defects; velocities as for corr: the saved dR_J/dt when\n"
+     "the file has them (velocities=auto), else frame differences (NaN with one frame).\n"
      "Sticks: plot with vectors from (x, y) -+ l (cos theta, sin theta)/2.\n"
      "T2 extrusions: only live cells are coarse-grained; for v, only the cells\n"
      "alive in both frames of the difference.",
@@ -1305,7 +1347,8 @@ static const cmd_t commands[] = {
      "cell, first vertex repeated, blocks separated by a blank line:\n"
      "  plot 'snap.tsv' using 2:3:4 with filledcurves closed fillcolor palette\n"
      "Extruded cells (T2) are skipped: no polygon, no centroid row.  vx, vy, speed\n"
-     "are NaN for a cell extruded before the next frame.",
+     "as for corr: the saved dR_J/dt when the file has them (velocities=auto), else\n"
+     "the difference to the next frame (NaN for a cell extruded before it).",
      run_snapshot},
     {"check", "scan every frame: a valid tissue, and its twisted (self-intersecting) cells",
      check_keys, "frame time cells twisted first_twisted (-1: none)",
@@ -1320,7 +1363,8 @@ static const cmd_t commands[] = {
      "periodic and Lees-Edwards boundaries), with cell data: cell (index), q, director\n"
      "(cos theta, sin theta, 0), Qxx, Qxy, area, perimeter, shape_index, sides, sxx,\n"
      "sxy, syy (elastic stress, if the file has the model parameters) and velocity\n"
-     "(as for corr; NaN for a cell extruded in between; absent with one frame).\n"
+     "(as for corr: saved when the file has them, else frame differences, NaN for a\n"
+     "cell extruded in between and absent with one frame).\n"
      "Files: DIR/BASE_KKKKKK.vtp and DIR/BASE.pvd, BASE the file name without .h5.\n"
      "Open the .pvd in ParaView: the frames become a time series.  docs/FORMAT.md.",
      run_vtk},
@@ -1331,14 +1375,16 @@ static const cmd_t commands[] = {
      "  v v_se tau n_t0, N_T1 k_T1 k_T1_se N, Y Y_se for fmax and gamma (/series),\n"
      "  Cv (cv=1)",
      "One program call per run for a sweep: the same numbers as obs mean=1 (X, X_se),\n"
-     "velocity (v, v_se over the n_t0 origins), t1rate (N_T1, k_T1, N = mean live\n"
+     "velocity (v, v_se over the n_t0 origins; with saved velocities the instantaneous\n"
+     "speed, tau = 0), t1rate (N_T1, k_T1, N = mean live\n"
      "cells) and corr summary=1 (Cv) over the same window.  k_T1_se: standard\n"
      "error of the rates of `blocks` contiguous blocks of frame intervals.\n"
      "cells_end: live cells in the window's last frame; N_T2: cells extruded\n"
      "during the window.  fmax, gamma: means over the /series rows inside the\n"
      "window (NaN without /series).  twisted: self-intersecting cells summed over\n"
      "the window's frames (mesh_simple.h, as vmanalyze check), twisted_frames: the\n"
-     "frames that have any.",
+     "frames that have any.  velocities= as for velocity and corr: v and Cv use the\n"
+     "saved dR_J/dt when the file has them, frame differences otherwise.",
      run_summary},
     {"edges", "histogram of edge lengths over the window's frames", edges_keys,
      "l count density   (header: total_edges, below_0.01, below_0.03)",

@@ -20,6 +20,7 @@
  * (OUT.ckpt written: rerun the same command to resume). */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, isatty, fsync, sigaction */
 
+#include "cellvel.h"
 #include "checkpoint.h"
 #include "params.h"
 #include "sim.h"
@@ -90,6 +91,7 @@ typedef struct {
     char *cmdline;
     mesh_t *m;         /* until the simulation owns it */
     double *Q0;
+    double *vel;       /* [2N] the cells' velocities of a frame (vx then vy) */
     traj_writer_t *w;
     sim_t *s;
     int hdf5_broken;   /* a write or close failed: HDF5 may crash in its exit handler */
@@ -106,6 +108,7 @@ static int finish(run_t *r, int code, const char *msg)
     if (r->s) sim_free(r->s);
     else mesh_free(r->m);
     free(r->Q0);
+    free(r->vel);
     free(r->cmdline);
     if (msg) fprintf(stderr, "vmsim: %s\n", msg);
     if (code == VMSIM_EXIT_FAIL && r->ckpt[0] && access(r->ckpt, F_OK) == 0)
@@ -548,6 +551,8 @@ int main(int argc, char **argv)
             snprintf(err, sizeof err, "out: cannot create %s.tmp", p.out);
             return finish(&r, VMSIM_EXIT_INPUT, err);
         }
+        /* format 1.2: every frame has the cells' velocities */
+        if (traj_enable_velocity(r.w, err, sizeof err) != 0) return finish(&r, VMSIM_EXIT_FAIL, err);
         r.s = sim_create(&p, r.m, r.Q0, r.Q0 ? r.Q0 + p.N : NULL, t0, t1_0);
         if (!r.s) return finish(&r, VMSIM_EXIT_FAIL, "out of memory");
         if (relax) {
@@ -563,6 +568,8 @@ int main(int argc, char **argv)
         }
     }
     sim_t *s = r.s;
+    r.vel = malloc(sizeof(double) * 2 * (size_t)s->m->N);
+    if (!r.vel) return finish(&r, VMSIM_EXIT_FAIL, "out of memory");
 
     /* every clock counts steps from the run's start time; the shear clock
      * counts from t = 0, so a continued run keeps its phase */
@@ -597,8 +604,13 @@ int main(int argc, char **argv)
         rc = sim_compute(s, err, sizeof err);
         if (rc) break;
         if (k % fs == 0 || k == nsteps) {
-            rc = traj_write_frame(r.w, s->m, s->Qxx, s->Qxy, sim_time(s), sim_t1_count(s), err,
-                                  sizeof err) ? 1 : 0;
+            /* the state's forces are computed: vertex velocities f/nu, and
+             * from them the velocity of each cell's centroid (cellvel.h);
+             * a shear step below is not part of it */
+            double *vx = r.vel, *vy = r.vel + s->m->N;
+            cellvel_all(s->m, s->fx, s->fy, 1.0 / s->p.nu, vx, vy);
+            rc = traj_write_frame_v(r.w, s->m, s->Qxx, s->Qxy, vx, vy, sim_time(s),
+                                    sim_t1_count(s), err, sizeof err) ? 1 : 0;
             if (rc) break;
         }
         if (k % ss == 0 || k == nsteps) {

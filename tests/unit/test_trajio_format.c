@@ -292,6 +292,90 @@ static void test_newer_major_refused(void)
     traj_reader_close(r);
 }
 
+/* Format 1.2: /frames/velocity.  A file with it round-trips the velocities
+ * (NaN too), refuses a frame written without them, and is continued with
+ * them; a file without it (format <= 1.1) reads as having none and is
+ * continued without; a velocity dataset of the wrong shape is refused. */
+static void test_velocities(void)
+{
+    params_t p;
+    params_defaults(&p);
+    traj_provenance_t prov = {"vmsim", "test", "none", "test_trajio_format"};
+    char vpath[600];
+    snprintf(vpath, sizeof vpath, "%s/vel.h5", dir);
+    int N = m0->N;
+    double vx[64], vy[64], rx[64], ry[64];
+    for (int c = 0; c < N; c++) {
+        vx[c] = 0.5 * c;
+        vy[c] = c == 3 ? NAN : -0.25 * c;
+    }
+    traj_writer_t *w = traj_create(vpath, &p, &prov, N, m0->V, 0, NULL, err, sizeof err);
+    CHECK(w && traj_enable_velocity(w, err, sizeof err) == 0, "%s", err);
+    if (!w) return;
+    CHECK(traj_writer_has_velocity(w), "has velocity");
+    CHECK(traj_write_frame(w, m0, Qxx, Qxy, 0, 0, err, sizeof err) != 0,
+          "a frame without velocities is refused");
+    CHECK(traj_write_frame_v(w, m0, Qxx, Qxy, vx, vy, 0, 0, err, sizeof err) == 0, "%s", err);
+    CHECK(traj_enable_velocity(w, err, sizeof err) == 0, "enabling twice is harmless");
+    CHECK(traj_close(w, err, sizeof err) == 0, "%s", err);
+    w = traj_reopen(vpath, N, m0->V, 0, NULL, err, sizeof err);
+    CHECK(w && traj_writer_has_velocity(w), "continued with velocities: %s", err);
+    if (w) {
+        CHECK(traj_write_frame_v(w, m0, Qxx, Qxy, vy, vx, 1, 0, err, sizeof err) == 0, "%s", err);
+        traj_close(w, err, sizeof err);
+    }
+    traj_reader_t *r = traj_open(vpath, err, sizeof err);
+    CHECK(r && traj_has_velocity(r) && traj_nframes(r) == 2, "%s", err);
+    if (r) {
+        CHECK(traj_read_velocity(r, 0, rx, ry, err, sizeof err) == 0, "%s", err);
+        int same = 1;
+        for (int c = 0; c < N; c++)
+            same &= rx[c] == vx[c] && (c == 3 ? isnan(ry[c]) : ry[c] == vy[c]);
+        CHECK(same, "frame 0 velocities round-trip");
+        CHECK(traj_read_velocity(r, -1, rx, ry, err, sizeof err) == 0 && rx[5] == vy[5],
+              "frame 1 (the continued one)");
+        CHECK(traj_read_velocity(r, 2, rx, ry, err, sizeof err) == TRAJ_EBADFRAME, "no frame 2");
+        traj_reader_close(r);
+    }
+    /* the original file (no velocities): none read, continued without */
+    r = traj_open(path, err, sizeof err);
+    CHECK(r && !traj_has_velocity(r), "a file without velocities");
+    if (r) {
+        CHECK(traj_read_velocity(r, 0, rx, ry, err, sizeof err) == TRAJ_EBADFRAME, "none to read");
+        traj_reader_close(r);
+    }
+    char cpath[600], cmd[1300];
+    snprintf(cpath, sizeof cpath, "%s/novel.h5", dir);
+    snprintf(cmd, sizeof cmd, "cp %s %s", path, cpath);
+    CHECK(system(cmd) == 0, "cp");
+    const char *names[3] = {"time", "q", "unknown_column"};
+    w = traj_reopen(cpath, N, m0->V, 3, names, err, sizeof err);
+    CHECK(w && !traj_writer_has_velocity(w), "continued without velocities: %s", err);
+    if (w) {
+        double row[3] = {2, 0.5, 1};
+        CHECK(traj_write_frame_v(w, m0, Qxx, Qxy, vx, vy, 2, 2, err, sizeof err) == 0 &&
+                  traj_write_series(w, row, err, sizeof err) == 0,
+              "%s", err);
+        traj_close(w, err, sizeof err);
+    }
+    r = traj_open(cpath, err, sizeof err);
+    CHECK(r && !traj_has_velocity(r) && traj_nframes(r) == NF + 1, "still without: %s", err);
+    if (r) traj_reader_close(r);
+    /* a velocity dataset of the wrong shape: refused by name */
+    hid_t f = H5Fopen(vpath, H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "/frames/velocity", H5P_DEFAULT);
+    hsize_t d[3] = {2, (hsize_t)N, 3};
+    hid_t sp = H5Screate_simple(3, d, NULL);
+    hid_t ds = H5Dcreate2(f, "/frames/velocity", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT,
+                          H5P_DEFAULT);
+    H5Dclose(ds);
+    H5Sclose(sp);
+    H5Fclose(f);
+    r = traj_open(vpath, err, sizeof err);
+    CHECK(!r && strstr(err, "/frames/velocity"), "wrong shape refused: %s", err);
+    if (r) traj_reader_close(r);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/vm_trajfmt_XXXXXX");
@@ -303,6 +387,7 @@ int main(void)
         RUN(test_any_pad_width);
         RUN(test_too_many_sides);
         RUN(test_newer_major_refused);
+        RUN(test_velocities);
     }
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
