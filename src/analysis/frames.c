@@ -188,6 +188,7 @@ int frames_open(const char *path, unsigned need, frames_t **out, char *err, int 
     f->cy = malloc(sizeof(double) * (size_t)f->N);
     f->has_vel = traj_has_velocity(f->r);
     f->vel_saved = f->has_vel;
+    f->vel_which = TRAJ_V_2STEP;
     if (f->has_vel) {
         f->vx = malloc(sizeof(double) * (size_t)f->N);
         f->vy = malloc(sizeof(double) * (size_t)f->N);
@@ -219,13 +220,15 @@ void frames_close(frames_t *f)
 
 int frames_velocity_source(frames_t *f, int source, char *err, int errlen)
 {
-    if (source == FRAMES_V_SAVED && !f->has_vel) {
+    if ((source == FRAMES_V_2STEP || source == FRAMES_V_STATE) && !f->has_vel) {
         snprintf(err, (size_t)errlen,
-                 "velocities: saved asked for, but the file has no /frames/velocity (made before "
-                 "trajectory format 1.2); use velocities=frames");
+                 "velocities: %s asked for, but the file has no /frames/velocity (made before "
+                 "trajectory format 1.2); use velocities=frames",
+                 source == FRAMES_V_2STEP ? "2step" : "state");
         return AN_EINPUT;
     }
     f->vel_saved = source == FRAMES_V_FRAMES ? 0 : f->has_vel;
+    f->vel_which = source == FRAMES_V_STATE ? TRAJ_V_STATE : TRAJ_V_2STEP;
     f->k = -1;  /* the next load reads the velocities (or not) */
     return AN_OK;
 }
@@ -233,10 +236,11 @@ int frames_velocity_source(frames_t *f, int source, char *err, int errlen)
 int frames_parse_velocity_source(const char *s, int *source, char *err, int errlen)
 {
     if (!s || strcmp(s, "auto") == 0) *source = FRAMES_V_AUTO;
-    else if (strcmp(s, "saved") == 0) *source = FRAMES_V_SAVED;
+    else if (strcmp(s, "2step") == 0) *source = FRAMES_V_2STEP;
+    else if (strcmp(s, "state") == 0) *source = FRAMES_V_STATE;
     else if (strcmp(s, "frames") == 0) *source = FRAMES_V_FRAMES;
     else {
-        snprintf(err, (size_t)errlen, "velocities: '%s' is not auto, saved or frames", s);
+        snprintf(err, (size_t)errlen, "velocities: '%s' is not auto, 2step, state or frames", s);
         return AN_EINPUT;
     }
     return AN_OK;
@@ -285,7 +289,7 @@ int frames_load(frames_t *f, int k, char *err, int errlen)
     }
     for (int c = 0; c < f->N; c++) mesh_cell_centroid(f->m, c, &f->cx[c], &f->cy[c]);
     if (f->vel_saved) {
-        rrc = traj_read_velocity(f->r, k, f->vx, f->vy, e2, sizeof e2);
+        rrc = traj_read_velocity(f->r, k, f->vel_which, f->vx, f->vy, e2, sizeof e2);
         if (rrc != 0) {
             snprintf(err, (size_t)errlen, "%s", e2);
             return rrc == TRAJ_EREAD ? AN_EFAIL : AN_EINPUT;

@@ -22,12 +22,16 @@
  * time or to after the last is an error (AN_EINPUT naming the key), so a
  * recipe never averages silently over less than it asked for.
  *
- * Saved velocities (format 1.2, /frames/velocity): when the file has them
- * and the source is not set to FRAMES_V_FRAMES, frames_load also reads
- * each cell's centroid velocity at the frame (vx, vy; vel_saved = 1), and
- * every velocity of the analysis (velocity.h) is that instantaneous
- * dR_J/dt.  A file without them (format 1.0, 1.1, or a foreign file) has
- * vel_saved = 0: velocities are then frame differences (velocity.h).
+ * Saved velocities (format 1.2, /frames/velocity and velocity_2step,
+ * trajio.h): when the file has them and the source is not FRAMES_V_FRAMES,
+ * frames_load also reads each cell's centroid velocity at the frame (vx,
+ * vy; vel_saved = 1): by default the two-step mean velocity_2step, the
+ * cell's motion over the two Euler steps from the frame (free of the
+ * period-two flicker of the Euler step at large dt), or with
+ * FRAMES_V_STATE the velocity of the frame's state itself; every velocity
+ * of the analysis (velocity.h) is then that dR_J/dt.  A file without them
+ * (format 1.0, 1.1, or a foreign file) has vel_saved = 0: velocities are
+ * then frame differences (velocity.h).
  *
  * Everything here only reads what vmsim writes (docs/FORMAT.md), with any
  * pad width K of /frames/cell_vertices. */
@@ -56,17 +60,20 @@ typedef struct {
     int alive;           /* cells not extruded (nv > 0) */
     int has_vel;         /* the file has /frames/velocity */
     int vel_saved;       /* velocities come from it (frames_velocity_source) */
+    int vel_which;       /* then which: TRAJ_V_2STEP or TRAJ_V_STATE */
     double *vx, *vy;     /* [N] the loaded frame's saved velocities (vel_saved; NaN: extruded) */
 } frames_t;
 
 /* Where velocities come from: FRAMES_V_AUTO (the default of frames_open)
- * the saved ones when the file has them, else frame differences;
- * FRAMES_V_SAVED the saved ones (AN_EINPUT naming "velocities" when the
- * file has none); FRAMES_V_FRAMES frame differences always.  Set before
- * the first frames_load. */
-enum { FRAMES_V_AUTO = 0, FRAMES_V_SAVED = 1, FRAMES_V_FRAMES = 2 };
+ * the saved two-step means when the file has them, else frame
+ * differences; FRAMES_V_2STEP, FRAMES_V_STATE the saved two-step means or
+ * state velocities (AN_EINPUT naming "velocities" when the file has none);
+ * FRAMES_V_FRAMES frame differences always.  Set before the first
+ * frames_load. */
+enum { FRAMES_V_AUTO = 0, FRAMES_V_2STEP = 1, FRAMES_V_STATE = 2, FRAMES_V_FRAMES = 3 };
 int frames_velocity_source(frames_t *f, int source, char *err, int errlen);
-/* "auto", "saved", "frames" into *source; AN_EINPUT naming "velocities". */
+/* "auto", "2step", "state", "frames" into *source; AN_EINPUT naming
+ * "velocities". */
 int frames_parse_velocity_source(const char *s, int *source, char *err, int errlen);
 
 /* Cell c of the loaded frame is not extruded. */

@@ -14,7 +14,7 @@ struct traj_writer {
     int N, V;
     hsize_t nframes, nrows;
     hid_t d_time, d_box, d_vert, d_cells, d_Q, d_t1;
-    hid_t d_vel;             /* /frames/velocity, or -1: a file without velocities */
+    hid_t d_vel, d_vel2;     /* /frames/velocity, velocity_2step, or -1: a file without */
     int nseries;
     hid_t d_series[MAX_SERIES];
     int *cellbuf;
@@ -148,6 +148,12 @@ static const traj_meta_t frames_meta[] = {
      "(dR_J/dr_i) f_i/nu (overdamped vertex velocities f_i/nu, differentiated exactly, no "
      "finite difference); NaN for an extruded cell",
      2, {"vx", "vy"}},
+    {"velocity_2step", TRAJ_UNIT_LENGTH " Ka A0/nu", "frame, cell, column",
+     "mean of the cell velocities (as /frames/velocity) of the frame's state and of the next "
+     "step's, i.e. the centroid's motion over the two Euler steps from the frame, to O(dt^2); "
+     "the last frame of a run pairs its state with the step before instead, a run of one "
+     "frame has the state's own; NaN for an extruded cell",
+     2, {"vx", "vy"}},
 };
 #define TRAJ_PADDING_RULE                                                                      \
     "each row lists its vertices first and is padded with -1 to the width K of the dataset "   \
@@ -231,7 +237,7 @@ traj_writer_t *traj_create(const char *path, const params_t *p, const traj_prove
     if (!w) goto oom;
     w->N = N;
     w->V = V;
-    w->d_vel = -1;
+    w->d_vel = w->d_vel2 = -1;
     w->cellbuf = malloc(sizeof(int) * (size_t)N * MESH_KMAX);
     w->vbuf = malloc(sizeof(double) * 2 * (size_t)V);
     w->qbuf = malloc(sizeof(double) * 2 * (size_t)N);
@@ -326,12 +332,15 @@ int traj_enable_velocity(traj_writer_t *w, char *err, int errlen)
         snprintf(err, (size_t)errlen, "velocities must be enabled before the first frame");
         return -1;
     }
+    int nmeta = (int)(sizeof frames_meta / sizeof frames_meta[0]);
     hid_t gf = H5Gopen2(w->file, "/frames", H5P_DEFAULT);
-    w->d_vel = gf < 0 ? -1 : make_ext(gf, "velocity", H5T_IEEE_F64LE, 3, (hsize_t)w->N, 2, 1);
-    if (gf >= 0) H5Gclose(gf);
-    if (w->d_vel < 0 ||
-        write_meta(w->d_vel, frames_meta, (int)(sizeof frames_meta / sizeof frames_meta[0]),
-                   "velocity") != 0) {
+    if (gf >= 0) {
+        w->d_vel = make_ext(gf, "velocity", H5T_IEEE_F64LE, 3, (hsize_t)w->N, 2, 1);
+        w->d_vel2 = make_ext(gf, "velocity_2step", H5T_IEEE_F64LE, 3, (hsize_t)w->N, 2, 1);
+        H5Gclose(gf);
+    }
+    if (w->d_vel < 0 || w->d_vel2 < 0 || write_meta(w->d_vel, frames_meta, nmeta, "velocity") ||
+        write_meta(w->d_vel2, frames_meta, nmeta, "velocity_2step")) {
         snprintf(err, (size_t)errlen, "cannot create /frames/velocity");
         return -1;
     }
@@ -344,6 +353,38 @@ int traj_write_frame(traj_writer_t *w, const mesh_t *m, const double *Qxx, const
                      double time, long long t1_count, char *err, int errlen)
 {
     return traj_write_frame_v(w, m, Qxx, Qxy, NULL, NULL, time, t1_count, err, errlen);
+}
+
+/* Record n of dataset d [F, N, 2] from vx, vy (interleaved in buf [2N]). */
+static int write_pairs(hid_t d, hsize_t n, int N, const double *vx, const double *vy,
+                       double *buf, int extend)
+{
+    for (int c = 0; c < N; c++) {
+        buf[2 * c] = vx[c];
+        buf[2 * c + 1] = vy[c];
+    }
+    if (extend) return append(d, H5T_NATIVE_DOUBLE, 3, n, (hsize_t)N, 2, buf);
+    hsize_t start[3] = {n, 0, 0}, cnt[3] = {1, (hsize_t)N, 2};
+    hid_t fs = H5Dget_space(d);
+    H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, cnt, NULL);
+    hid_t ms = H5Screate_simple(3, cnt, NULL);
+    herr_t e = H5Dwrite(d, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, buf);
+    H5Sclose(ms);
+    H5Sclose(fs);
+    return e < 0 ? -1 : 0;
+}
+
+int traj_set_velocity_2step(traj_writer_t *w, const double *vx, const double *vy, char *err,
+                            int errlen)
+{
+    if (w->d_vel2 < 0) return 0;
+    if (w->nframes == 0 ||
+        write_pairs(w->d_vel2, w->nframes - 1, w->N, vx, vy, w->qbuf, 0) != 0) {
+        snprintf(err, (size_t)errlen, "cannot write /frames/velocity_2step of frame %llu",
+                 (unsigned long long)w->nframes);
+        return -1;
+    }
+    return 0;
 }
 
 int traj_write_frame_v(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
@@ -373,13 +414,9 @@ int traj_write_frame_v(traj_writer_t *w, const mesh_t *m, const double *Qxx, con
     e |= append(w->d_cells, H5T_NATIVE_INT, 3, n, (hsize_t)w->N, MESH_KMAX, w->cellbuf);
     e |= append(w->d_Q, H5T_NATIVE_DOUBLE, 3, n, (hsize_t)w->N, 2, w->qbuf);
     e |= append(w->d_t1, H5T_NATIVE_LLONG, 1, n, 0, 0, &t1_count);
-    if (w->d_vel >= 0) {
-        /* the Q buffer is free again: interleave vx, vy in it */
-        for (int c = 0; c < w->N; c++) {
-            w->qbuf[2 * c] = vx[c];
-            w->qbuf[2 * c + 1] = vy[c];
-        }
-        e |= append(w->d_vel, H5T_NATIVE_DOUBLE, 3, n, (hsize_t)w->N, 2, w->qbuf);
+    if (w->d_vel >= 0) {  /* the Q buffer is free again; velocity_2step starts as velocity */
+        e |= write_pairs(w->d_vel, n, w->N, vx, vy, w->qbuf, 1);
+        e |= write_pairs(w->d_vel2, n, w->N, vx, vy, w->qbuf, 1);
     }
     if (e) {
         snprintf(err, (size_t)errlen, "cannot write frame %llu (disk full?)",
@@ -409,6 +446,7 @@ int traj_close(traj_writer_t *w, char *err, int errlen)
     for (int i = 0; i < 6; i++)
         if (ds[i] > 0) e |= H5Dclose(ds[i]);
     if (w->d_vel > 0) e |= H5Dclose(w->d_vel);
+    if (w->d_vel2 > 0) e |= H5Dclose(w->d_vel2);
     for (int i = 0; i < w->nseries; i++)
         if (w->d_series[i] > 0) e |= H5Dclose(w->d_series[i]);
     if (w->file > 0) e |= H5Fclose(w->file);
@@ -495,18 +533,29 @@ traj_reader_t *traj_open(const char *path, char *err, int errlen)
         traj_reader_close(r);
         return NULL;
     }
-    /* the velocities are optional (format 1.2), and cover every frame and cell */
-    if (H5Lexists(r->file, "/frames/velocity", H5P_DEFAULT) > 0) {
+    /* the velocities are optional (format 1.2): both datasets or neither,
+     * each covering every frame and cell */
+    const char *vnames[2] = {"/frames/velocity", "/frames/velocity_2step"};
+    int nvel = 0;
+    for (int i = 0; i < 2; i++) {
+        if (H5Lexists(r->file, vnames[i], H5P_DEFAULT) <= 0) continue;
         hsize_t dvel[3];
-        if (dims_of(r->file, "/frames/velocity", dvel, 3) != 3 || dvel[0] != dt[0] ||
+        if (dims_of(r->file, vnames[i], dvel, 3) != 3 || dvel[0] != dt[0] ||
             dvel[1] != dc[1] || dvel[2] != 2) {
-            snprintf(err, (size_t)errlen,
-                     "%s: /frames/velocity is not of shape [frames, cells, 2]", path);
+            snprintf(err, (size_t)errlen, "%s: %s is not of shape [frames, cells, 2]", path,
+                     vnames[i]);
             traj_reader_close(r);
             return NULL;
         }
-        r->has_vel = 1;
+        nvel++;
     }
+    if (nvel == 1) {
+        snprintf(err, (size_t)errlen,
+                 "%s: /frames/velocity and /frames/velocity_2step must be present together", path);
+        traj_reader_close(r);
+        return NULL;
+    }
+    r->has_vel = nvel == 2;
     double fmt = 0;
     if (traj_attr_double(r, "format", &fmt) == 0 && fmt > TRAJ_FORMAT) {
         snprintf(err, (size_t)errlen,
@@ -717,8 +766,10 @@ int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy
 
 int traj_has_velocity(const traj_reader_t *r) { return r->has_vel; }
 
-int traj_read_velocity(traj_reader_t *r, int k, double *vx, double *vy, char *err, int errlen)
+int traj_read_velocity(traj_reader_t *r, int k, int which, double *vx, double *vy, char *err,
+                       int errlen)
 {
+    const char *name = which == TRAJ_V_2STEP ? "/frames/velocity_2step" : "/frames/velocity";
     if (k < 0) k += r->F;
     if (!r->has_vel) {
         snprintf(err, (size_t)errlen, "the file holds no /frames/velocity");
@@ -728,9 +779,8 @@ int traj_read_velocity(traj_reader_t *r, int k, double *vx, double *vy, char *er
         snprintf(err, (size_t)errlen, "frame %d does not exist (file has %d)", k, r->F);
         return TRAJ_EBADFRAME;
     }
-    if (read_rec(r->file, "/frames/velocity", H5T_NATIVE_DOUBLE, 3, (hsize_t)k, (hsize_t)r->N, 2,
-                 r->qbuf) < 0) {
-        snprintf(err, (size_t)errlen, "cannot read frame %d of /frames/velocity", k);
+    if (read_rec(r->file, name, H5T_NATIVE_DOUBLE, 3, (hsize_t)k, (hsize_t)r->N, 2, r->qbuf) < 0) {
+        snprintf(err, (size_t)errlen, "cannot read frame %d of %s", k, name);
         return TRAJ_EREAD;
     }
     for (int c = 0; c < r->N; c++) {
@@ -873,7 +923,8 @@ traj_writer_t *traj_reopen(const char *path, int N, int V, int nseries,
     if (!w) goto oom;
     w->N = N;
     w->V = V;
-    w->file = w->d_time = w->d_box = w->d_vert = w->d_cells = w->d_Q = w->d_t1 = w->d_vel = -1;
+    w->file = w->d_time = w->d_box = w->d_vert = w->d_cells = w->d_Q = w->d_t1 = -1;
+    w->d_vel = w->d_vel2 = -1;
     w->cellbuf = malloc(sizeof(int) * (size_t)N * MESH_KMAX);
     w->vbuf = malloc(sizeof(double) * 2 * (size_t)V);
     w->qbuf = malloc(sizeof(double) * 2 * (size_t)N);
@@ -895,9 +946,10 @@ traj_writer_t *traj_reopen(const char *path, int N, int V, int nseries,
         for (int i = 1; i < 6; i++) bad |= n[i] != n[0];
         /* a file made without velocities is continued without them */
         if (!bad && H5Lexists(w->file, "/frames/velocity", H5P_DEFAULT) > 0) {
-            hsize_t nv = 0;
+            hsize_t nv = 0, nv2 = 0;
             w->d_vel = open_ext(w->file, "/frames/velocity", 3, (hsize_t)N, 2, &nv);
-            bad = w->d_vel < 0 || nv != n[0];
+            w->d_vel2 = open_ext(w->file, "/frames/velocity_2step", 3, (hsize_t)N, 2, &nv2);
+            bad = w->d_vel < 0 || w->d_vel2 < 0 || nv != n[0] || nv2 != n[0];
         }
         for (int i = 0; i < nseries && !bad; i++) {
             char name[128];

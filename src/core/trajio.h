@@ -13,9 +13,13 @@
  *   /frames/Q              float64 [F,N,2] Qxx, Qxy
  *   /frames/t1_count       int64   [F]     T1 transitions since t = 0
  *   /frames/velocity       float64 [F,N,2] vx, vy of each cell's centroid at
- *                                          the frame's state (cellvel.h);
- *                                          optional (format 1.2; vmsim
- *                                          writes it), NaN for an extruded cell
+ *                                          the frame's state (cellvel.h)
+ *   /frames/velocity_2step float64 [F,N,2] the mean of that and the next
+ *                                          step's (the last frame: the
+ *                                          previous step's); both optional
+ *                                          (format 1.2, present together;
+ *                                          vmsim writes them), NaN for an
+ *                                          extruded cell
  *   /series/<name>         float64 [S]     one dataset per column
  *
  * Every dataset carries string attributes units, dimensions, description
@@ -57,16 +61,20 @@ traj_writer_t *traj_create(const char *path, const params_t *p, const traj_prove
 int traj_write_frame(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
                      double time, long long t1_count, char *err, int errlen);
 /* Velocities: traj_enable_velocity (before the first frame) adds
- * /frames/velocity; every frame is then written by traj_write_frame_v with
- * the cells' velocities vx, vy [N] (traj_write_frame, which gives none,
- * fails on such a file).  A writer without the dataset (not enabled, or a
- * file continued by traj_reopen that has none) ignores vx, vy, so a file
- * never holds velocities for only some of its frames. */
+ * /frames/velocity and /frames/velocity_2step; every frame is then written
+ * by traj_write_frame_v with the cells' velocities vx, vy [N] of its state
+ * (traj_write_frame, which gives none, fails on such a file), which also
+ * become its velocity_2step until traj_set_velocity_2step replaces that
+ * record of the last frame written.  A writer without the datasets (not
+ * enabled, or a file continued by traj_reopen that has none) ignores the
+ * velocities, so a file never holds them for only some of its frames. */
 int traj_enable_velocity(traj_writer_t *w, char *err, int errlen);
 int traj_writer_has_velocity(const traj_writer_t *w);
 int traj_write_frame_v(traj_writer_t *w, const mesh_t *m, const double *Qxx, const double *Qxy,
                        const double *vx, const double *vy, double time, long long t1_count,
                        char *err, int errlen);
+int traj_set_velocity_2step(traj_writer_t *w, const double *vx, const double *vy, char *err,
+                            int errlen);
 int traj_write_series(traj_writer_t *w, const double *row, char *err, int errlen);
 /* Flush and close; returns 0 or -1 with err.  w is freed either way. */
 int traj_close(traj_writer_t *w, char *err, int errlen);
@@ -95,12 +103,16 @@ int traj_nvertices(const traj_reader_t *r);
 enum { TRAJ_EREAD = -1, TRAJ_EBADFRAME = -2 };
 int traj_read_frame(traj_reader_t *r, int k, mesh_t *m, double *Qxx, double *Qxy,
                     double *time, long long *t1_count, char *err, int errlen);
-/* 1 when the file has /frames/velocity (checked by traj_open to be
- * [F, N, 2]); traj_read_velocity reads frame k's (negative: from the end)
- * into vx, vy [N] (NaN for extruded cells).  0, TRAJ_EREAD, or
- * TRAJ_EBADFRAME (no such frame, or no velocities). */
+/* 1 when the file has the velocities (traj_open checks both datasets to
+ * be [F, N, 2], and refuses a file with only one); traj_read_velocity
+ * reads frame k's (negative: from the end) of TRAJ_V_STATE
+ * (/frames/velocity) or TRAJ_V_2STEP (/frames/velocity_2step) into vx, vy
+ * [N] (NaN for extruded cells).  0, TRAJ_EREAD, or TRAJ_EBADFRAME (no such
+ * frame, or no velocities). */
+enum { TRAJ_V_STATE = 0, TRAJ_V_2STEP = 1 };
 int traj_has_velocity(const traj_reader_t *r);
-int traj_read_velocity(traj_reader_t *r, int k, double *vx, double *vy, char *err, int errlen);
+int traj_read_velocity(traj_reader_t *r, int k, int which, double *vx, double *vy, char *err,
+                       int errlen);
 /* All frame times [nframes] (caller's buffer). */
 int traj_read_times(traj_reader_t *r, double *times, char *err, int errlen);
 /* A root attribute: numeric (0 on success) or string; -1 when absent, of

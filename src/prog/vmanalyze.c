@@ -163,7 +163,7 @@ static void progress(const char *what, int done, int total)
             el / done * (total - done));
 }
 
-/* velocities=auto|saved|frames (frames.h) applied to an opened file. */
+/* velocities=auto|2step|state|frames (frames.h) applied to an opened file. */
 static int velocity_source(const args_t *a, frames_t *f, char *err, int errlen)
 {
     int s, rc;
@@ -174,10 +174,13 @@ static int velocity_source(const args_t *a, frames_t *f, char *err, int errlen)
 /* What the velocities of f are, for a comment line. */
 static const char *velocity_note(const frames_t *f)
 {
-    return f->vel_saved ? "saved velocities (/frames/velocity: the instantaneous dR_J/dt of each "
-                          "cell's centroid at the frame)"
-                        : "frame differences (the file has no /frames/velocity, or "
-                          "velocities=frames)";
+    if (!f->vel_saved)
+        return "frame differences (the file has no /frames/velocity, or velocities=frames)";
+    return f->vel_which == TRAJ_V_STATE
+               ? "saved, state (/frames/velocity: dR_J/dt of each cell's centroid at the frame's "
+                 "state)"
+               : "saved, two-step mean (/frames/velocity_2step: dR_J/dt of each cell's centroid "
+                 "over the two steps from the frame)";
 }
 
 /* Open the file and find the window's frames. */
@@ -312,7 +315,7 @@ static const key_t_ velocity_keys[] = {
     {"tau", "one frame interval", "lag tau; must be a whole number of frame intervals"},
     {"n_t0", "10", "number of evenly spaced origins t0 in [from, to - tau]"},
     {"series", "0", "1: <v> over cells for every origin frame instead of the window mean"},
-    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
+    {"velocities", "auto", "auto, 2step, state or frames: which velocities (see below)"},
     {NULL, NULL, NULL},
 };
 
@@ -487,7 +490,7 @@ static const key_t_ corr_keys[] = {
     {"vmin", "5e-4", "<C_v> is set to 0 when <v> is below this"},
     {"summary", "0", "1: one row (<v>, <C_v>, l_v, l_Q) instead of the table C(R)"},
     {"threads", "1", "threads for the pair sums (0: every core); output identical for any"},
-    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
+    {"velocities", "auto", "auto, 2step, state or frames: which velocities (see below)"},
     {NULL, NULL, NULL},
 };
 
@@ -754,7 +757,7 @@ static const key_t_ field_keys[] = {
     {"ny", "25", "grid points along y"},
     {"lw", "0.8", "Gaussian kernel width"},
     {"rcut", "3 lw", "kernel cutoff radius"},
-    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
+    {"velocities", "auto", "auto, 2step, state or frames: which velocities (see below)"},
     {NULL, NULL, NULL},
 };
 
@@ -832,7 +835,7 @@ static const key_t_ snapshot_keys[] = {
     {"frame", "-1", "frame K (negative: from the end)"},
     {"cols", "", "extra per-cell columns, comma-separated (see below)"},
     {"centroids", "0", "1: one row per cell at its centroid instead of polygons"},
-    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
+    {"velocities", "auto", "auto, 2step, state or frames: which velocities (see below)"},
     {NULL, NULL, NULL},
 };
 
@@ -1160,7 +1163,7 @@ static const key_t_ vtk_keys[] = {
     {"to", "last frame", "end of the time window"},
     {"frame", "(window)", "one frame K instead of a window (negative: from the end)"},
     {"every", "1", "write every n-th frame of the window"},
-    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
+    {"velocities", "auto", "auto, 2step, state or frames: which velocities (see below)"},
     {NULL, NULL, NULL},
 };
 
@@ -1203,7 +1206,7 @@ static const key_t_ summary_keys[] = {
     {"Rlo", "2", "C_v range, lower end"},
     {"Rhi", "4", "C_v range, upper end"},
     {"vmin", "5e-4", "Cv is 0 when <v> is below this"},
-    {"velocities", "auto", "auto: saved dR/dt when the file has them, else frame differences; saved; frames"},
+    {"velocities", "auto", "auto, 2step, state or frames: which velocities (see below)"},
     {NULL, NULL, NULL},
 };
 
@@ -1247,6 +1250,15 @@ static int run_summary(const args_t *a, FILE *out, char *err, int errlen)
 
 /* ---- table of commands, help, main ---------------------------------- */
 
+/* The velocities= key, for the help of every command that has it. */
+#define VELOCITIES_HELP                                                                       \
+    "velocities=auto (default): the file's /frames/velocity_2step when it has one\n"          \
+    "(format 1.2, vmsim since): each cell's centroid velocity averaged over the two\n"       \
+    "Euler steps from the frame, free of the step's period-two flicker; else (an older\n"   \
+    "file) frame differences.  2step: that, required; state: /frames/velocity, the\n"       \
+    "velocity f/nu of the frame's state itself (at dt = 0.02 dominated by the flicker);\n"  \
+    "frames: frame differences always.  A '# velocities:' line says which was used.\n"
+
 static const cmd_t commands[] = {
     {"obs", "per-frame observables (q, s, <P>, <T>, stresses, energy, T1 count), or window "
             "means",
@@ -1264,14 +1276,13 @@ static const cmd_t commands[] = {
      run_obs},
     {"velocity", "mean cell speed <v> over cells and origins t0 (unwrapped centroids)",
      velocity_keys, "from to tau n_t0 N v v_se   (series=1: t0 tau v N)",
-     "Velocities (velocities=auto): a file that saves them (/frames/velocity, format\n"
-     "1.2, every vmsim run since) gives <v> = <|v_J(t0)|>, the instantaneous speed of\n"
-     "the cells' centroids at n_t0 frames spread over the window (series=1: every\n"
-     "frame), tau unused and printed as 0.  Otherwise (an older file, or\n"
-     "velocities=frames) <v> = <|R_J(t0 + tau) - R_J(t0)|> / tau, the paper's form:\n"
-     "R_J are cell centroids unwrapped by adding the minimum-image displacements\n"
-     "between consecutive frames (the Lees-Edwards shift included), which is right\n"
-     "only if no cell moves half a box between two frames.  A change of strain\n"
+     VELOCITIES_HELP
+     "With saved velocities <v> = <|v_J(t0)|>, the speed of the cells' centroids at\n"
+     "n_t0 frames spread over the window (series=1: every frame), tau unused and\n"
+     "printed as 0.  With frame differences <v> = <|R_J(t0 + tau) - R_J(t0)|> / tau,\n"
+     "the paper's form: R_J are cell centroids unwrapped by adding the minimum-image\n"
+     "displacements between consecutive frames (the Lees-Edwards shift included),\n"
+     "which is right only if no cell moves half a box between two frames.  A change of strain\n"
      "between frames (shear steps) counts as displacement.  v_se is the scatter\n"
      "over the origins / sqrt(n_t0).  T2 extrusions: only cells alive at both t0\n"
      "and t0 + tau count (a cell extruded in between is left out); N is their\n"
@@ -1292,12 +1303,12 @@ static const cmd_t commands[] = {
      "R C_v C_Q pairs   (then '# v = ..; Cv_mean ..; l_v ..; l_Q ..')\n"
      "  summary=1: from to frames v Cv_mean l_v l_Q",
      "Bins (R - dR, R], labelled R, of minimum-image centroid distances, distinct\n"
-     "pairs.  v_J(t_k): the velocity the file saves for frame k (/frames/velocity,\n"
-     "dR_J/dt at that state; velocities=auto uses it when present), else (an older\n"
-     "file, or velocities=frames) [R_J(t_k+1) - R_J(t_k)] / (t_k+1 - t_k), minimum\n"
-     "image, from the next frame of the file (the previous one for its last frame):\n"
-     "frames must then be close enough that no cell moves half a box between them;\n"
-     "a '# velocities:' line says which was used.  Each frame's C(R)\n"
+     "pairs.  v_J(t_k): the velocity the file saves for frame k (velocities=, below),\n"
+     "or the frame difference [R_J(t_k+1) - R_J(t_k)] / (t_k+1 - t_k), minimum image,\n"
+     "to the next frame of the file (from the previous one for its last frame): frames\n"
+     "must then be close enough that no cell moves half a box between them.\n"
+     VELOCITIES_HELP
+     "Each frame's C(R)\n"
      "is normalised by that frame's <v.v> (<Q:Q>), then averaged over the frames.\n"
      "Cv_mean is the mean of C_v over the bins labelled Rlo..Rhi (2, 3, 4), 0 when\n"
      "v < vmin; l_v is the first zero crossing of C_v, linear interpolation from\n"

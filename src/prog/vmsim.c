@@ -91,7 +91,7 @@ typedef struct {
     char *cmdline;
     mesh_t *m;         /* until the simulation owns it */
     double *Q0;
-    double *vel;       /* [2N] the cells' velocities of a frame (vx then vy) */
+    double *vel;       /* [6N] cell velocities: this step's, the last computed, a mean */
     traj_writer_t *w;
     sim_t *s;
     int hdf5_broken;   /* a write or close failed: HDF5 may crash in its exit handler */
@@ -568,7 +568,7 @@ int main(int argc, char **argv)
         }
     }
     sim_t *s = r.s;
-    r.vel = malloc(sizeof(double) * 2 * (size_t)s->m->N);
+    r.vel = malloc(sizeof(double) * 6 * (size_t)s->m->N);
     if (!r.vel) return finish(&r, VMSIM_EXIT_FAIL, "out of memory");
 
     /* every clock counts steps from the run's start time; the shear clock
@@ -585,8 +585,31 @@ int main(int argc, char **argv)
     int shear = p.shear_dgamma != 0.0;
     double row[SIM_NSERIES], wall_loop = now_s(), last_print = 0.0;
     int rc = 0;
+    /* Frame velocities (trajio.h): /frames/velocity is the cells' velocity
+     * at the frame's state (vc at step k); /frames/velocity_2step the mean
+     * of that and the next step's, which cancels the period-two flicker of
+     * the Euler step near its stability limit, written at the top of the
+     * next step (before any checkpoint, so a resumed run writes the same),
+     * and for the last frame the mean with the step before (vl). */
+    int N = s->m->N, pending = 0;
+    double *vc = r.vel, *vl = r.vel + 2 * N, *vm = r.vel + 4 * N, nu = s->p.nu;
+    long vc_k = -1, vl_k = -1;
     in_loop = 1;
     for (long k = k0;; k++) {
+        if (pending) {  /* the frame of step k - 1 gets its two-step mean */
+            /* the forces of state k (computed again below: sim_compute is a
+             * pure function of the state, so this costs one force pass per
+             * frame and changes nothing) */
+            if ((rc = sim_compute(s, err, sizeof err)) != 0) break;
+            cellvel_all(s->m, s->fx, s->fy, 1.0 / nu, vc, vc + N);
+            vc_k = k;
+            for (int i = 0; i < 2 * N; i++) vm[i] = 0.5 * (vl[i] + vc[i]);
+            pending = 0;
+            if (traj_set_velocity_2step(r.w, vm, vm + N, err, sizeof err) != 0) {
+                rc = 1;
+                break;
+            }
+        }
         if (got_signal || (cks > 0 && k % cks == 0 && k != k0 && k != nsteps)) {
             if (write_checkpoint(&r, k, t1_start, err, sizeof err) != 0) {
                 rc = 1;
@@ -603,14 +626,22 @@ int main(int argc, char **argv)
         }
         rc = sim_compute(s, err, sizeof err);
         if (rc) break;
-        if (k % fs == 0 || k == nsteps) {
+        int frame = k % fs == 0 || k == nsteps;
+        if ((frame || k == nsteps - 1) && vc_k != k) {
             /* the state's forces are computed: vertex velocities f/nu, and
              * from them the velocity of each cell's centroid (cellvel.h);
              * a shear step below is not part of it */
-            double *vx = r.vel, *vy = r.vel + s->m->N;
-            cellvel_all(s->m, s->fx, s->fy, 1.0 / s->p.nu, vx, vy);
-            rc = traj_write_frame_v(r.w, s->m, s->Qxx, s->Qxy, vx, vy, sim_time(s),
+            cellvel_all(s->m, s->fx, s->fy, 1.0 / nu, vc, vc + N);
+            vc_k = k;
+        }
+        if (frame) {
+            rc = traj_write_frame_v(r.w, s->m, s->Qxx, s->Qxy, vc, vc + N, sim_time(s),
                                     sim_t1_count(s), err, sizeof err) ? 1 : 0;
+            if (!rc && k == nsteps && vl_k == k - 1) {
+                for (int i = 0; i < 2 * N; i++) vm[i] = 0.5 * (vl[i] + vc[i]);
+                rc = traj_set_velocity_2step(r.w, vm, vm + N, err, sizeof err) ? 1 : 0;
+            }
+            pending = k != nsteps;
             if (rc) break;
         }
         if (k % ss == 0 || k == nsteps) {
@@ -619,6 +650,12 @@ int main(int argc, char **argv)
             if (rc) break;
         }
         if (k == nsteps) break;
+        if (vc_k == k) {  /* this step's velocities become the last computed */
+            double *t = vl;
+            vl = vc;
+            vc = t;
+            vl_k = k;
+        }
         if (shear && (shear_phase + k) % shs == 0) {
             /* Appendix C: the strain is raised after the state at this time
              * has been recorded, then the tissue relaxes for shear_every */

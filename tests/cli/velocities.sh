@@ -1,11 +1,14 @@
 #!/bin/bash
-# Saved cell velocities (/frames/velocity, trajectory format 1.2) from the
-# outside: vmsim writes dR_J/dt of every cell's centroid at each frame; it
-# agrees with the finite difference of the centroids over one step of a tiny
-# run, to O(dt); vmanalyze velocity, corr, field, snapshot and summary use it
-# when present (and say so), fall back to frame differences on a file without
-# it (an older format), and refuse velocities=saved there; <v> and C_v(R) from
-# the saved velocities equal an independent numpy computation from the file.
+# Saved cell velocities (trajectory format 1.2) from the outside: vmsim
+# writes dR_J/dt of every cell's centroid at each frame's state
+# (/frames/velocity), which agrees with the finite difference of the
+# centroids over one step of a tiny run to O(dt), and the mean of that and
+# the next step's (/frames/velocity_2step; the last frame: the step before);
+# vmanalyze velocity, corr, field, snapshot and summary use the two-step
+# means when present (and say so), fall back to frame differences on a file
+# without them (an older format), and refuse velocities=2step there; <v> and
+# C_v(R) from the saved velocities equal an independent numpy computation
+# from the file.
 # Prints "PASS: name" / "FAIL: name" lines.  Environment: BIN (default bin),
 # PYTHON (default /usr/bin/python3 when present).
 set -u
@@ -31,7 +34,7 @@ $S N=30 seed=3 alpha=-1.55 beta=-1.55 t_end=40 frame_every=20 quiet=1 out="$T/pr
 fd_diff() { # dt -> "maxdiff maxspeed"
     $S init="$T/pre.h5" dt="$1" t_end="$(awk -v d="$1" 'BEGIN { printf "%.10g", 40 + 2 * d }')" \
         frame_every="$1" quiet=1 out="$T/one.h5" || return 1
-    "$A" snapshot "$T/one.h5" frame=0 centroids=1 cols=vx,vy velocities=saved >"$T/s" &&
+    "$A" snapshot "$T/one.h5" frame=0 centroids=1 cols=vx,vy velocities=state >"$T/s" &&
     "$A" snapshot "$T/one.h5" frame=0 centroids=1 cols=vx,vy velocities=frames >"$T/f" || return 1
     paste <(grep -v '^#' "$T/s") <(grep -v '^#' "$T/f") | awk 'NR > 1 {
         d = sqrt(($6 - $13)^2 + ($7 - $14)^2); s = sqrt($6^2 + $7^2)
@@ -45,11 +48,29 @@ if a=$(fd_diff 0.0005) && b=$(fd_diff 0.00025); then
     else fail one_step_finite_difference "dt 5e-4: $a, dt 2.5e-4: $b (max diff, max speed)"; fi
 else fail one_step_finite_difference "vmsim or snapshot failed"; fi
 
+# ---- the two-step mean: frame 0 against (R(2 dt) - R(0)) / (2 dt) from the
+# frame differences of frames 0 and 1, the last frame exactly the mean of
+# the states of the last two frames --------------------------------------
+$S init="$T/pre.h5" dt=0.0005 t_end=40.0015 frame_every=0.0005 quiet=1 out="$T/two.h5" &&
+for spec in "0 2step" "0 frames" "1 frames" "-1 2step" "-1 state" "-2 state"; do
+    set -- $spec
+    "$A" snapshot "$T/two.h5" frame=$1 centroids=1 cols=vx,vy velocities=$2 | grep -v '^#' >"$T/sn.$1.$2" || exit 1
+done || fail two_step "snapshots failed"
+paste "$T/sn.0.2step" "$T/sn.0.frames" "$T/sn.1.frames" | awk 'NR > 1 {
+    mx = ($13 + $20) / 2; my = ($14 + $21) / 2; d = sqrt(($6 - mx)^2 + ($7 - my)^2)
+    if (d > md) md = d; s = sqrt($6^2 + $7^2); if (s > ms) ms = s }
+    END { exit !(ms > 1e-2 && md < 1e-3 * ms) }' && pass two_step_mean ||
+    fail two_step_mean "frame 0's velocity_2step is not (R(2dt) - R(0)) / 2dt"
+paste "$T/sn.-1.2step" "$T/sn.-1.state" "$T/sn.-2.state" | awk 'NR > 1 {
+    d = ($6 - ($13 + $20) / 2)^2 + ($7 - ($14 + $21) / 2)^2; if (d > md) md = d }  # %.10g: 1e-9 apart
+    END { exit !(md < 1e-18) }' && pass two_step_last_frame ||
+    fail two_step_last_frame "the last frame's velocity_2step is not the mean of the last two states"
+
 # ---- which velocities the commands use ---------------------------------
 $S init="$T/pre.h5" t_end=100 frame_every=10 quiet=1 out="$T/run.h5" || { fail setup "run"; exit 0; }
 ok=1
 for c in "corr" "field" "velocity"; do
-    "$A" $c "$T/run.h5" >"$T/o" 2>"$T/e" && grep -q '^# velocities: saved' "$T/o" || { ok=0; echo "  $c: $(head -c 300 "$T/e")"; }
+    "$A" $c "$T/run.h5" >"$T/o" 2>"$T/e" && grep -q '^# velocities: saved, two-step' "$T/o" || { ok=0; echo "  $c: $(head -c 300 "$T/e")"; }
     "$A" $c "$T/run.h5" velocities=frames >"$T/o" 2>/dev/null && grep -q '^# velocities: frame differences' "$T/o" || { ok=0; echo "  $c velocities=frames"; }
 done
 [ $ok = 1 ] && pass commands_say_which || fail commands_say_which
@@ -67,7 +88,7 @@ else fail summary_v_saved "velocity $(vcol "$T/v" v), summary $(vcol "$T/sum" v)
 "$A" synth "$T/old.h5" N=30 frames=3 vx=0.01 >/dev/null 2>&1 || fail setup "synth"
 "$A" corr "$T/old.h5" >"$T/o" && grep -q '^# velocities: frame differences' "$T/o" &&
     pass old_file_frame_differences || fail old_file_frame_differences
-"$A" corr "$T/old.h5" velocities=saved >"$T/o" 2>"$T/e"; rc=$?
+"$A" corr "$T/old.h5" velocities=2step >"$T/o" 2>"$T/e"; rc=$?
 [ $rc = 2 ] && [ ! -s "$T/o" ] && grep -q 'velocities:' "$T/e" && pass saved_refused_without ||
     fail saved_refused_without "exit $rc: $(cat "$T/e")"
 "$A" corr "$T/run.h5" velocities=sometimes >/dev/null 2>"$T/e"; rc=$?
@@ -77,7 +98,7 @@ else fail summary_v_saved "velocity $(vcol "$T/v" v), summary $(vcol "$T/sum" v)
 if "$PYTHON" -c 'import h5py, numpy' 2>/dev/null; then
     # the run without its velocities reads as an older file: frame differences
     cp "$T/run.h5" "$T/strip.h5"
-    "$PYTHON" -c 'import h5py, sys; f = h5py.File(sys.argv[1], "r+"); del f["frames/velocity"]' "$T/strip.h5"
+    "$PYTHON" -c 'import h5py, sys; f = h5py.File(sys.argv[1], "r+"); del f["frames/velocity"]; del f["frames/velocity_2step"]' "$T/strip.h5"
     "$A" corr "$T/strip.h5" | grep -v '^# vmanalyze\|^# input' >"$T/c1"
     "$A" corr "$T/run.h5" velocities=frames | grep -v '^# vmanalyze\|^# input' >"$T/c2"
     cmp -s "$T/c1" "$T/c2" && pass stripped_file_is_old_file || fail stripped_file_is_old_file
@@ -85,7 +106,7 @@ if "$PYTHON" -c 'import h5py, numpy' 2>/dev/null; then
     if out=$("$PYTHON" - "$T/run.h5" "$T/vs" "$T/cr" <<'PY'
 import sys, h5py, numpy as np
 f = h5py.File(sys.argv[1], "r")
-V = f["frames/velocity"][...]            # [F, N, 2]
+V = f["frames/velocity_2step"][...]      # [F, N, 2]
 t = f["frames/time"][...]
 speed = np.sqrt((V ** 2).sum(axis=2)).mean(axis=1)
 rows = [l.split("\t") for l in open(sys.argv[2]) if not l.startswith("#")]

@@ -292,10 +292,12 @@ static void test_newer_major_refused(void)
     traj_reader_close(r);
 }
 
-/* Format 1.2: /frames/velocity.  A file with it round-trips the velocities
- * (NaN too), refuses a frame written without them, and is continued with
- * them; a file without it (format <= 1.1) reads as having none and is
- * continued without; a velocity dataset of the wrong shape is refused. */
+/* Format 1.2: /frames/velocity and velocity_2step.  A file with them
+ * round-trips the velocities (NaN too; velocity_2step starts as the state's
+ * and traj_set_velocity_2step replaces the last frame's), refuses a frame
+ * written without them, and is continued with them; a file without them
+ * (format <= 1.1) reads as having none and is continued without; a velocity
+ * dataset of the wrong shape, or one without the other, is refused. */
 static void test_velocities(void)
 {
     params_t p;
@@ -316,6 +318,7 @@ static void test_velocities(void)
     CHECK(traj_write_frame(w, m0, Qxx, Qxy, 0, 0, err, sizeof err) != 0,
           "a frame without velocities is refused");
     CHECK(traj_write_frame_v(w, m0, Qxx, Qxy, vx, vy, 0, 0, err, sizeof err) == 0, "%s", err);
+    CHECK(traj_set_velocity_2step(w, vy, vx, err, sizeof err) == 0, "%s", err);
     CHECK(traj_enable_velocity(w, err, sizeof err) == 0, "enabling twice is harmless");
     CHECK(traj_close(w, err, sizeof err) == 0, "%s", err);
     w = traj_reopen(vpath, N, m0->V, 0, NULL, err, sizeof err);
@@ -327,21 +330,30 @@ static void test_velocities(void)
     traj_reader_t *r = traj_open(vpath, err, sizeof err);
     CHECK(r && traj_has_velocity(r) && traj_nframes(r) == 2, "%s", err);
     if (r) {
-        CHECK(traj_read_velocity(r, 0, rx, ry, err, sizeof err) == 0, "%s", err);
+        CHECK(traj_read_velocity(r, 0, TRAJ_V_STATE, rx, ry, err, sizeof err) == 0, "%s", err);
         int same = 1;
         for (int c = 0; c < N; c++)
             same &= rx[c] == vx[c] && (c == 3 ? isnan(ry[c]) : ry[c] == vy[c]);
         CHECK(same, "frame 0 velocities round-trip");
-        CHECK(traj_read_velocity(r, -1, rx, ry, err, sizeof err) == 0 && rx[5] == vy[5],
+        CHECK(traj_read_velocity(r, 0, TRAJ_V_2STEP, rx, ry, err, sizeof err) == 0 &&
+                  rx[5] == vy[5] && ry[5] == vx[5] && isnan(rx[3]),
+              "frame 0's velocity_2step replaced");
+        CHECK(traj_read_velocity(r, -1, TRAJ_V_STATE, rx, ry, err, sizeof err) == 0 &&
+                  rx[5] == vy[5],
               "frame 1 (the continued one)");
-        CHECK(traj_read_velocity(r, 2, rx, ry, err, sizeof err) == TRAJ_EBADFRAME, "no frame 2");
+        CHECK(traj_read_velocity(r, -1, TRAJ_V_2STEP, rx, ry, err, sizeof err) == 0 &&
+                  rx[5] == vy[5],
+              "frame 1's velocity_2step is its state's until replaced");
+        CHECK(traj_read_velocity(r, 2, TRAJ_V_STATE, rx, ry, err, sizeof err) == TRAJ_EBADFRAME,
+              "no frame 2");
         traj_reader_close(r);
     }
     /* the original file (no velocities): none read, continued without */
     r = traj_open(path, err, sizeof err);
     CHECK(r && !traj_has_velocity(r), "a file without velocities");
     if (r) {
-        CHECK(traj_read_velocity(r, 0, rx, ry, err, sizeof err) == TRAJ_EBADFRAME, "none to read");
+        CHECK(traj_read_velocity(r, 0, TRAJ_V_2STEP, rx, ry, err, sizeof err) == TRAJ_EBADFRAME,
+              "none to read");
         traj_reader_close(r);
     }
     char cpath[600], cmd[1300];
@@ -361,13 +373,23 @@ static void test_velocities(void)
     r = traj_open(cpath, err, sizeof err);
     CHECK(r && !traj_has_velocity(r) && traj_nframes(r) == NF + 1, "still without: %s", err);
     if (r) traj_reader_close(r);
-    /* a velocity dataset of the wrong shape: refused by name */
+    /* one velocity dataset without the other, then one of the wrong shape:
+     * refused by name */
     hid_t f = H5Fopen(vpath, H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Ldelete(f, "/frames/velocity_2step", H5P_DEFAULT);
+    H5Fclose(f);
+    r = traj_open(vpath, err, sizeof err);
+    CHECK(!r && strstr(err, "together"), "one without the other refused: %s", err);
+    if (r) traj_reader_close(r);
+    f = H5Fopen(vpath, H5F_ACC_RDWR, H5P_DEFAULT);
     H5Ldelete(f, "/frames/velocity", H5P_DEFAULT);
     hsize_t d[3] = {2, (hsize_t)N, 3};
     hid_t sp = H5Screate_simple(3, d, NULL);
     hid_t ds = H5Dcreate2(f, "/frames/velocity", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT,
                           H5P_DEFAULT);
+    H5Dclose(ds);
+    ds = H5Dcreate2(f, "/frames/velocity_2step", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT,
+                    H5P_DEFAULT);
     H5Dclose(ds);
     H5Sclose(sp);
     H5Fclose(f);
