@@ -1,0 +1,72 @@
+# recipes/fig4.awk - the numbers of Fig. 4 the report quotes (paper/src/fig4.md).
+#
+#   awk -v from=FROM -f recipes/fig4.awk activity.tsv series_N<N1>_ab<ab>_dt<dt>.tsv ... > summary.tsv
+#
+# Inputs: activity.tsv (recipes/fig4_row.sh, the N4 sweep, one row per ab and
+# dt) and the N1 series (recipes/fig4_series.sh; ab and dt from the file
+# name).  Keys, for each dt D present (prefix fig4_dtD_):
+#   n1_abX_Ndp_pl, _Ndp          time mean of N_dp over the window (t >= from),
+#                                plaquette and paper methods, N1 run at ab = X
+#   n1_abX_Ndp_pl_is2            fraction of the window's frames with N_dp = 2 (plaquette)
+#   n1_abX_unbalanced            fraction with net_charge != 0 (paper method)
+#   n1_abX_v                     time mean of <v>
+#   n4_rows                      N4 rows (ab values) with data
+#   n4_ab_lo, n4_ab_hi           their smallest and largest ab
+#   n4_v_lo, n4_v_hi, n4_Ndp_pl_lo, n4_Ndp_pl_hi   <v>, N_dp (plaquette) there
+#   n4_v_rises, n4_Ndp_pl_rises  fraction of consecutive ab steps where it grows
+#   n4_lv_max_ab, n4_lv_max      ab of the largest l_v and that l_v
+#   n4_lv_falls_above_max        fraction of the steps above it where l_v falls
+#   n4_unbalanced                mean over the rows of the fraction of frames
+#                                whose paper-method net charge is not 0
+# A key without data is "n/a".
+function out(k, v) { printf "fig4_%s\t%s\n", k, v }
+function g(x) { return sprintf("%.3g", x) }
+BEGIN { FS = "\t"; print "key\tvalue" }
+FNR == 1 { file++; h = 0; isact = FILENAME ~ /activity/
+    if (!isact) { ab = FILENAME; sub(/.*_ab/, "", ab); sub(/_dt.*/, "", ab)
+                  dt = FILENAME; sub(/.*_dt/, "", dt); sub(/\.tsv$/, "", dt); dts[dt] = 1 } }
+/^#/ { next }
+!h { delete c; for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+isact {
+    d = $c["dt"]; dts[d] = 1
+    if ($c["frames"] + 0 == 0) next
+    k = ++nr[d]; rab[d, k] = $c["ab"] + 0; rv[d, k] = $c["v"]; rn[d, k] = $c["Ndp_pl"]
+    rl[d, k] = $c["l_v"]; ru[d, k] = $c["unbalanced"]
+    next
+}
+$c["time"] >= from - 1e-9 {
+    key = dt SUBSEP ab; seen[key] = 1; abs1[dt, ab] = 1
+    n[key]++; npl[key] += $c["N_dp_pl"]; npa[key] += $c["N_dp"]; is2[key] += $c["N_dp_pl"] == 2
+    unb[key] += $c["net_charge"] != 0; sv[key] += $c["v"]
+}
+END {
+    for (d in dts) {
+        p = "dt" d "_"
+        for (key in seen) {
+            split(key, kk, SUBSEP); if (kk[1] != d) continue
+            q = p "n1_ab" kk[2] "_"
+            out(q "Ndp_pl", g(npl[key] / n[key])); out(q "Ndp", g(npa[key] / n[key]))
+            out(q "Ndp_pl_is2", g(is2[key] / n[key])); out(q "unbalanced", g(unb[key] / n[key]))
+            out(q "v", g(sv[key] / n[key]))
+        }
+        m = nr[d] + 0; out(p "n4_rows", m)
+        if (m == 0) { out(p "n4_ab_lo", "n/a"); out(p "n4_ab_hi", "n/a"); continue }
+        # rows are in sweep order (ab increasing)
+        out(p "n4_ab_lo", rab[d, 1]); out(p "n4_ab_hi", rab[d, m])
+        out(p "n4_v_lo", g(rv[d, 1])); out(p "n4_v_hi", g(rv[d, m]))
+        out(p "n4_Ndp_pl_lo", g(rn[d, 1])); out(p "n4_Ndp_pl_hi", g(rn[d, m]))
+        up = 0; un = 0; best = 1; su = 0
+        for (k = 1; k <= m; k++) {
+            su += ru[d, k]
+            if (k > 1) { up += rv[d, k] > rv[d, k - 1]; un += rn[d, k] > rn[d, k - 1] }
+            if (rl[d, k] != "nan" && (rl[d, best] == "nan" || rl[d, k] + 0 > rl[d, best] + 0)) best = k
+        }
+        out(p "n4_v_rises", m > 1 ? g(up / (m - 1)) : "n/a"); out(p "n4_Ndp_pl_rises", m > 1 ? g(un / (m - 1)) : "n/a")
+        out(p "n4_unbalanced", g(su / m))
+        if (rl[d, best] == "nan") { out(p "n4_lv_max_ab", "n/a"); out(p "n4_lv_max", "n/a"); out(p "n4_lv_falls_above_max", "n/a"); continue }
+        out(p "n4_lv_max_ab", rab[d, best]); out(p "n4_lv_max", g(rl[d, best]))
+        f = 0; nf = 0
+        for (k = best + 1; k <= m; k++) if (rl[d, k] != "nan" && rl[d, k - 1] != "nan") { nf++; f += rl[d, k] + 0 < rl[d, k - 1] + 0 }
+        out(p "n4_lv_falls_above_max", nf ? g(f / nf) : "n/a")
+    }
+}

@@ -1,0 +1,49 @@
+#!/bin/sh
+# recipes/fig4_row.sh - one row of data/fig4/activity.tsv (Fig. 4(e-g)) from
+# a run's series and correlation TSVs (recipes/fig4.mk).
+#
+#   sh recipes/fig4_row.sh --header
+#   sh recipes/fig4_row.sh AB DT N FROM SERIES.tsv CORR.tsv
+#
+# Columns:
+#   ab dt N                   the run
+#   frames                    frames of the series with time >= FROM (the window)
+#   v v_sd                    mean and standard deviation of <v>(t) over them
+#   Ndp Ndp_sd                N_dp of the paper's algorithm: mean, standard deviation
+#   Ndp_pl Ndp_pl_sd          N_dp of the plaquette method: mean, standard deviation
+#   net_abs                   mean |net_charge| of the paper's algorithm
+#   unbalanced                fraction of the frames with net_charge != 0
+#   Ndp_pl_min Ndp_pl_max     range of the plaquette N_dp over the window
+#   Cv l_v                    <C_v> over R in [2, 4] and the first zero of
+#                             C_v (the '# v = ..' line of vmanalyze corr)
+# A failed run (its series has no rows) gives NaN.
+if [ "$1" = --header ]; then
+    printf 'ab\tdt\tN\tframes\tv\tv_sd\tNdp\tNdp_sd\tNdp_pl\tNdp_pl_sd\tnet_abs\tunbalanced\tNdp_pl_min\tNdp_pl_max\tCv\tl_v\n'
+    exit 0
+fi
+AB=$1 DT=$2 N=$3 FROM=$4 S=$5 C=$6
+awk -F'\t' -v ab="$AB" -v dt="$DT" -v N="$N" -v from="$FROM" '
+    function sd(s, s2, n) { return n > 1 ? sqrt((s2 - s * s / n) / (n - 1)) : "nan" }
+    FNR == 1 { f++ }
+    f == 2 && /^# v = / {
+        n2 = split($0, kv, ";")
+        for (i = 1; i <= n2; i++) {
+            if (kv[i] ~ /Cv_mean/) { sub(/.*= */, "", kv[i]); cv = kv[i] }
+            if (kv[i] ~ /l_v/) { sub(/.*= */, "", kv[i]); lv = kv[i] }
+        }
+        next
+    }
+    /^#/ || f == 2 { next }
+    !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+    $c["time"] >= from - 1e-9 {
+        n++; v = $c["v"]; a = $c["N_dp"]; b = $c["N_dp_pl"]; q = $c["net_charge"]
+        sv += v; sv2 += v * v; sa += a; sa2 += a * a; sb += b; sb2 += b * b
+        sq += q < 0 ? -q : q; un += q != 0
+        if (n == 1 || b < bmin) bmin = b; if (n == 1 || b > bmax) bmax = b
+    }
+    END {
+        if (cv == "") cv = "nan"; if (lv == "") lv = "nan"
+        if (n == 0) { printf "%s\t%s\t%s\t0\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t%s\t%s\n", ab, dt, N, cv, lv; exit }
+        printf "%s\t%s\t%s\t%d\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%d\t%d\t%s\t%s\n", ab, dt, N, n,
+            sv / n, sd(sv, sv2, n), sa / n, sd(sa, sa2, n), sb / n, sd(sb, sb2, n), sq / n, un / n, bmin, bmax, cv, lv
+    }' "$S" "$C"
