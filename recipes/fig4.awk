@@ -1,6 +1,7 @@
 # recipes/fig4.awk - the numbers of Fig. 4 the report quotes (paper/src/fig4.md).
 #
-#   awk -v from=FROM -f recipes/fig4.awk activity.tsv series_N<N1>_ab<ab>_dt<dt>.tsv ... > summary.tsv
+#   awk -v from=FROM -f recipes/fig4.awk activity.tsv series_N<N1>_ab<ab>_dt<dt>.tsv ... | sort
+# (one key and value a line, in no particular order: the recipe sorts them)
 #
 # Inputs: activity.tsv (recipes/fig4_row.sh, the N4 sweep, one row per ab and
 # dt) and the N1 series (recipes/fig4_series.sh; ab and dt from the file
@@ -21,7 +22,7 @@
 # A key without data is "n/a".
 function out(k, v) { printf "fig4_%s\t%s\n", k, v }
 function g(x) { return sprintf("%.3g", x) }
-BEGIN { FS = "\t"; print "key\tvalue" }
+BEGIN { FS = "\t" }
 FNR == 1 { file++; h = 0; isact = FILENAME ~ /activity/
     if (!isact) { ab = FILENAME; sub(/.*_ab/, "", ab); sub(/_dt.*/, "", ab)
                   dt = FILENAME; sub(/.*_dt/, "", dt); sub(/\.tsv$/, "", dt); dts[dt] = 1 } }

@@ -14,7 +14,7 @@ corr(n, ab) = sprintf("%s/corr_N%s_ab%s_dt%s.tsv", datadir, n, ab, dt)
 field(n, ab, t) = sprintf("%s/field_N%s_ab%s_dt%s_t%s.tsv", datadir, n, ab, dt, t)
 defects(n, ab, t) = sprintf("%s/defects_N%s_ab%s_dt%s_t%s.tsv", datadir, n, ab, dt, t)
 activity = datadir . "/activity.tsv"
-pending_label(s) = sprintf("set label 98 '%s: pending (make fig4-runs)' at graph 0.5, graph 0.5 center front tc rgb c_grey", s)
+pending_label(s) = sprintf("set label 98 \"%s pending\\n(make fig4-runs)\" at graph 0.5, graph 0.5 center front font ',7' tc rgb c_grey", s)
 # one colour per activity of (b, c)
 tcol(k) = k == 1 ? c_green : k == 2 ? c_orange : c_blue
 tname(k) = k == 1 ? "isotropic" : k == 2 ? "soft" : "plastic"
@@ -74,7 +74,7 @@ eval panel("(c)")
 set ylabel "N_{dp}" offset 1, 0
 set yrange [-0.2:*]
 set key top right font ",7" samplen 1.5 spacing 0.9 maxrows 3 opaque
-if (have == 0) { eval pending_label("(c)"); set xrange [0:1]; plot NaN notitle } else {
+if (have == 0) { eval pending_label("(c)"); set xrange [0:1]; set yrange [0:4]; plot NaN notitle } else {
     plot for [k = 1:3] (have_file(series(n1, word(ab1, k))) ? series(n1, word(ab1, k)) : "/dev/null") \
             using "time":(column("N_dp_pl") + 0.06 * (k - 2)) with steps lc rgb tcol(k) lw 0.8 \
             title sprintf("%s plaquette", word(ab1, k)), \
@@ -113,7 +113,8 @@ set size 0.3, 0.38
 eval panel("(e)")
 set ylabel "<v>" offset 1, 0
 set xrange [1.95:3.05]
-if (!have_act) { eval pending_label("(e)"); plot NaN notitle } else {
+set autoscale y
+if (!have_act) { eval pending_label("(e)"); set yrange [0:1]; plot NaN notitle } else {
     plot activity using (sel(column("ab"))):"v":"v_sd" with yerrorlines ls 3 notitle
 }
 unset label 98
@@ -121,8 +122,9 @@ set origin 0.3, 0.0
 set size 0.3, 0.38
 eval panel("(f)")
 set ylabel "N_{dp}" offset 1, 0
+set autoscale y
 set key top left font ",7" samplen 1.5
-if (!have_act) { eval pending_label("(f)"); plot NaN notitle } else {
+if (!have_act) { eval pending_label("(f)"); set yrange [0:4]; plot NaN notitle } else {
     plot activity using (sel(column("ab")) - 0.01):"Ndp_pl":"Ndp_pl_sd" with yerrorlines ls 5 title "plaquette", \
          activity using (sel(column("ab")) + 0.01):"Ndp":"Ndp_sd" with yerrorlines ls 6 dt 3 title "paper"
 }
@@ -163,7 +165,7 @@ set xlabel "{/Symbol ab}" font ",7" offset 0, 0.6
 set ylabel "l_v" font ",7" offset 2, 0
 set xtics 0.5 font ",6"; set ytics font ",6"
 set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb "white" fs solid noborder
-if (!have_act) { plot NaN notitle } else {
+if (!have_act) { set yrange [0:1]; plot NaN notitle } else {
     # about three labelled tics whatever the range of l_v
     stats activity using (sel(column("l_v"))) name "LV" nooutput
     lv_step = LV_max > LV_min ? 10 ** floor(log10((LV_max - LV_min) / 2)) : 1

@@ -71,9 +71,13 @@
 
 include recipes/sweep.mk
 
+ifndef VM_FIG4_MK
+VM_FIG4_MK := 1
+
 FIGURES += fig4
 PAPER_SECTIONS += paper/src/fig4.md
-PAPER_VALUES += $(DATA_DIR)/fig4/summary.tsv
+# PAPER_VALUES += $(DATA_DIR)/fig4/summary.tsv once the paper-scale data is committed
+# (before that `make paper` would have to simulate to make it; the section quotes no number)
 
 ifeq ($(SCALE),paper)
   F4_N1 := 1000
@@ -215,7 +219,8 @@ $(F4_D)/activity.tsv: $(call vm_data_deps,$(F4_D)/activity.tsv,$(F4_ACT_IN) reci
 
 $(F4_D)/summary.tsv: $(call vm_data_deps,$(F4_D)/summary.tsv,$(F4_D)/activity.tsv $(F4_SUM_IN) recipes/fig4.awk)
 	@{ $(call vm_provenance,Fig. 4: numbers quoted by the report (recipes/fig4.awk),recipes/fig4.mk) \
-	  && awk -v from=$(F4_FROM) -f recipes/fig4.awk $(F4_D)/activity.tsv $(F4_SUM_IN); } > $@.tmp
+	  && printf 'key\tvalue\n' \
+	  && awk -v from=$(F4_FROM) -f recipes/fig4.awk $(F4_D)/activity.tsv $(F4_SUM_IN) | LC_ALL=C sort; } > $@.tmp
 	@mv $@.tmp $@
 
 fig4_DATA := $(fig4time_TSV) $(fig4sweep_TSV) $(F4_SERIES_TSV) $(F4_CORR_TSV) $(F4_FIELD_TSV) \
@@ -258,3 +263,5 @@ $(FIG_DIR)/fig4_dt0.01.pdf: $(F4_PLOT_DEPS)
 	$(call f4_plot,$(basename $@),pdf,0.01)
 $(FIG_DIR)/fig4_dt0.01.png: $(F4_PLOT_DEPS)
 	$(call f4_plot,$(basename $@),png,0.01)
+
+endif

@@ -17,7 +17,7 @@ set lmargin 1; set rmargin 1; set tmargin 1.5; set bmargin 0.5
 unset key
 if (!have_file(fld)) {
     set xrange [0:1]; set yrange [0:1]
-    set label 98 "pending (make fig4-runs)" at graph 0.5, graph 0.5 center front tc rgb c_grey
+    set label 98 "pending\n(make fig4-runs)" at graph 0.5, graph 0.5 center front font ",7" tc rgb c_grey
     plot NaN notitle
     unset label 98
 } else {

@@ -14,11 +14,14 @@
 #   net_abs                   mean |net_charge| of the paper's algorithm
 #   unbalanced                fraction of the frames with net_charge != 0
 #   Ndp_pl_min Ndp_pl_max     range of the plaquette N_dp over the window
+#   Ndp_pl_is2                fraction of the window's frames with plaquette N_dp = 2
 #   Cv l_v                    <C_v> over R in [2, 4] and the first zero of
 #                             C_v (the '# v = ..' line of vmanalyze corr)
+#   R_last Cv_last            the largest R of the C_v table (half the box,
+#                             rounded down) and C_v there
 # A failed run (its series has no rows) gives NaN.
 if [ "$1" = --header ]; then
-    printf 'ab\tdt\tN\tframes\tv\tv_sd\tNdp\tNdp_sd\tNdp_pl\tNdp_pl_sd\tnet_abs\tunbalanced\tNdp_pl_min\tNdp_pl_max\tCv\tl_v\n'
+    printf 'ab\tdt\tN\tframes\tv\tv_sd\tNdp\tNdp_sd\tNdp_pl\tNdp_pl_sd\tnet_abs\tunbalanced\tNdp_pl_min\tNdp_pl_max\tNdp_pl_is2\tCv\tl_v\tR_last\tCv_last\n'
     exit 0
 fi
 AB=$1 DT=$2 N=$3 FROM=$4 S=$5 C=$6
@@ -33,17 +36,19 @@ awk -F'\t' -v ab="$AB" -v dt="$DT" -v N="$N" -v from="$FROM" '
         }
         next
     }
-    /^#/ || f == 2 { next }
+    /^#/ { next }
+    f == 2 { if (!h2) { for (i = 1; i <= NF; i++) c2[$i] = i; h2 = 1; next }
+             rl = $c2["R"]; cl = $c2["C_v"]; next }
     !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
     $c["time"] >= from - 1e-9 {
         n++; v = $c["v"]; a = $c["N_dp"]; b = $c["N_dp_pl"]; q = $c["net_charge"]
         sv += v; sv2 += v * v; sa += a; sa2 += a * a; sb += b; sb2 += b * b
-        sq += q < 0 ? -q : q; un += q != 0
+        sq += q < 0 ? -q : q; un += q != 0; is2 += b == 2
         if (n == 1 || b < bmin) bmin = b; if (n == 1 || b > bmax) bmax = b
     }
     END {
-        if (cv == "") cv = "nan"; if (lv == "") lv = "nan"
-        if (n == 0) { printf "%s\t%s\t%s\t0\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t%s\t%s\n", ab, dt, N, cv, lv; exit }
-        printf "%s\t%s\t%s\t%d\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%d\t%d\t%s\t%s\n", ab, dt, N, n,
-            sv / n, sd(sv, sv2, n), sa / n, sd(sa, sa2, n), sb / n, sd(sb, sb2, n), sq / n, un / n, bmin, bmax, cv, lv
+        if (cv == "") cv = "nan"; if (lv == "") lv = "nan"; if (rl == "") rl = cl = "nan"
+        if (n == 0) { printf "%s\t%s\t%s\t0\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t%s\t%s\t%s\t%s\n", ab, dt, N, cv, lv, rl, cl; exit }
+        printf "%s\t%s\t%s\t%d\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%d\t%d\t%.6g\t%s\t%s\t%s\t%s\n", ab, dt, N, n,
+            sv / n, sd(sv, sv2, n), sa / n, sd(sa, sa2, n), sb / n, sd(sb, sb2, n), sq / n, un / n, bmin, bmax, is2 / n, cv, lv, rl, cl
     }' "$S" "$C"
