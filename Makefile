@@ -101,6 +101,10 @@ help:
 	  'make figN-data          the TSVs behind figure N only' \
 	  'make NAME-runs, NAME-rows, NAME-data   a sweep'"'"'s runs, summary rows, TSV (recipes/sweep.mk)' \
 	  'make NAME-partial       a sweep'"'"'s TSV from the runs made so far' \
+	  'make fig4, make figS2   defects and flows (recipes/fig4.mk, figS2.mk; make figS2-data its TSVs)' \
+	  'make fig4-runs, make figS2-runs   their runs, most important first (make -j2 -k fig4-runs)' \
+	  'make fig4-partial, make figS2-partial   their TSVs from the runs made so far' \
+	  'make print-fig4-cost, make print-figS2-cost   their runs and core-hours' \
 	  'make fig3c, make dtconv the time-step study: Fig. 3(b) at dt = 0.01, the convergence study' \
 	  '                        (recipes/timestep.mk; dtconv-data its TSVs)' \
 	  'make timestep-runs      the study'"'"'s runs, most important first (make -j2 -k timestep-runs)' \

@@ -15,8 +15,10 @@
 #               q_th = 0.2), NX x NX grid
 #   N_plus_pl N_minus_pl N_dp_pl net_charge_pl
 #               the same with method=plaquette (charge-neutral)
-# Comment lines: the velocity source line of vmanalyze velocity, and the
-# settings line of each defects call.
+# One row per frame of vmanalyze velocity series=1: every frame with saved
+# velocities, every frame but the last for a file without them.  Comment
+# lines: the velocity source line of vmanalyze velocity, and the settings
+# line of each defects call.
 set -e
 A=$1 RUN=$2 NX=$3
 t=$(mktemp -d)
