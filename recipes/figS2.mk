@@ -76,7 +76,7 @@ $(FS2_D)/sizes.tsv: $(call vm_data_deps,$(FS2_D)/sizes.tsv,$(FS2_IN) recipes/fig
 	@mv $@.tmp $@
 
 $(FS2_D)/summary.tsv: $(call vm_data_deps,$(FS2_D)/summary.tsv,$(FS2_D)/sizes.tsv recipes/figS2.awk)
-	@{ $(call vm_provenance,Fig. S2: numbers quoted by the report (recipes/figS2.awk),recipes/figS2.mk) \
+	@{ $(call vm_provenance,Fig. S2: numbers quoted by the report (recipes/figS2.awk); ab = $(FS2_AB); N = $(F4_N1) $(F4_N4) $(FS2_N3); dt in the keys; window [$(F4_FROM); $(F4_TEND)],recipes/figS2.mk) \
 	  && printf 'key\tvalue\n' && awk -f recipes/figS2.awk $(FS2_D)/sizes.tsv | LC_ALL=C sort; } > $@.tmp
 	@mv $@.tmp $@
 
