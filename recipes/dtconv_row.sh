@@ -36,9 +36,9 @@ pick() { awk -v cols="$2" '/^#/ { next } !h { for (i = 1; i <= NF; i++) col[$i] 
     { n = split(cols, c, " "); for (k = 1; k <= n; k++) printf "%s%s", (k > 1 ? "\t" : ""), $col[c[k]]; print "" }' "$1"; }
 t=$(mktemp)
 trap 'rm -f "$t"' EXIT
-"$A" summary "$RUN" from="$FROM" tau="$TAU" > "$t"
+"$A" summary "$RUN" from="$FROM" tau="$TAU" velocities=frames > "$t"
 w=$(pick "$t" "$COLS")
-"$A" summary "$RUN" from=0 tau="$TAU" > "$t"
+"$A" summary "$RUN" from=0 tau="$TAU" velocities=frames > "$t"
 all=$(pick "$t" "N_T2 from to")
 printf '%s\t%s\t%s\t%s\t%s\t1\t%s\t' "$AB" "$DT" "$VAR" $th $wt "$w"
 echo "$all" | awk '{ printf "%s\t%.6g\n", $1, $1 / ($3 - $2) }'

@@ -18,7 +18,7 @@ fi
 t1=$(mktemp); vv=$(mktemp)
 trap 'rm -f "$t1" "$vv"' EXIT
 "$A" t1rate "$RUN" series=1 > "$t1"
-"$A" velocity "$RUN" tau="$TAU" series=1 > "$vv"
+"$A" velocity "$RUN" tau="$TAU" series=1 velocities=frames > "$vv"
 awk -v B="$BLOCK" -v tau="$TAU" '
     FNR == 1 { f++ }
     /^#/ { next }

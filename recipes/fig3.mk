@@ -112,7 +112,7 @@ fig3_AXES := ab=$(call vm_join,$(FIG3_AB))
 fig3_NAME := ab seed
 fig3_FIXED := N=$(FIG3_N) seed=$(FIG3_SEED) init=relaxed P0=-0.5 m=-1 $(VM_MODEL) \
     t_end=$(FIG3_TEND) frame_every=$(FIG3_FRAME) series_every=$(FIG3_SERIES)
-fig3_SUMMARY := from=$(FIG3_FROM) tau=$(FIG3_TAU)
+fig3_SUMMARY := from=$(FIG3_FROM) tau=$(FIG3_TAU) velocities=frames
 fig3_COLUMNS := q q_se s s_se shape_index shape_index_se tension tension_se dev_sigma_el \
     dev_sigma_el_se energy energy_se cells cells_se cells_end v v_se N_T1 k_T1 k_T1_se from to tau N
 fig3_TITLE := Fig. 3(b): activity sweep at P0 = -0.5 (alpha = beta = -sqrt(ab)); steady-state window from t = $(FIG3_FROM) to t_end

@@ -69,7 +69,7 @@ TS_SERIES := 10
 # the Fig. 3 protocol, dt and the seed aside
 TS_FIXED := N=$(TS_N) init=relaxed P0=-0.5 m=-1 $(VM_MODEL) t_end=$(TS_TEND) \
     frame_every=$(TS_FRAME) series_every=$(TS_SERIES)
-TS_SUMMARY := from=$(TS_FROM) tau=$(TS_TAU)
+TS_SUMMARY := from=$(TS_FROM) tau=$(TS_TAU) velocities=frames
 # the raised T1 lengths of the mechanism check (above l_c = T dt / nu ~ 0.018)
 TS_T1_RAISED := t1_threshold=0.03,t1_new_len=0.045
 TS_T1_PAPER := t1_threshold=0.01,t1_new_len=0.015
@@ -103,7 +103,7 @@ dtconv_FIXED := $(filter-out t_end=%,$(TS_FIXED)) seed=1
 # the sweep's own TSV (data/dtconv/sweep.tsv) takes every row from t = 1e4
 # (the dt = 0.005 runs end at 2e4); data/dtconv/summary.tsv, which the
 # figure and the report use, takes [2e4, 4e4] except for dt = 0.005
-dtconv_SUMMARY := from=$(TS_FROM_005) tau=$(TS_TAU)
+dtconv_SUMMARY := from=$(TS_FROM_005) tau=$(TS_TAU) velocities=frames
 dtconv_TITLE := time-step study: dt = 0.005, raised T1 lengths at dt = 0.02, equal weights at dt = 0.01; N = $(TS_N); window [$(TS_FROM), $(TS_TEND)]
 $(call vm_sweep,dtconv)
 
