@@ -4,7 +4,10 @@
 # runs a sweep two at a time and an interrupted sweep resumes where it
 # stopped (vmsim writes OUT.tmp and renames it when complete).
 #
-#   $(RUN_DIR)/relaxed_N<N>_s<seed>.h5   the relaxed initial tissue (t = 0)
+#   $(RUN_DIR)/relaxed_N<N>_s<seed>.h5   the relaxed initial tissue (t = 0),
+#                                        relaxed at vmsim's default P0 = -0.5
+#   $(RUN_DIR)/relaxedP0<P0>_N<N>_s<seed>.h5   the same random tissue relaxed
+#                                        at target shape index P0 (Q = 0)
 #
 # Runs depend on the simulator order-only: rebuilding bin/vmsim does not
 # throw away hours of paper-scale runs; FORCE=1 (or deleting the file)
@@ -46,6 +49,18 @@ $(RUN_DIR)/relaxed_N%.h5: $(VM_FORCE) | $(VMSIM)
 	@mkdir -p $(@D)
 	$(VMSIM) N=$(word 1,$(subst _s, ,$*)) seed=$(word 2,$(subst _s, ,$*)) t_end=0 out=$@ quiet=1
 
-.PRECIOUS: $(RUN_DIR)/relaxed_N%.h5
+# the same Voronoi tissue (seed), relaxed at another P0: a run at that P0
+# starts from its own mechanical equilibrium, not from the P0 = -0.5 one.
+# Near and above P0 ~ 3.8 the tissue is (nearly) floppy and the force
+# decays slowly (P0 = 4, N = 100: max force 6e-6 at t = 2e4, 1e-6 before
+# t = 1e5): relax_tmax is 1e5 here; a tissue that relaxes before 2e4 (every
+# P0 < 3.8 tried) is the same as with the default.
+VM_RELAX_TMAX_P0 := 100000
+$(RUN_DIR)/relaxedP0%.h5: $(VM_FORCE) | $(VMSIM)
+	@mkdir -p $(@D)
+	$(VMSIM) P0=$(word 1,$(subst _N, ,$*)) N=$(word 1,$(subst _s, ,$(word 2,$(subst _N, ,$*)))) \
+	    seed=$(word 2,$(subst _s, ,$(word 2,$(subst _N, ,$*)))) relax_tmax=$(VM_RELAX_TMAX_P0) t_end=0 out=$@ quiet=1
+
+.PRECIOUS: $(RUN_DIR)/relaxed_N%.h5 $(RUN_DIR)/relaxedP0%.h5
 
 endif

@@ -13,6 +13,9 @@
 #   init=relaxed             init=@RUN_DIR@/relaxed_N<N>_s<seed>.h5, the
 #                            relaxed tissue of recipes/runs.mk (N must be
 #                            given; seed defaults to 1)
+#   init=relaxed_P0          init=@RUN_DIR@/relaxedP0<P0>_N<N>_s<seed>.h5,
+#                            the tissue relaxed at the run's own P0 (N and
+#                            P0 must be given)
 # Output: one line per run, in grid order, fields separated by '|':
 #   stem | grid columns (':') | their values (':') | vmsim arguments...
 # stem names the run by the values of namekeys (default: the grid's keys),
@@ -121,6 +124,9 @@ END {
             } else if (k == "init" && v == "relaxed") {
                 if (!("N" in eff)) die("init=relaxed needs N (fixed or in the grid)")
                 args = args "|init=@RUN_DIR@/relaxed_N" eff["N"] "_s" ("seed" in eff ? eff["seed"] : 1) ".h5"
+            } else if (k == "init" && v == "relaxed_P0") {
+                if (!("N" in eff) || !("P0" in eff)) die("init=relaxed_P0 needs N and P0 (fixed or in the grid)")
+                args = args "|init=@RUN_DIR@/relaxedP0" eff["P0"] "_N" eff["N"] "_s" ("seed" in eff ? eff["seed"] : 1) ".h5"
             } else args = args "|" k "=" v
         }
         print stem "|" cols "|" vals args

@@ -8,19 +8,21 @@
  *   gas                    T < T_min                  (junctional tension vanishes)
  *   isotropic solid        q < q_min                  (no nematic order)
  *   nematic liquid         dev < dev_frac * dev_ref   (elastic shear stress relaxed
- *                                                      below that of the passive tissue)
+ *                                                      well below the deep solid's)
  *   plastic nematic solid  v >= v_min                 (it flows)
  *   soft nematic solid     otherwise                  (nematic, stressed, at rest)
  *
- * dev_ref(P0) is <|dev sigma_el|> of the passive tissue (alpha beta = 0) at
- * the same P0: the residual shear stress of the disordered solid at rest,
- * which a liquid's rearrangements relax.  The defaults (phase_rules_default)
+ * dev_ref(alpha beta) is <|dev sigma_el|> of the deepest solid at the same
+ * activity: the grid's lowest P0 (-0.5, the Fig. 3 tissue), where the
+ * tissue holds the shear stress that sustains its nematic order; a liquid
+ * is a nematic tissue whose rearrangements relax it.  (The passive tissue
+ * at the same P0 is no reference: its residual stress itself vanishes as P0
+ * approaches P0^G.)  The defaults (phase_rules_default)
  * and why: q_min = 0.2 (the paper's own cut for a nearly isotropic cell, its
  * Appendix D), v_min = 5e-4 (the paper's "negligible motion"), T_min = 0.01
  * (about 1% of the tension at P0 = -0.5, where T ~ 0.9; in the floppy
- * tissue T is zero up to fluctuations), dev_frac = 0.5 (half the passive
- * stress: clearly relaxed, far from the solid's values, which are at or
- * above the passive one).
+ * tissue T is zero up to fluctuations), dev_frac = 0.5 (half the deep
+ * solid's stress: clearly relaxed).
  *
  * The lines (phase_line), each located between successive grid points that
  * have data (a point without data is stepped over) by linear interpolation
@@ -62,7 +64,7 @@ typedef struct {
 typedef struct {
     double P0, ab;
     double q, v, T, dev;
-    double dev_ref;          /* dev of the passive tissue at this P0 (NaN: unknown) */
+    double dev_ref;          /* dev of the deepest solid at this alpha beta (NaN: unknown) */
     int ok;                  /* 1: the point has data */
 } phase_point_t;
 

@@ -9,11 +9,11 @@
  * GRID.tsv: '#' lines, a header, one row per grid point, with (at least) the
  * columns P0 alpha_beta q v T dev_sigma (data/fig6/grid.tsv); a column
  * run_ok, when present, marks rows other than 1 as points without data.
- * The rules and the lines are those of src/analysis/phase.h.  dev_ref(P0),
- * the passive tissue's <|dev sigma_el|>, comes from the alpha_beta = 0 rows
- * of REF.tsv (default: GRID.tsv itself), linearly interpolated in P0 (NaN
- * outside its P0 range), so that a cut without alpha beta = 0 (panel g) can
- * take it from the full grid.
+ * The rules and the lines are those of src/analysis/phase.h.
+ * dev_ref(alpha_beta), the deepest solid's <|dev sigma_el|>, comes from the
+ * rows of REF.tsv (default: GRID.tsv itself) at its lowest P0, linearly
+ * interpolated in alpha_beta (NaN outside their range), so that a cut or a
+ * line (panels f, g) can take it from the full grid.
  *
  *   states    every row of GRID as it is, then: state (1 iso_solid, 2 soft_solid,
  *             3 plastic_solid, 4 liquid, 5 gas, 0 none) state_name dev_ref dev_ratio
@@ -199,8 +199,8 @@ static void usage(FILE *f)
             "rules (src/analysis/phase.h), in this order:\n"
             "  gas            T < T_min\n"
             "  iso_solid      q < q_min\n"
-            "  liquid         dev_sigma < dev_frac * dev_ref  (dev_ref: dev_sigma at alpha_beta = 0, same P0,\n"
-            "                 from REF.tsv (default GRID.tsv), linear in P0)\n"
+            "  liquid         dev_sigma < dev_frac * dev_ref  (dev_ref: dev_sigma at the lowest P0 of REF.tsv\n"
+            "                 (default GRID.tsv), same alpha_beta, linear in alpha_beta)\n"
             "  plastic_solid  v >= v_min\n"
             "  soft_solid     otherwise\n"
             "lines: IN (per P0, where q rises through q_min), SP (per P0, soft to plastic, log v\n"
@@ -258,55 +258,59 @@ static int find_value(const double *v, int n, double x)
     return -1;
 }
 
-/* dev_ref(P0) from the alpha_beta = 0 rows of ref; NaN outside their range */
+/* dev_ref(alpha_beta) from the rows of ref at its lowest P0; NaN outside
+ * their alpha_beta range */
 typedef struct {
     int n;
-    double *P0, *dev;
+    double *ab, *dev;
 } devref_t;
 
 static int devref_make(const table_t *t, const char *path, devref_t *d, char *err, int errlen)
 {
     int cP0 = table_col(t, "P0"), cab = table_col(t, "alpha_beta"), cd = table_col(t, "dev_sigma");
     int cok = table_col(t, "run_ok"), r, i, j;
+    double P0min = HUGE_VAL;
     d->n = 0;
-    d->P0 = d->dev = NULL;
+    d->ab = d->dev = NULL;
     if (cP0 < 0 || cab < 0 || cd < 0) {
         snprintf(err, errlen, "%s: needs columns P0 alpha_beta dev_sigma", path);
         return 2;
     }
-    d->P0 = malloc((size_t)(t->nrow + 1) * sizeof *d->P0);
+    d->ab = malloc((size_t)(t->nrow + 1) * sizeof *d->ab);
     d->dev = malloc((size_t)(t->nrow + 1) * sizeof *d->dev);
-    if (!d->P0 || !d->dev) {
+    if (!d->ab || !d->dev) {
         snprintf(err, errlen, "out of memory");
         return 1;
     }
+    for (r = 0; r < t->nrow; r++)
+        if (num(t->cell[r][cP0]) < P0min) P0min = num(t->cell[r][cP0]);
     for (r = 0; r < t->nrow; r++) {
-        double P0 = num(t->cell[r][cP0]), dv = num(t->cell[r][cd]);
-        if (num(t->cell[r][cab]) != 0 || isnan(P0) || isnan(dv)) continue;
+        double ab = num(t->cell[r][cab]), dv = num(t->cell[r][cd]);
+        if (num(t->cell[r][cP0]) != P0min || isnan(ab) || isnan(dv)) continue;
         if (cok >= 0 && num(t->cell[r][cok]) != 1) continue;
-        d->P0[d->n] = P0;
+        d->ab[d->n] = ab;
         d->dev[d->n] = dv;
         d->n++;
     }
-    /* sort by P0 (insertion: a few dozen rows) */
+    /* sort by alpha_beta (insertion: a few dozen rows) */
     for (i = 1; i < d->n; i++)
-        for (j = i; j > 0 && d->P0[j - 1] > d->P0[j]; j--) {
-            double a = d->P0[j], b = d->dev[j];
-            d->P0[j] = d->P0[j - 1];
+        for (j = i; j > 0 && d->ab[j - 1] > d->ab[j]; j--) {
+            double a = d->ab[j], b = d->dev[j];
+            d->ab[j] = d->ab[j - 1];
             d->dev[j] = d->dev[j - 1];
-            d->P0[j - 1] = a;
+            d->ab[j - 1] = a;
             d->dev[j - 1] = b;
         }
     return 0;
 }
 
-static double devref_at(const devref_t *d, double P0)
+static double devref_at(const devref_t *d, double ab)
 {
     int i;
     for (i = 0; i < d->n; i++) {
-        if (d->P0[i] == P0) return d->dev[i];
-        if (i > 0 && d->P0[i - 1] < P0 && P0 < d->P0[i])
-            return d->dev[i - 1] + (P0 - d->P0[i - 1]) * (d->dev[i] - d->dev[i - 1]) / (d->P0[i] - d->P0[i - 1]);
+        if (d->ab[i] == ab) return d->dev[i];
+        if (i > 0 && d->ab[i - 1] < ab && ab < d->ab[i])
+            return d->dev[i - 1] + (ab - d->ab[i - 1]) * (d->dev[i] - d->dev[i - 1]) / (d->ab[i] - d->ab[i - 1]);
     }
     return NAN;
 }
@@ -360,7 +364,7 @@ static int grid_make(const table_t *t, const char *path, const devref_t *d, grid
         G->pt[k].P0 = G->P0[ip];
         G->pt[k].ab = G->ab[iab];
         G->pt[k].q = G->pt[k].v = G->pt[k].T = G->pt[k].dev = NAN;
-        G->pt[k].dev_ref = devref_at(d, G->P0[ip]);
+        G->pt[k].dev_ref = devref_at(d, G->ab[iab]);
     }
     for (r = 0; r < t->nrow; r++) {
         double P0 = num(t->cell[r][col[0]]), ab = num(t->cell[r][col[1]]);
@@ -396,7 +400,7 @@ static void cell_edges(const double *v, int n, int i, double *lo, double *hi)
 
 static void print_rules(const char *cmd, const phase_rules_t *R, const char *ref)
 {
-    printf("# vmphase %s: q_min=%g v_min=%g T_min=%g dev_frac=%g; dev_ref from the alpha_beta = 0 rows of %s\n",
+    printf("# vmphase %s: q_min=%g v_min=%g T_min=%g dev_frac=%g; dev_ref from the lowest-P0 rows of %s\n",
            cmd, R->q_min, R->v_min, R->T_min, R->dev_frac, ref);
 }
 
@@ -524,7 +528,7 @@ int main(int argc, char **argv)
     if (!rc) rc = grid_make(&t, path, &d, &G, err, sizeof err);
     if (rc) {
         fprintf(stderr, "vmphase: %s\n", err);
-        free(d.P0);
+        free(d.ab);
         free(d.dev);
         table_free(&t);
         return rc;
@@ -574,7 +578,7 @@ int main(int argc, char **argv)
         }
     }
     grid_free(&G);
-    free(d.P0);
+    free(d.ab);
     free(d.dev);
     table_free(&t);
     return rc;

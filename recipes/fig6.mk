@@ -1,0 +1,368 @@
+# recipes/fig6.mk - the P0 x alpha beta phase diagram: Fig. 6, Fig. 1(a-c),
+# Table I and Fig. S5, all from one sweep.
+#
+# Protocol (every run): alpha = beta = -sqrt(ab), m = -1, Kp = 0.1,
+#   neighbour alignment (area-weighted, README), T2 at t2_area = 1e-3
+#   (VM_MODEL, recipes/runs.mk), seed 1.  Each run starts from the random
+#   Voronoi tissue of seed 1 relaxed with Q = 0 at the run's own P0
+#   (init=relaxed_P0: $(RUN_DIR)/relaxedP0<P0>_N<N>_s1.h5, recipes/runs.mk),
+#   not from the P0 = -0.5 tissue of relaxed_N<N>_s1.h5 that Fig. 3 uses: a
+#   tissue relaxed at -0.5 and run at P0 = 4 would start far from its own
+#   mechanical equilibrium, and the diagram would mix the quench with the
+#   steady state.  The relaxed tissue at P0 = -0.5 is the one of Fig. 3 (the
+#   same command).  The same relaxed tissue serves every ab and both dt.
+#   SCALE=paper: N = 1000, t_end = 4e4, frames every 100, series every 10,
+#                steady-state window [2e4, 4e4], <v> with tau = 100 (as Fig. 3).
+#   SCALE=quick: N = 100, t_end = 1000, frames every 20, window [500, 1000],
+#                tau = 20; a 5 x 4 grid and short cuts (below).
+#   Summary of each run: vmanalyze summary RUN from= tau= cv=1: q, s, <v>,
+#   <C_v> over R in [2, 4] (0 when <v> < 5e-4, the paper's rule), <T> over
+#   edges, <|dev sigma_el|>, <P>, k_T1, T2 count, with block standard errors.
+#
+# Time step (report, "Time step"): the paper's dt = 0.02 is not converged
+#   where T1s and flow matter, so the diagram is made twice: the full grid
+#   at dt = 0.02 (the reproduction) and a coarser grid at dt = 0.01 (the
+#   converged diagram); the cut (g) and the lines (f), S5(c) at both.  The
+#   passive tissue (ab = 0) is at rest and does not depend on dt: the
+#   dt = 0.01 grid starts at ab = 0.5.
+#
+# The grid (the paper gives none; FIGURES.md's suggestion): below.  P0 is
+#   denser at 1.5 - 2.0 (the triple point near 1.7 and the liquid at P0 = 2)
+#   and around P0^G = 3.81.
+#
+# States and boundaries (bin/vmphase, src/analysis/phase.h: the rules, each
+#   a threshold on one measured quantity, and the lines between grid points
+#   by linear interpolation):
+#   gas T < 0.01; isotropic solid q < 0.2; nematic liquid <|dev sigma_el|> <
+#   0.5 dev_ref (dev_ref: the value at P0 = -0.5, the deepest solid, at the
+#   same ab; from the dt = 0.02 grid for every table);
+#   plastic nematic solid <v> >= 5e-4; soft nematic solid otherwise.
+#   Lines: IN (q = 0.2 along ab), SP (soft to plastic, log <v> = log 5e-4),
+#   L = P0^L(ab) (nematic solid to liquid, dev / dev_ref = 0.5 along P0),
+#   G = P0^G (T = 0.01 along P0); triple points: IN meets L, IN meets G.
+#
+# Representative points (Table I, Fig. 1(c)), chosen before any paper-scale
+#   run from the paper's description of each state, in both grids; the table
+#   says which state our rules give there (F6_REP below).
+#
+# Outputs (DATA_DIR/fig6 unless said; L = "" for dt = 0.02, "_dt0.01"):
+#   sweep.tsv           the sweep (recipes/sweep.mk), every run, its summary
+#   gridL.tsv           one row per grid point: P0 alpha_beta dt run_ok q q_se s
+#                       s_se v v_se Cv T T_se dev_sigma dev_sigma_se P P_se k_T1
+#                       k_T1_se t2_count N_T1 twisted (recipes/fig6_select.awk)
+#   statesL.tsv         gridL and each point's state and map cell (vmphase states)
+#   linesL.tsv          the boundaries IN SP L G (vmphase lines)
+#   tripleL.tsv         the triple points (vmphase triple)
+#   cutL.tsv, cut_statesL.tsv, cut_linesL.tsv   panel (g): ab = 1.875 against P0
+#   lineP02L.tsv        panel (f): P0 = 2 against ab (with states)
+#   cvP02L.tsv          panel (f): C_v(R) at P0 = 2, one block per ab
+#   lvP02L.tsv          l_v (first zero of C_v), <v>, <C_v> and state at P0 = 2
+#   lvfitL.tsv          l_v = A (ab - 1)^p over the liquid points (vmphase powerlaw)
+#   cvab2L.tsv          Fig. S5(c): C_v(R) at ab = 2, one block per P0
+#   snap_STATE.tsv, field_STATE.tsv   Fig. 1(c): cells (q_J) and the
+#                       coarse-grained velocity (grid 25 x 25 paper, 10 x 10
+#                       quick) of the last frame at the representative points, dt = 0.02
+#   values.tsv          numbers for the report (recipes/fig6_values.awk)
+#   DATA_DIR/table1/table1.tsv   Table I (recipes/table1.awk), both dt
+#   FIG_DIR/fig6, fig1, table1, figS5 (.pdf, .png)
+#
+# Cost (SCALE=paper, one core; a dt = 0.02 run to t = 4e4 about 3 min, dt =
+#   0.01 twice that): `make print-fig6-cost` prints the run count and the
+#   core-hours.  `make -j2 fig6-runs` makes the runs in the order of
+#   F6_POINTS (coarse grid first, then dt = 0.01, the cuts and lines, then
+#   the refinement); fig6-runs-1 .. fig6-runs-4 make one stage each, so a
+#   session can stop after any stage and `make fig6-partial` plus
+#   `make fig6-data` re-plot what exists.  SCALE=quick: about 50 runs of a
+#   second or less.
+#
+# Regression tolerance: none (exact), as Fig. 3: deterministic runs on the
+#   machine that made the reference.
+
+include recipes/sweep.mk
+
+FIGURES += fig6 fig1 table1 figS5
+PAPER_SECTIONS += paper/src/fig6.md
+
+# ---- parameters and the grid
+f6_seq = $(shell awk 'BEGIN { for (x = $(1); x <= $(2) + 1e-9; x += $(3)) printf "%g ", x }')
+ifeq ($(SCALE),paper)
+  F6_N := 1000
+  F6_TEND := 40000
+  F6_FRAME := 100
+  F6_FROM := 20000
+  F6_TAU := 100
+  F6_GRIDN := 25
+  # the dt = 0.02 grid (13 x 19)
+  F6_AB := $(call f6_seq,0,3,0.25)
+  F6_P0 := -0.5 0 0.5 1 1.25 1.5 1.625 1.75 1.875 2 2.25 2.5 3 3.5 3.7 3.81 3.9 4 4.5
+  # its coarse part, made first (7 x 11)
+  F6_AB_COARSE := 0 0.5 1 1.5 2 2.5 3
+  F6_P0_COARSE := -0.5 0.5 1.5 1.75 2 2.5 3 3.5 3.81 4 4.5
+  # the dt = 0.01 grid (8 x 11)
+  F6C_AB := 0.5 1 1.25 1.5 1.75 2 2.5 3
+  F6C_P0 := $(F6_P0_COARSE)
+  # (g) the cut at ab = 1.875: P0 in steps of 0.125 (dt = 0.02), 0.25 (dt = 0.01)
+  F6_CUT_P0 := $(call f6_seq,-0.5,4.5,0.125)
+  F6C_CUT_P0 := $(call f6_seq,-0.5,4.5,0.25)
+  # (f) P0 = 2: ab in steps of 0.125 (dt = 0.02), and at dt = 0.01
+  F6_F_AB := $(call f6_seq,1.125,3,0.125)
+  F6C_F_AB := 1.125 1.25 1.375 1.5 1.75 1.875 2 2.25 2.5 2.75 3
+  # S5(c): ab = 2, several P0 (all on the grids)
+  F6_S5_P0 := -0.5 1 1.5 2 2.5 3 3.5 4 4.5
+  F6C_S5_P0 := -0.5 1.5 2 2.5 3 3.5 4 4.5
+else
+  F6_N := 100
+  F6_TEND := 1000
+  F6_FRAME := 20
+  F6_FROM := 500
+  F6_TAU := 20
+  F6_GRIDN := 10
+  F6_AB := 0 0.5 1.25 2 2.5
+  F6_P0 := -0.5 1.5 3 4.5
+  F6_AB_COARSE := $(F6_AB)
+  F6_P0_COARSE := $(F6_P0)
+  F6C_AB := 0.5 1.25 2 2.5
+  F6C_P0 := $(F6_P0)
+  # (no P0 = 3.8 - 4.2 at this scale: relaxing those tissues takes 5 - 15 s)
+  F6_CUT_P0 := -0.5 1 2 3 4.5
+  F6C_CUT_P0 := $(F6_CUT_P0)
+  F6_F_AB := 1.5 1.875 2 3
+  F6C_F_AB := $(F6_F_AB)
+  F6_S5_P0 := -0.5 1.5 3 4.5
+  F6C_S5_P0 := $(F6_S5_P0)
+endif
+F6_SERIES := 10
+F6_CUT_AB := 1.875
+F6_F_P0 := 2
+F6_S5_AB := 2
+# representative points, STATE:P0:ab (on both grids at both scales)
+F6_REP := iso_solid:1.5:0.5 soft_solid:-0.5:1.25 plastic_solid:-0.5:2.5 liquid:3:2 gas:4.5:2
+# the state rules' thresholds (vmphase's defaults, src/analysis/phase.h), stated here
+F6_RULES := q_min=0.2 v_min=5e-4 T_min=0.01 dev_frac=0.5
+
+# ---- the sweep: every point once, in the order the runs should be made
+f6_pts = $(foreach ab,$(2),$(foreach p,$(1),P0=$(p),ab=$(ab),dt=$(3)))
+F6_STAGE1 := $(call f6_pts,$(F6_P0_COARSE),$(F6_AB_COARSE),0.02)
+F6_STAGE2 := $(call f6_pts,$(F6C_P0),$(F6C_AB),0.01)
+F6_STAGE3 := $(call f6_pts,$(F6_CUT_P0),$(F6_CUT_AB),0.02) $(call f6_pts,$(F6C_CUT_P0),$(F6_CUT_AB),0.01) \
+    $(call f6_pts,$(F6_F_P0),$(F6_F_AB),0.02) $(call f6_pts,$(F6_F_P0),$(F6C_F_AB),0.01) \
+    $(call f6_pts,$(F6_S5_P0),$(F6_S5_AB),0.02) $(call f6_pts,$(F6C_S5_P0),$(F6_S5_AB),0.01)
+F6_STAGE4 := $(call f6_pts,$(F6_P0),$(F6_AB),0.02)
+# first occurrence of each point, order kept
+F6_POINTS := $(shell printf '%s\n' $(F6_STAGE1) $(F6_STAGE2) $(F6_STAGE3) $(F6_STAGE4) | awk '!seen[$$0]++')
+
+F6_D := $(DATA_DIR)/fig6
+fig6_GRID := $(F6_POINTS)
+fig6_NAME := P0 ab dt
+fig6_FIXED := N=$(F6_N) seed=1 init=relaxed_P0 m=-1 $(VM_MODEL) t_end=$(F6_TEND) \
+    frame_every=$(F6_FRAME) series_every=$(F6_SERIES)
+fig6_SUMMARY := from=$(F6_FROM) tau=$(F6_TAU) cv=1
+fig6_COLUMNS := q q_se s s_se v v_se Cv tension tension_se dev_sigma_el dev_sigma_el_se \
+    shape_index shape_index_se N_T1 k_T1 k_T1_se N_T2 cells_end twisted from to tau N
+fig6_TITLE := Fig. 6 phase-diagram sweep over P0 and ab (alpha = beta = -sqrt(ab)); N = $(F6_N); each run from the tissue relaxed at its P0; window [$(F6_FROM), $(F6_TEND)]
+fig6_DIR := $(RUN_DIR)/fig6
+fig6_TSV := $(F6_D)/sweep.tsv
+$(call vm_sweep,fig6)
+
+# the run at P0, ab, dt (or RUN.failed)
+f6_run = $(RUN_DIR)/fig6/P0$(1)_ab$(2)_dt$(3).h5
+f6_made = $(call vm_sw_made,$(call f6_run,$(1),$(2),$(3)))
+# the stages of fig6-runs
+f6_stage_runs = $(foreach p,$(1),$(call f6_run,$(word 2,$(subst =, ,$(word 1,$(subst $(vm_comma), ,$(p))))),$(word 2,$(subst =, ,$(word 2,$(subst $(vm_comma), ,$(p))))),$(word 2,$(subst =, ,$(word 3,$(subst $(vm_comma), ,$(p)))))))
+.PHONY: fig6-runs-1 fig6-runs-2 fig6-runs-3 fig6-runs-4 print-fig6-cost
+fig6-runs-1: $(call f6_stage_runs,$(F6_STAGE1))
+fig6-runs-2: $(call f6_stage_runs,$(F6_STAGE2))
+fig6-runs-3: $(call f6_stage_runs,$(F6_STAGE3))
+fig6-runs-4: $(call f6_stage_runs,$(F6_STAGE4))
+# cost: 3 min per dt = 0.02 run, 6 per dt = 0.01 run (N = 1000, t = 4e4, one core)
+F6_N002 := $(words $(filter %dt=0.02,$(F6_POINTS)))
+F6_N001 := $(words $(filter %dt=0.01,$(F6_POINTS)))
+print-fig6-cost:
+	@awk -v a=$(F6_N002) -v b=$(F6_N001) -v n=$(words $(F6_POINTS)) 'BEGIN { \
+	  printf "fig6 (SCALE=$(SCALE)): %d runs: %d at dt = 0.02, %d at dt = 0.01; at paper scale about %.1f core-hours (3 and 6 min a run), %.1f h on 2 cores\n", \
+	    n, a, b, (3 * a + 6 * b) / 60, (3 * a + 6 * b) / 120 }'
+	@echo "  stages (make -j2 fig6-runs-K): 1 coarse dt = 0.02 grid $(words $(F6_STAGE1)), 2 dt = 0.01 grid $(words $(F6_STAGE2)), 3 cuts and lines (new points only) $(words $(filter-out $(F6_STAGE1) $(F6_STAGE2),$(F6_STAGE3))), 4 the rest of the dt = 0.02 grid $(words $(filter-out $(F6_STAGE1) $(F6_STAGE2) $(F6_STAGE3),$(F6_STAGE4)))"
+
+# ---- the data behind the figures
+F6_SWEEP := $(F6_D)/sweep.tsv
+VMPHASE = $(BIN)/vmphase
+# $(call f6_dt_files,STEM): STEM.tsv and STEM_dt0.01.tsv
+f6_L = $(if $(filter 0.01,$(1)),_dt0.01)
+F6_DTS := 0.02 0.01
+f6_grid_P0 = $(if $(filter 0.01,$(1)),$(F6C_P0),$(F6_P0))
+f6_grid_AB = $(if $(filter 0.01,$(1)),$(F6C_AB),$(F6_AB))
+f6_cut_P0 = $(if $(filter 0.01,$(1)),$(F6C_CUT_P0),$(F6_CUT_P0))
+f6_f_AB = $(if $(filter 0.01,$(1)),$(F6C_F_AB),$(F6_F_AB))
+f6_s5_P0 = $(if $(filter 0.01,$(1)),$(F6C_S5_P0),$(F6_S5_P0))
+
+define f6_dt_rules
+# the grid, the cut, the P0 = 2 line at dt = $(1)
+$(F6_D)/grid$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/grid$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6 grid at dt = $(1): one row per (P0; ab); N = $(F6_N); window [$(F6_FROM); $(F6_TEND)],recipes/fig6.mk) \
+	  && echo '# source: $(F6_SWEEP); t2_count: T2 extrusions in the window; Cv: <C_v> over R in [2; 4], 0 when v < 5e-4' \
+	  && awk -v dt=$(1) -v P0list='$(call f6_grid_P0,$(1))' -v ablist='$(call f6_grid_AB,$(1))' -f recipes/fig6_select.awk $(F6_SWEEP); } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/cut$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6(g) at dt = $(1): the cut at ab = $(F6_CUT_AB) against P0; N = $(F6_N),recipes/fig6.mk) \
+	  && awk -v dt=$(1) -v P0list='$(call f6_cut_P0,$(1))' -v ablist='$(F6_CUT_AB)' -f recipes/fig6_select.awk $(F6_SWEEP); } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/lineP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lineP02$(call f6_L,$(1)).tsv,$(F6_SWEEP) $(F6_D)/grid$(call f6_L,$(1)).tsv recipes/fig6_select.awk $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6(f) at dt = $(1): P0 = $(F6_F_P0) against ab; states by vmphase $(F6_RULES); N = $(F6_N),recipes/fig6.mk) \
+	  && awk -v dt=$(1) -v P0list='$(F6_F_P0)' -v ablist='$(call f6_f_AB,$(1))' -f recipes/fig6_select.awk $(F6_SWEEP) \
+	     | $$(VMPHASE) states - ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+# states, lines and triple points (dev_ref from the dt = 0.02 grid)
+$(F6_D)/states$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/states$(call f6_L,$(1)).tsv,$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6 states at dt = $(1) (bin/vmphase states),recipes/fig6.mk) \
+	  && $$(VMPHASE) states $(F6_D)/grid$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/cut_states$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut_states$(call f6_L,$(1)).tsv,$(F6_D)/cut$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6(g) states at dt = $(1) (bin/vmphase states),recipes/fig6.mk) \
+	  && $$(VMPHASE) states $(F6_D)/cut$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/lines$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lines$(call f6_L,$(1)).tsv,$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6 boundaries at dt = $(1) (bin/vmphase lines: IN SP L G),recipes/fig6.mk) \
+	  && $$(VMPHASE) lines $(F6_D)/grid$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/cut_lines$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut_lines$(call f6_L,$(1)).tsv,$(F6_D)/cut$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6(g) P0^L and P0^G on the cut at dt = $(1) (bin/vmphase lines),recipes/fig6.mk) \
+	  && $$(VMPHASE) lines $(F6_D)/cut$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/triple$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/triple$(call f6_L,$(1)).tsv,$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6 triple points at dt = $(1) (bin/vmphase triple),recipes/fig6.mk) \
+	  && $$(VMPHASE) triple $(F6_D)/grid$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+# C_v(R) and l_v at P0 = 2 (panel f), C_v(R) at ab = 2 (S5 c)
+$(F6_D)/cvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_made,$(F6_F_P0),$(ab),$(1))) recipes/fig6_cv.sh $$(VMANALYZE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6(f) at dt = $(1): C_v(R) at P0 = $(F6_F_P0) (vmanalyze corr from=$(F6_FROM)); N = $(F6_N),recipes/fig6.mk) \
+	  && sh recipes/fig6_cv.sh curves $$(VMANALYZE) $(F6_FROM) ab $(foreach ab,$(call f6_f_AB,$(1)),$(ab)=$(call f6_run,$(F6_F_P0),$(ab),$(1))); } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/lvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_made,$(F6_F_P0),$(ab),$(1))) $(F6_D)/lineP02$(call f6_L,$(1)).tsv recipes/fig6_cv.sh $$(VMANALYZE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6(f) inset at dt = $(1): l_v = first zero of C_v at P0 = $(F6_F_P0); state from lineP02$(call f6_L,$(1)).tsv; N = $(F6_N),recipes/fig6.mk) \
+	  && sh recipes/fig6_cv.sh lengths $$(VMANALYZE) $(F6_FROM) ab $(foreach ab,$(call f6_f_AB,$(1)),$(ab)=$(call f6_run,$(F6_F_P0),$(ab),$(1))) \
+	     | awk -F'\t' -v OFS='\t' 'FNR == NR { if (/^#/) next; if (!h) { for (i = 1; i <= NF; i++) c[$$$$i] = i; h = 1; next } \
+	         st[$$$$c["alpha_beta"] + 0] = $$$$c["state_name"]; next } \
+	         /^#/ { print; next } !g { print $$$$1, "ab_minus_1", $$$$2, $$$$3, $$$$4, $$$$5, $$$$6, "state_name"; g = 1; next } \
+	         { print $$$$1, $$$$1 - 1, $$$$2, $$$$3, $$$$4, $$$$5, $$$$6, ($$$$1 + 0 in st) ? st[$$$$1 + 0] : "none" }' \
+	         $(F6_D)/lineP02$(call f6_L,$(1)).tsv -; } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/lvfit$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvfit$(call f6_L,$(1)).tsv,$(F6_D)/lvP02$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6(f) inset at dt = $(1): l_v = A (ab - 1)^p fitted over the liquid points at P0 = $(F6_F_P0),recipes/fig6.mk) \
+	  && awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$$$i == "state_name") c = i; h = 1; print; next } $$$$c == "liquid"' \
+	       $(F6_D)/lvP02$(call f6_L,$(1)).tsv | $$(VMPHASE) powerlaw - x=ab_minus_1 y=l_v; } > $$@.tmp
+	mv $$@.tmp $$@
+$(F6_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cvab2$(call f6_L,$(1)).tsv,$(foreach p,$(call f6_s5_P0,$(1)),$(call f6_made,$(p),$(F6_S5_AB),$(1))) recipes/fig6_cv.sh $$(VMANALYZE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. S5(c) at dt = $(1): C_v(R) at ab = $(F6_S5_AB) for several P0 (vmanalyze corr from=$(F6_FROM)); N = $(F6_N),recipes/fig6.mk) \
+	  && sh recipes/fig6_cv.sh curves $$(VMANALYZE) $(F6_FROM) P0 $(foreach p,$(call f6_s5_P0,$(1)),$(p)=$(call f6_run,$(p),$(F6_S5_AB),$(1))); } > $$@.tmp
+	mv $$@.tmp $$@
+endef
+$(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt))))
+
+f6_files = $(foreach dt,$(F6_DTS),$(F6_D)/$(1)$(call f6_L,$(dt)).tsv)
+F6_REP_STATES := $(foreach r,$(F6_REP),$(word 1,$(subst :, ,$(r))))
+f6_rep_P0 = $(word 2,$(subst :, ,$(filter $(1):%,$(F6_REP))))
+f6_rep_ab = $(word 3,$(subst :, ,$(filter $(1):%,$(F6_REP))))
+f6_rep_run = $(call f6_run,$(call f6_rep_P0,$(1)),$(call f6_rep_ab,$(1)),$(2))
+
+# Fig. 1(c): the last frame at each representative point (dt = 0.02)
+F6_SNAPS := $(foreach s,$(F6_REP_STATES),$(F6_D)/snap_$(s).tsv)
+F6_FIELDS := $(foreach s,$(F6_REP_STATES),$(F6_D)/field_$(s).tsv)
+$(F6_SNAPS): $(F6_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(BIN)/vmanalyze)
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,Fig. 1(c): cells of the last frame at the $* point (P0 = $(call f6_rep_P0,$*); ab = $(call f6_rep_ab,$*); dt = 0.02),recipes/fig6.mk) \
+	  && $(BIN)/vmanalyze snapshot $(call f6_rep_run,$*,0.02) frame=-1; } > $@.tmp
+	mv $@.tmp $@
+$(F6_FIELDS): $(F6_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(BIN)/vmanalyze)
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,Fig. 1(c): coarse-grained velocity of the last frame at the $* point (dt = 0.02),recipes/fig6.mk) \
+	  && $(BIN)/vmanalyze field $(call f6_rep_run,$*,0.02) frame=-1 nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $@.tmp
+	mv $@.tmp $@
+
+# Table I: the representative points at both steps
+T1_D := $(DATA_DIR)/table1
+T1_TSV := $(T1_D)/table1.tsv
+T1_LV := $(T1_D)/lv.tsv
+$(T1_LV): $(call vm_data_deps,$(T1_LV),$(foreach dt,$(F6_DTS),$(foreach s,$(F6_REP_STATES),$(call vm_sw_made,$(call f6_rep_run,$(s),$(dt))))) recipes/fig6_cv.sh $(BIN)/vmanalyze)
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,Table I: l_v at the representative points (vmanalyze corr summary=1),recipes/fig6.mk) \
+	  && for dt in $(F6_DTS); do \
+	    sh recipes/fig6_cv.sh lengths $(BIN)/vmanalyze $(F6_FROM) point \
+	      $(foreach s,$(F6_REP_STATES),$(s)=$(call f6_run,$(call f6_rep_P0,$(s)),$(call f6_rep_ab,$(s)),$$dt)) \
+	      | awk -F'\t' -v OFS='\t' -v dt=$$dt -v first=$$([ $$dt = 0.02 ] && echo 1) \
+	          '/^#/ { print; next } !h { h = 1; if (first) print "dt", $$0; next } { print dt, $$0 }'; \
+	  done; } > $@.tmp
+	mv $@.tmp $@
+$(T1_TSV): $(call vm_data_deps,$(T1_TSV),$(call f6_files,states) $(T1_LV) recipes/table1.awk)
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,Table I: per state the measured <T>; <|dev sigma_el|>; l_v at its representative point; both dt,recipes/fig6.mk) \
+	  && echo '# representative points (state:P0:ab): $(F6_REP); rules: $(F6_RULES)' \
+	  && awk -v rep='$(F6_REP)' -v T_min=0.01 -v dev_frac=0.5 -v v_min=5e-4 -f recipes/table1.awk \
+	       dt=0.02 $(F6_D)/states.tsv dt=0.01 $(F6_D)/states_dt0.01.tsv lv=1 $(T1_LV); } > $@.tmp
+	mv $@.tmp $@
+
+$(F6_D)/values.tsv: $(call vm_data_deps,$(F6_D)/values.tsv,$(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple) \
+    $(call f6_files,cut_states) $(call f6_files,cut_lines) $(call f6_files,lvfit) recipes/fig6_values.awk)
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,Fig. 6: numbers for the report (recipes/fig6_values.awk),recipes/fig6.mk) \
+	  && for dt in $(F6_DTS); do L=$$([ $$dt = 0.01 ] && echo _dt0.01); \
+	    awk -v dt=$$dt -v P0G=3.81 -f recipes/fig6_values.awk \
+	      part=states $(F6_D)/states$$L.tsv part=lines $(F6_D)/lines$$L.tsv part=triple $(F6_D)/triple$$L.tsv \
+	      part=cut $(F6_D)/cut_states$$L.tsv part=cutlines $(F6_D)/cut_lines$$L.tsv part=fit $(F6_D)/lvfit$$L.tsv; \
+	  done | LC_ALL=C sort; } > $@.tmp
+	mv $@.tmp $@
+
+F6_GRIDS := $(call f6_files,grid) $(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple)
+F6_CUTS := $(call f6_files,cut) $(call f6_files,cut_states) $(call f6_files,cut_lines)
+F6_FPAN := $(call f6_files,lineP02) $(call f6_files,cvP02) $(call f6_files,lvP02) $(call f6_files,lvfit)
+fig6_DATA := $(F6_SWEEP) $(F6_GRIDS) $(F6_CUTS) $(F6_FPAN) $(F6_D)/values.tsv
+fig1_DATA := $(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple) $(F6_SNAPS) $(F6_FIELDS)
+table1_DATA := $(T1_LV) $(T1_TSV)
+figS5_DATA := $(call f6_files,states) $(call f6_files,cvab2)
+fig6_TOL :=
+fig1_TOL :=
+table1_TOL :=
+figS5_TOL :=
+
+.PHONY: fig6 fig1 table1 figS5 fig6-data fig1-data table1-data figS5-data
+fig6-data: $(fig6_DATA)
+fig1-data: $(fig1_DATA)
+table1-data: $(table1_DATA)
+figS5-data: $(figS5_DATA)
+fig6: $(FIG_DIR)/fig6.pdf $(FIG_DIR)/fig6.png
+fig1: $(FIG_DIR)/fig1.pdf $(FIG_DIR)/fig1.png
+table1: $(FIG_DIR)/table1.pdf $(FIG_DIR)/table1.png $(T1_TSV)
+figS5: $(FIG_DIR)/figS5.pdf $(FIG_DIR)/figS5.png
+
+# ---- the plots.  At SCALE=paper before the sweep's data exists (its TSV
+# is made by `make fig6-runs` then `make fig6-data`, or `make fig6-partial`
+# for the runs made so far), each figure is a page that says so and draws
+# nothing else (recipes/fig6_pending.gp), so that `make figures` and
+# `make paper` still work; the make prints the same note.
+F6_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(F6_SWEEP)),,1))
+f6_pending_note = @echo "$(1): the paper-scale data is not made yet ($(F6_SWEEP) is missing): make -j2 fig6-runs (make print-fig6-cost), then make $(1)-data; drawing a page that says so" >&2
+define f6_plot_rules
+ifeq ($(F6_PENDING),1)
+$(FIG_DIR)/$(1).pdf $(FIG_DIR)/$(1).png: recipes/fig6_pending.gp
+	$$(call f6_pending_note,$(1))
+	@mkdir -p $$(@D) && TZ=UTC $(GNUPLOT) -e "fmt='$$(patsubst .%,%,$$(suffix $$@))'; out='$$@.tmp'; what='$(1)'" recipes/fig6_pending.gp \
+	  $$(if $$(filter %.pdf,$$@),&& $(VM_PDF_FIXDATE) $$@.tmp) && mv $$@.tmp $$@
+else
+$(FIG_DIR)/$(1).pdf: $($(1)_DATA) recipes/$(1).gp recipes/style.gp
+	$$(call vm_plot,recipes/$(1).gp,$$(basename $$@),pdf,$(F6_D))
+$(FIG_DIR)/$(1).png: $($(1)_DATA) recipes/$(1).gp recipes/style.gp
+	$$(call vm_plot,recipes/$(1).gp,$$(basename $$@),png,$(F6_D))
+endif
+endef
+$(foreach f,fig6 fig1 table1 figS5,$(eval $(call f6_plot_rules,$(f))))
