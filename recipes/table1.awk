@@ -9,7 +9,8 @@
 # Output, one row per state and dt: state dt P0 alpha_beta measured (the
 # state our rules give there) q T T_se tension (finite: T >= T_min)
 # dev_sigma dev_sigma_se dev_ref dev_ratio stress (finite: dev_ratio >=
-# dev_frac) v flow (flows: v >= v_min) l_v.
+# dev_frac) v flow (flows: v >= v_min) l_v (the first zero of C_v; nan
+# for a tissue at rest, whose "velocities" are numerical noise).
 function die(m) { print "table1.awk: " m > "/dev/stderr"; err = 1; exit 1 }
 BEGIN { FS = OFS = "\t"; nr = split(rep, R, " ") }
 FNR == 1 { hdr = 0 }
@@ -35,7 +36,7 @@ END {
         k = D[d] + 0 SUBSEP f[2] + 0 SUBSEP f[3] + 0
         if (!(k in have)) die("no grid point P0 = " f[2] ", ab = " f[3] " at dt = " D[d])
         T = val[k, "T"]; ratio = val[k, "dev_ratio"]; v = val[k, "v"]
-        lvv = ((D[d] + 0, f[1]) in l) ? l[D[d] + 0, f[1]] : "nan"
+        lvv = ((D[d] + 0, f[1]) in l) && v != "nan" && v + 0 >= v_min ? l[D[d] + 0, f[1]] : "nan"
         print f[1], D[d], f[2], f[3], val[k, "state_name"], val[k, "q"], T, val[k, "T_se"], \
               (T == "nan" ? "nan" : T + 0 >= T_min ? "finite" : "vanishing"), \
               val[k, "dev_sigma"], val[k, "dev_sigma_se"], val[k, "dev_ref"], ratio, \
