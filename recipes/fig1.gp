@@ -17,8 +17,8 @@ sshort(k) = k == 1 ? "iso. solid" : k == 2 ? "soft solid" : k == 3 ? "plastic so
 scol(s) = s == 1 ? 0x999999 : s == 2 ? 0x56B4E9 : s == 3 ? 0x0072B2 : s == 4 ? 0xE69F00 : s == 5 ? 0xF0E442 : 0xFFFFFF
 L(k) = k == 1 ? "" : "_dt0.01"
 DT(k) = k == 1 ? "0.02" : "0.01"
-snap(j) = sprintf("%s/snap_%s.tsv", datadir, word(states, j))
-field(j) = sprintf("%s/field_%s.tsv", datadir, word(states, j))
+snap(j) = sprintf("%s/../fig1/snap_%s.tsv", datadir, word(states, j))
+field(j) = sprintf("%s/../fig1/field_%s.tsv", datadir, word(states, j))
 # the representative point of state j, from its snapshot's first line "(P0 = X; ab = Y; dt = ..)"
 repP0(j) = real(system(sprintf("sed -n '1s/.*P0 = \\([-0-9.eE+]*\\);.*/\\1/p' '%s'", snap(j))))
 repab(j) = real(system(sprintf("sed -n '1s/.*; ab = \\([-0-9.eE+]*\\);.*/\\1/p' '%s'", snap(j))))

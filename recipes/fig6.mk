@@ -58,8 +58,8 @@
 #   cvP02L.tsv          panel (f): C_v(R) at P0 = 2, one block per ab
 #   lvP02L.tsv          l_v (first zero of C_v), <v>, <C_v> and state at P0 = 2
 #   lvfitL.tsv          l_v = A (ab - 1)^p over the liquid points (vmphase powerlaw)
-#   cvab2L.tsv          Fig. S5(c): C_v(R) at ab = 2, one block per P0
-#   snap_STATE.tsv, field_STATE.tsv   Fig. 1(c): cells (q_J) and the
+#   DATA_DIR/figS5/cvab2L.tsv   Fig. S5(c): C_v(R) at ab = 2, one block per P0
+#   DATA_DIR/fig1/snap_STATE.tsv, field_STATE.tsv   Fig. 1(c): cells (q_J) and the
 #                       coarse-grained velocity (grid 25 x 25 paper, 10 x 10
 #                       quick) of the last frame at the representative points, dt = 0.02
 #   values.tsv          numbers for the report (recipes/fig6_values.awk)
@@ -152,6 +152,7 @@ F6_STAGE4 := $(call f6_pts,$(F6_P0),$(F6_AB),0.02)
 F6_POINTS := $(shell printf '%s\n' $(F6_STAGE1) $(F6_STAGE2) $(F6_STAGE3) $(F6_STAGE4) | awk '!seen[$$0]++')
 
 F6_D := $(DATA_DIR)/fig6
+FS5_D := $(DATA_DIR)/figS5
 fig6_GRID := $(F6_POINTS)
 fig6_NAME := P0 ab dt
 fig6_FIXED := N=$(F6_N) seed=1 init=relaxed_P0 m=-1 $(VM_MODEL) t_end=$(F6_TEND) \
@@ -262,7 +263,7 @@ $(F6_D)/lvfit$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvfit$(call f6_
 	  && awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$$$i == "state_name") c = i; h = 1; print; next } $$$$c == "liquid"' \
 	       $(F6_D)/lvP02$(call f6_L,$(1)).tsv | $$(VMPHASE) powerlaw - x=ab_minus_1 y=l_v; } > $$@.tmp
 	mv $$@.tmp $$@
-$(F6_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cvab2$(call f6_L,$(1)).tsv,$(foreach p,$(call f6_s5_P0,$(1)),$(call f6_made,$(p),$(F6_S5_AB),$(1))) recipes/fig6_cv.sh $$(VMANALYZE))
+$(FS5_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(FS5_D)/cvab2$(call f6_L,$(1)).tsv,$(foreach p,$(call f6_s5_P0,$(1)),$(call f6_made,$(p),$(F6_S5_AB),$(1))) recipes/fig6_cv.sh $$(VMANALYZE))
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. S5(c) at dt = $(1): C_v(R) at ab = $(F6_S5_AB) for several P0 (vmanalyze corr from=$(F6_FROM)); N = $(F6_N),recipes/fig6.mk) \
 	  && sh recipes/fig6_cv.sh curves $$(VMANALYZE) $(F6_FROM) P0 $(foreach p,$(call f6_s5_P0,$(1)),$(p)=$(call f6_run,$(p),$(F6_S5_AB),$(1))); } > $$@.tmp
@@ -277,14 +278,15 @@ f6_rep_ab = $(word 3,$(subst :, ,$(filter $(1):%,$(F6_REP))))
 f6_rep_run = $(call f6_run,$(call f6_rep_P0,$(1)),$(call f6_rep_ab,$(1)),$(2))
 
 # Fig. 1(c): the last frame at each representative point (dt = 0.02)
-F6_SNAPS := $(foreach s,$(F6_REP_STATES),$(F6_D)/snap_$(s).tsv)
-F6_FIELDS := $(foreach s,$(F6_REP_STATES),$(F6_D)/field_$(s).tsv)
-$(F6_SNAPS): $(F6_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(BIN)/vmanalyze)
+F1_D := $(DATA_DIR)/fig1
+F6_SNAPS := $(foreach s,$(F6_REP_STATES),$(F1_D)/snap_$(s).tsv)
+F6_FIELDS := $(foreach s,$(F6_REP_STATES),$(F1_D)/field_$(s).tsv)
+$(F6_SNAPS): $(F1_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(BIN)/vmanalyze)
 	@mkdir -p $(@D)
 	{ $(call vm_provenance,Fig. 1(c): cells of the last frame at the $* point (P0 = $(call f6_rep_P0,$*); ab = $(call f6_rep_ab,$*); dt = 0.02),recipes/fig6.mk) \
 	  && $(BIN)/vmanalyze snapshot $(call f6_rep_run,$*,0.02) frame=-1; } > $@.tmp
 	mv $@.tmp $@
-$(F6_FIELDS): $(F6_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(BIN)/vmanalyze)
+$(F6_FIELDS): $(F1_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(BIN)/vmanalyze)
 	@mkdir -p $(@D)
 	{ $(call vm_provenance,Fig. 1(c): coarse-grained velocity of the last frame at the $* point (dt = 0.02),recipes/fig6.mk) \
 	  && $(BIN)/vmanalyze field $(call f6_rep_run,$*,0.02) frame=-1 nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $@.tmp
@@ -329,7 +331,7 @@ F6_FPAN := $(call f6_files,lineP02) $(call f6_files,cvP02) $(call f6_files,lvP02
 fig6_DATA := $(F6_SWEEP) $(F6_GRIDS) $(F6_CUTS) $(F6_FPAN) $(F6_D)/values.tsv
 fig1_DATA := $(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple) $(F6_SNAPS) $(F6_FIELDS)
 table1_DATA := $(T1_LV) $(T1_TSV)
-figS5_DATA := $(call f6_files,states) $(call f6_files,cvab2)
+figS5_DATA := $(call f6_files,states) $(call f6_files,lines) $(foreach dt,$(F6_DTS),$(FS5_D)/cvab2$(call f6_L,$(dt)).tsv)
 fig6_TOL :=
 fig1_TOL :=
 table1_TOL :=

@@ -55,7 +55,7 @@ set ylabel "C_v(R), αβ = 2" offset 1.5, 0
 set cbrange [*:*]
 set cblabel "P_0" offset -0.5, 0
 set key top right font ",6"
-plot datadir . '/cvab2.tsv' using "R":"C_v":"P0" with lines lc palette lw 1.0 title "dt = 0.02", \
-     datadir . '/cvab2_dt0.01.tsv' using "R":"C_v":"P0" with lines lc palette lw 1.0 dt 2 title "dt = 0.01", \
+plot datadir . '/../figS5/cvab2.tsv' using "R":"C_v":"P0" with lines lc palette lw 1.0 title "dt = 0.02", \
+     datadir . '/../figS5/cvab2_dt0.01.tsv' using "R":"C_v":"P0" with lines lc palette lw 1.0 dt 2 title "dt = 0.01", \
      0 with lines ls 9
 unset multiplot
