@@ -104,6 +104,11 @@ help:
 	  'make fig3c, make dtconv the time-step study: Fig. 3(b) at dt = 0.01, the convergence study' \
 	  '                        (recipes/timestep.mk; dtconv-data its TSVs)' \
 	  'make timestep-runs      the study'"'"'s runs, most important first (make -j2 -k timestep-runs)' \
+	  'make fig6, fig1         the phase diagram (Fig. 6) and Fig. 1 from the sweep of recipes/fig6.mk' \
+	  'make table1, figS5      Table I (data/table1/table1.tsv and a chart) and Fig. S5; table1-data, figS5-data their TSVs' \
+	  'make fig6-runs-1, fig6-runs-2   the phase-diagram runs in stages: 1 coarse grid at dt = 0.02, 2 the dt = 0.01 grid,' \
+	  'make fig6-runs-3, fig6-runs-4   3 the cuts and lines, 4 the rest of the dt = 0.02 grid (fig6-runs: all, in this order)' \
+	  'make print-fig6-cost    the number of phase-diagram runs and their core-hours' \
 	  'make figures            every implemented figure' \
 	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
 	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \

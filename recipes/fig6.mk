@@ -182,7 +182,13 @@ print-fig6-cost:
 	@awk -v a=$(F6_N002) -v b=$(F6_N001) -v n=$(words $(F6_POINTS)) 'BEGIN { \
 	  printf "fig6 (SCALE=$(SCALE)): %d runs: %d at dt = 0.02, %d at dt = 0.01; at paper scale about %.1f core-hours (3 and 6 min a run), %.1f h on 2 cores\n", \
 	    n, a, b, (3 * a + 6 * b) / 60, (3 * a + 6 * b) / 120 }'
-	@echo "  stages (make -j2 fig6-runs-K): 1 coarse dt = 0.02 grid $(words $(F6_STAGE1)), 2 dt = 0.01 grid $(words $(F6_STAGE2)), 3 cuts and lines (new points only) $(words $(filter-out $(F6_STAGE1) $(F6_STAGE2),$(F6_STAGE3))), 4 the rest of the dt = 0.02 grid $(words $(filter-out $(F6_STAGE1) $(F6_STAGE2) $(F6_STAGE3),$(F6_STAGE4)))"
+	@for k in 1 2 3 4; do case $$k in \
+	  1) p='$(F6_STAGE1)';; 2) p='$(filter-out $(F6_STAGE1),$(F6_STAGE2))';; \
+	  3) p='$(filter-out $(F6_STAGE1) $(F6_STAGE2),$(F6_STAGE3))';; \
+	  4) p='$(filter-out $(F6_STAGE1) $(F6_STAGE2) $(F6_STAGE3),$(F6_STAGE4))';; esac; \
+	  printf '%s\n' $$p | sort -u | awk -v k=$$k '/dt=0.02/ { a++ } /dt=0.01/ { b++ } \
+	    END { printf "  stage %d (make -j2 fig6-runs-%d): %d new runs (%d at dt = 0.02, %d at 0.01), %.1f core-hours\n", k, k, a + b, a, b, (3 * a + 6 * b) / 60 }'; done
+	@echo "  relaxed tissues: $(words $(sort $(foreach p,$(F6_POINTS),$(word 1,$(subst $(vm_comma), ,$(p)))))) (one per P0)"
 
 # ---- the data behind the figures
 F6_SWEEP := $(F6_D)/sweep.tsv
@@ -337,6 +343,8 @@ fig1_TOL :=
 table1_TOL :=
 figS5_TOL :=
 
+# 1 at SCALE=paper until the sweep's TSV exists (see the plots below)
+F6_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(F6_SWEEP)),,1))
 .PHONY: fig6 fig1 table1 figS5 fig6-data fig1-data table1-data figS5-data
 fig6-data: $(fig6_DATA)
 fig1-data: $(fig1_DATA)
@@ -344,7 +352,7 @@ table1-data: $(table1_DATA)
 figS5-data: $(figS5_DATA)
 fig6: $(FIG_DIR)/fig6.pdf $(FIG_DIR)/fig6.png
 fig1: $(FIG_DIR)/fig1.pdf $(FIG_DIR)/fig1.png
-table1: $(FIG_DIR)/table1.pdf $(FIG_DIR)/table1.png $(T1_TSV)
+table1: $(FIG_DIR)/table1.pdf $(FIG_DIR)/table1.png $(if $(F6_PENDING),,$(T1_TSV))
 figS5: $(FIG_DIR)/figS5.pdf $(FIG_DIR)/figS5.png
 
 # ---- the plots.  At SCALE=paper before the sweep's data exists (its TSV
@@ -352,14 +360,16 @@ figS5: $(FIG_DIR)/figS5.pdf $(FIG_DIR)/figS5.png
 # for the runs made so far), each figure is a page that says so and draws
 # nothing else (recipes/fig6_pending.gp), so that `make figures` and
 # `make paper` still work; the make prints the same note.
-F6_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(F6_SWEEP)),,1))
 f6_pending_note = @echo "$(1): the paper-scale data is not made yet ($(F6_SWEEP) is missing): make -j2 fig6-runs (make print-fig6-cost), then make $(1)-data; drawing a page that says so" >&2
 define f6_plot_rules
 ifeq ($(F6_PENDING),1)
-$(FIG_DIR)/$(1).pdf $(FIG_DIR)/$(1).png: recipes/fig6_pending.gp
+$(FIG_DIR)/$(1).pdf: recipes/fig6_pending.gp
 	$$(call f6_pending_note,$(1))
-	@mkdir -p $$(@D) && TZ=UTC $(GNUPLOT) -e "fmt='$$(patsubst .%,%,$$(suffix $$@))'; out='$$@.tmp'; what='$(1)'" recipes/fig6_pending.gp \
-	  $$(if $$(filter %.pdf,$$@),&& $(VM_PDF_FIXDATE) $$@.tmp) && mv $$@.tmp $$@
+	@mkdir -p $$(@D) && TZ=UTC $(GNUPLOT) -e "fmt='pdf'; out='$$@.tmp'; what='$(1)'" recipes/fig6_pending.gp \
+	  && $$(VM_PDF_FIXDATE) $$@.tmp && mv $$@.tmp $$@
+$(FIG_DIR)/$(1).png: recipes/fig6_pending.gp
+	$$(call f6_pending_note,$(1))
+	@mkdir -p $$(@D) && TZ=UTC $(GNUPLOT) -e "fmt='png'; out='$$@.tmp'; what='$(1)'" recipes/fig6_pending.gp && mv $$@.tmp $$@
 else
 $(FIG_DIR)/$(1).pdf: $($(1)_DATA) recipes/$(1).gp recipes/style.gp
 	$$(call vm_plot,recipes/$(1).gp,$$(basename $$@),pdf,$(F6_D))
