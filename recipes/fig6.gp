@@ -38,19 +38,23 @@ mw = 0.16
 mh = 0.27
 do for [k = 1:2] {
     do for [m = 1:5] {
-        set origin 0.01 + (m - 1) * 0.198, 1.0 - k * 0.31
-        set size mw, mh + 0.02
+        x0 = 0.01 + (m - 1) * 0.198
+        y0 = 1.0 - k * 0.31
+        set lmargin at screen x0 + 0.035
+        set rmargin at screen x0 + 0.15
+        set bmargin at screen y0 + 0.05
+        set tmargin at screen y0 + 0.265
         set xrange [xlo:xhi]
         set yrange [ylo:yhi]
         set xtics 2 font ",7"
         set mxtics 2
         set ytics 1 font ",7"
         set xlabel "P_0" offset 0, 0.8 font ",7"
-        if (m == 1) { set ylabel sprintf("αβ  (dt = %s)", DT(k)) offset 1.5, 0 font ",7" } else { unset ylabel }
+        if (m == 1) { set ylabel sprintf("αβ  (dt = %s)", DT(k)) offset 1.0, 0 font ",7"; set format y "%g" } else { unset ylabel; set format y "" }
         set title ttl(m) font ",8" offset 0, -0.6
         eval "set cbrange " . cbr(m)
-        set colorbox user origin 0.01 + (m - 1) * 0.198 + mw - 0.005, 1.0 - k * 0.31 + 0.06 size 0.008, mh - 0.1
-        set cbtics font ",6" scale 0.4
+        set colorbox user origin x0 + 0.155, y0 + 0.06 size 0.008, 0.19
+        set cbtics font ",5" scale 0.4
         if (k == 1) { eval panel_at(sprintf("(%c)", 96 + m), 0.01 + (m - 1) * 0.198, 0.995) } else { unset label 99 }
         plot st(k) using "P0":"alpha_beta":"P0_lo":"P0_hi":"ab_lo":"ab_hi":(val(m)) with boxxy fc palette, \
              ln(k) using (isline("IN") ? $2 : NaN):3 with lines lc rgb "white" lw 1.2 dt 3, \
@@ -63,10 +67,12 @@ do for [k = 1:2] {
 }
 unset colorbox
 unset title
+unset lmargin; unset rmargin; unset bmargin; unset tmargin
+set format y "%g"
 
 # ---------------------------------------------------------------- (f)
-set origin 0.01, 0.0
-set size 0.32, 0.36
+set origin 0.0, 0.0
+set size 0.31, 0.36
 eval panel_at("(f)", 0.01, 0.37)
 set xrange [0:*]
 set yrange [*:1]
@@ -75,7 +81,7 @@ set ytics auto font ",7"
 set xlabel "R" offset 0, 0.5
 set ylabel "C_v(R), P_0 = 2" offset 1.5, 0
 set cbrange [*:*]
-set colorbox user origin 0.27, 0.08 size 0.008, 0.22
+set colorbox user origin 0.315, 0.08 size 0.008, 0.22
 set cblabel "αβ" font ",7" offset -0.5, 0
 set key top right font ",6"
 plot datadir . '/cvP02.tsv' using "R":"C_v":"ab" with lines lc palette lw 1.0 title "dt = 0.02", \
@@ -84,8 +90,8 @@ plot datadir . '/cvP02.tsv' using "R":"C_v":"ab" with lines lc palette lw 1.0 ti
 unset colorbox
 unset cblabel
 
-set origin 0.34, 0.0
-set size 0.3, 0.36
+set origin 0.37, 0.0
+set size 0.28, 0.36
 unset label 99
 set logscale xy
 set xrange [*:*]
@@ -112,7 +118,7 @@ unset logscale
 # ---------------------------------------------------------------- (g)
 cut(k) = datadir . '/cut_states' . L(k) . '.tsv'
 set origin 0.64, 0.0
-set size 0.36, 0.36
+set size 0.36, 0.32
 eval panel_at("(g)", 0.66, 0.37)
 set xrange [*:*]
 set yrange [0:*]
@@ -123,7 +129,7 @@ set logscale y2
 set y2tics font ",6"
 set format y2 "10^{%T}"
 set y2label "⟨v⟩" offset -1.5, 0
-set key top right font ",6" samplen 1 spacing 0.9 maxrows 6
+set key at graph 0.5, graph 1.28 center top horizontal maxcols 3 font ",6" samplen 1 spacing 0.9
 plot cut(1) using "P0":"q" with linespoints ls 1 title "q", \
      cut(1) using "P0":"T" with linespoints ls 7 pt 4 title "⟨T⟩", \
      cut(1) using "P0":"dev_sigma" with linespoints ls 5 title "⟨|dev σ|⟩", \

@@ -533,9 +533,9 @@ int main(int argc, char **argv)
         table_free(&t);
         return rc;
     }
-    print_rules(cmd, &R, refpath ? refpath : path);
     if (!strcmp(cmd, "states")) {
         int c;
+        print_rules(cmd, &R, refpath ? refpath : path);
         for (c = 0; c < t.ncol; c++) printf("%s\t", t.head[c]);
         printf("state\tstate_name\tdev_ref\tdev_ratio\tP0_lo\tP0_hi\tab_lo\tab_hi\n");
         for (i = 0; i < t.nrow; i++) {
@@ -556,6 +556,7 @@ int main(int argc, char **argv)
             rc = 1;
         } else {
             for (l = 0; l < PHASE_NLINES; l++) n[l] = phase_line(&G.g, &R, (phase_line_t)l, pts + l * nmax, nmax);
+            print_rules(cmd, &R, refpath ? refpath : path);
             if (!strcmp(cmd, "lines")) {
                 printf("line\tP0\talpha_beta\n");
                 for (l = 0; l < PHASE_NLINES; l++)
