@@ -35,7 +35,7 @@
 #   by linear interpolation):
 #   gas T < 0.01; isotropic solid q < 0.2; nematic liquid <|dev sigma_el|> <
 #   0.5 dev_ref (dev_ref: the value at P0 = -0.5, the deepest solid, at the
-#   same ab; from the dt = 0.02 grid for every table);
+#   same ab and dt, from the grid of that dt);
 #   plastic nematic solid <v> >= 5e-4; soft nematic solid otherwise.
 #   Lines: IN (q = 0.2 along ab), SP (soft to plastic, log <v> = log 5e-4),
 #   L = P0^L(ab) (nematic solid to liquid, dev / dev_ref = 0.5 along P0),
@@ -71,9 +71,12 @@
 #   core-hours.  `make -j2 fig6-runs` makes the runs in the order of
 #   F6_POINTS (coarse grid first, then dt = 0.01, the cuts and lines, then
 #   the refinement); fig6-runs-1 .. fig6-runs-4 make one stage each, so a
-#   session can stop after any stage and `make fig6-partial` plus
-#   `make fig6-data` re-plot what exists.  SCALE=quick: about 50 runs of a
-#   second or less.
+#   session can stop after any stage.  `make fig6-partial` then writes
+#   sweep.tsv from the runs made so far (rows of the rest: run_ok = -1, no
+#   data on the maps); the C_v(R) and snapshot TSVs need their own runs
+#   (stage 3 and the representative points, stages 1 and 2), which
+#   `make fig6-data` makes if they are missing.  SCALE=quick: 52 runs of
+#   about a second.
 #
 # Regression tolerance: none (exact), as Fig. 3: deterministic runs on the
 #   machine that made the reference.
