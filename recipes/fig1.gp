@@ -12,9 +12,11 @@ load 'recipes/style.gp'
 states = "iso_solid soft_solid plastic_solid liquid gas"
 sname(k) = k == 1 ? "isotropic solid" : k == 2 ? "soft nematic solid" : k == 3 ? "plastic nematic solid" : \
            k == 4 ? "nematic liquid" : "gas"
-sshort(k) = k == 1 ? "iso. solid" : k == 2 ? "soft solid" : k == 3 ? "plastic solid" : k == 4 ? "liquid" : "gas"
+sshort(k) = k == 1 ? "iso. solid" : k == 2 ? "soft solid" : k == 3 ? "plastic solid" : k == 4 ? "liquid" : \
+            k == 5 ? "gas" : "isotropic, flowing (not in paper)"
 # state colours (0: no data, white)
-scol(s) = s == 1 ? 0x999999 : s == 2 ? 0x56B4E9 : s == 3 ? 0x0072B2 : s == 4 ? 0xE69F00 : s == 5 ? 0xF0E442 : 0xFFFFFF
+scol(s) = s == 1 ? 0x999999 : s == 2 ? 0x56B4E9 : s == 3 ? 0x0072B2 : s == 4 ? 0xE69F00 : s == 5 ? 0xF0E442 : \
+          s == 6 ? 0xCC79A7 : 0xFFFFFF
 L(k) = k == 1 ? "" : "_dt0.01"
 DT(k) = k == 1 ? "0.02" : "0.01"
 snap(j) = sprintf("%s/../fig1/snap_%s.tsv", datadir, word(states, j))
@@ -89,10 +91,11 @@ do for [k = 1:2] {
 }
 unset title
 # the state legend under (b): coloured squares and names, as screen objects
-do for [j = 1:5] {
-    xj = 0.36 + (j - 1) * 0.128
-    eval sprintf("set object %d rect from screen %g, 0.505 to screen %g, 0.525 fc rgb %d fs solid border lc rgb '#000000' lw 0.5", 20 + j, xj, xj + 0.015, scol(j))
-    eval sprintf("set label %d '%d %s' at screen %g, 0.515 left font ',6'", 20 + j, j, sshort(j), xj + 0.02)
+do for [j = 1:6] {
+    xj = 0.36 + ((j - 1) % 3) * 0.19
+    yj = j <= 3 ? 0.53 : 0.505
+    eval sprintf("set object %d rect from screen %g, %g to screen %g, %g fc rgb %d fs solid border lc rgb '#000000' lw 0.5", 20 + j, xj, yj - 0.008, xj + 0.015, yj + 0.008, scol(j))
+    eval sprintf("set label %d \"%d %s\" at screen %g, %g left font ',6'", 20 + j, j, sshort(j), xj + 0.02, yj)
 }
 set border 15 lw 0.6
 

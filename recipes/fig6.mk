@@ -33,7 +33,8 @@
 # States and boundaries (bin/vmphase, src/analysis/phase.h: the rules, each
 #   a threshold on one measured quantity, and the lines between grid points
 #   by linear interpolation):
-#   gas T < 0.01; isotropic solid q < 0.2; nematic liquid <|dev sigma_el|> <
+#   gas T < 0.01; isotropic q < 0.2 (solid if <v> < 5e-4, else "isotropic,
+#   flowing", not one of the paper's states); nematic liquid <|dev sigma_el|> <
 #   0.5 dev_ref (dev_ref: the value at P0 = -0.5, the deepest solid, at the
 #   same ab and dt, from the grid of that dt);
 #   plastic nematic solid <v> >= 5e-4; soft nematic solid otherwise.

@@ -6,7 +6,8 @@
 #       part=cutlines cut_lines.tsv part=fit lvfit.tsv
 #
 # Output: key value rows, keys fig6_<dt>_... (dt0.02, dt0.01):
-#   n_STATE           grid points in each state (none: no data)
+#   n_STATE           grid points in each state (none: no data; iso_flowing:
+#                     isotropic and flowing, not one of the paper's five)
 #   IN_min/max/mean   alpha beta of the I-N line over the P0 < P0G columns, IN_n
 #   G_min/max/mean    P0^G over the alpha beta rows, G_n
 #   T_max_above_G     largest <T> of a point with P0 > P0G
@@ -55,7 +56,7 @@ function acc(k, x) { N[k]++; S[k] += x; if (!(k in MIN) || x < MIN[k]) MIN[k] = 
 function out(k, v) { printf "%s%s\t%s\n", pre, k, v }
 function g(x) { return sprintf("%.4g", x) }
 END {
-    ns = split("iso_solid soft_solid plastic_solid liquid gas none", S5, " ")
+    ns = split("iso_solid soft_solid plastic_solid liquid gas iso_flowing none", S5, " ")
     for (i = 1; i <= ns; i++) out("n_" S5[i], n[S5[i]] + 0)
     nk = split("IN G L SP", K, " ")
     for (i = 1; i <= nk; i++) {

@@ -15,7 +15,7 @@ phase_state_t phase_classify(const phase_point_t *p, const phase_rules_t *r)
 {
     if (!p->ok || isnan(p->q) || isnan(p->v) || isnan(p->T) || isnan(p->dev)) return PHASE_NONE;
     if (p->T < r->T_min) return PHASE_GAS;
-    if (p->q < r->q_min) return PHASE_ISO_SOLID;
+    if (p->q < r->q_min) return p->v >= r->v_min ? PHASE_ISO_FLOW : PHASE_ISO_SOLID;
     if (isnan(p->dev_ref)) return PHASE_NONE;
     if (p->dev < r->dev_frac * p->dev_ref) return PHASE_LIQUID;
     return p->v >= r->v_min ? PHASE_PLASTIC_SOLID : PHASE_SOFT_SOLID;
@@ -29,6 +29,7 @@ const char *phase_state_name(phase_state_t s)
     case PHASE_PLASTIC_SOLID: return "plastic_solid";
     case PHASE_LIQUID: return "liquid";
     case PHASE_GAS: return "gas";
+    case PHASE_ISO_FLOW: return "iso_flowing";
     case PHASE_NONE: break;
     }
     return "none";

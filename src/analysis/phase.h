@@ -6,7 +6,9 @@
  * It is classified by four threshold rules (phase_rules_t), in this order:
  *
  *   gas                    T < T_min                  (junctional tension vanishes)
- *   isotropic solid        q < q_min                  (no nematic order)
+ *   isotropic, flowing     q < q_min and v >= v_min   (not one of the paper's five
+ *                                                      states: reported as such)
+ *   isotropic solid        q < q_min                  (no nematic order, at rest)
  *   nematic liquid         dev < dev_frac * dev_ref   (elastic shear stress relaxed
  *                                                      well below the deep solid's)
  *   plastic nematic solid  v >= v_min                 (it flows)
@@ -54,7 +56,8 @@ typedef enum {
     PHASE_SOFT_SOLID,
     PHASE_PLASTIC_SOLID,
     PHASE_LIQUID,
-    PHASE_GAS
+    PHASE_GAS,
+    PHASE_ISO_FLOW           /* isotropic and flowing: outside the paper's diagram */
 } phase_state_t;
 
 typedef struct {
@@ -87,7 +90,7 @@ void phase_rules_default(phase_rules_t *r);
  * the point is nematic with finite tension: liquid or solid undecidable). */
 phase_state_t phase_classify(const phase_point_t *p, const phase_rules_t *r);
 
-/* "iso_solid", "soft_solid", "plastic_solid", "liquid", "gas", "none" */
+/* "iso_solid", "soft_solid", "plastic_solid", "liquid", "gas", "iso_flowing", "none" */
 const char *phase_state_name(phase_state_t s);
 /* "IN", "SP", "L", "G" */
 const char *phase_line_name(phase_line_t l);

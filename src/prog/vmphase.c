@@ -16,7 +16,7 @@
  * line (panels f, g) can take it from the full grid.
  *
  *   states    every row of GRID as it is, then: state (1 iso_solid, 2 soft_solid,
- *             3 plastic_solid, 4 liquid, 5 gas, 0 none) state_name dev_ref dev_ratio
+ *             3 plastic_solid, 4 liquid, 5 gas, 6 iso_flowing, 0 none) state_name dev_ref dev_ratio
  *             and the cell of the point on a map (P0_lo P0_hi ab_lo ab_hi:
  *             halfway to the neighbouring grid values)
  *   lines     line P0 alpha_beta: the points of the lines IN, SP, L, G in that order
@@ -198,6 +198,7 @@ static void usage(FILE *f)
             "\n"
             "rules (src/analysis/phase.h), in this order:\n"
             "  gas            T < T_min\n"
+            "  iso_flowing    q < q_min and v >= v_min (not one of the paper's five states)\n"
             "  iso_solid      q < q_min\n"
             "  liquid         dev_sigma < dev_frac * dev_ref  (dev_ref: dev_sigma at the lowest P0 of REF.tsv\n"
             "                 (default GRID.tsv), same alpha_beta, linear in alpha_beta)\n"

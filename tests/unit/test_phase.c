@@ -61,6 +61,10 @@ static void test_classify_rules(void)
     CHECK(phase_classify(&p, &r) == PHASE_LIQUID, "stress below half the passive");
     p.q = 0.1;
     CHECK(phase_classify(&p, &r) == PHASE_ISO_SOLID, "no order");
+    p.v = 1e-3;
+    CHECK(phase_classify(&p, &r) == PHASE_ISO_FLOW, "no order, flowing: not one of the five");
+    CHECK(!strcmp(phase_state_name(PHASE_ISO_FLOW), "iso_flowing"), "its name");
+    p.v = 1e-4;
     p.T = 0.005;
     CHECK(phase_classify(&p, &r) == PHASE_GAS, "no tension, whatever else");
     p.T = 0.5;
