@@ -526,9 +526,11 @@ int main(int argc, char **argv)
     } else {
         rc = devref_make(&t, path, &d, err, sizeof err);
     }
+    memset(&G, 0, sizeof G);
     if (!rc) rc = grid_make(&t, path, &d, &G, err, sizeof err);
     if (rc) {
         fprintf(stderr, "vmphase: %s\n", err);
+        grid_free(&G);
         free(d.ab);
         free(d.dev);
         table_free(&t);
