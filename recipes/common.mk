@@ -63,6 +63,11 @@ GNUPLOT ?= gnuplot
 FIGURES :=
 PAPER_SECTIONS := paper/src/intro.md
 PAPER_VALUES :=
+# the report's order of sections (recipes register theirs in any order; a
+# section not listed here comes after these)
+PAPER_ORDER := intro fig2 fig3 timestep fig4 figS2 fig5 fig6
+paper_sections_ordered = $(foreach s,$(PAPER_ORDER),$(filter paper/src/$(s).md,$(PAPER_SECTIONS))) \
+    $(filter-out $(foreach s,$(PAPER_ORDER),paper/src/$(s).md),$(PAPER_SECTIONS))
 
 # $(VM_FORCE) is a prerequisite that is always out of date when FORCE=1.
 VM_FORCE := $(if $(filter 1,$(FORCE)),vm-force)
@@ -120,7 +125,7 @@ paper: paper/report.md
 paper/report.md: $$(PAPER_SECTIONS) $$(PAPER_VALUES) recipes/fill.awk \
                  $$(foreach f,$$(FIGURES),$(FIG_DIR)/$$(f).png)
 	@test "$(SCALE)" = paper || { echo "make paper: the report is built from SCALE=paper data" >&2; exit 2; }
-	awk -f recipes/fill.awk $(PAPER_VALUES) $(PAPER_SECTIONS) > $@.tmp
+	awk -f recipes/fill.awk $(PAPER_VALUES) $(paper_sections_ordered) > $@.tmp
 	mv $@.tmp $@
 
 # `make update-reference [FIGS="fig2 fig3"]`: recompute the SCALE=quick data
