@@ -9,7 +9,8 @@
 # gamma_half: X X_se (mean over the seeds whose run finished, run_ok = 1, and
 # its standard error sd / sqrt(n); nan for one seed); peaks: seeds whose curve
 # has a stress overshoot (rheology peak = 1); seeds: runs averaged; failed:
-# runs that failed numerically (run_ok = 0; their rows hold nan).
+# runs that failed numerically (run_ok = 0; their rows hold nan); not_made:
+# runs not made yet (run_ok = -1, rows of a partial sweep, make fig5-partial).
 # Groups appear in the order of their first row.
 BEGIN { FS = OFS = "\t"; nq = split("G0 gamma_c sigma_max sigma_py gamma_half", Q, " ") }
 /^#/ { next }
@@ -24,6 +25,7 @@ BEGIN { FS = OFS = "\t"; nq = split("G0 gamma_c sigma_max sigma_py gamma_half", 
     if (dt != "" && ($c["dt"] + 0 != dt + 0 || $c["shear_dgamma"] + 0 != dgamma + 0)) next
     g = $c["dt"] SUBSEP $c["shear_dgamma"] SUBSEP $c["ab"]
     if (!(g in seen)) { seen[g] = 1; order[++ng] = g }
+    if ($c["run_ok"] == -1) { not_made[g]++; next }
     if ($c["run_ok"] != 1) { failed[g]++; next }
     k = ++n_ok[g]
     peaks[g] += $c["peak"]
@@ -33,7 +35,7 @@ END {
     if (!h) { print "fig5.awk: no header" > "/dev/stderr"; exit 2 }
     hdr = (dt == "" ? "dt" OFS "dgamma" OFS : "") "alpha_beta"
     for (q = 1; q <= nq; q++) hdr = hdr OFS Q[q] OFS Q[q] "_se"
-    print hdr, "peaks", "seeds", "failed"
+    print hdr, "peaks", "seeds", "failed", "not_made"
     for (i = 1; i <= ng; i++) {
         g = order[i]; split(g, p, SUBSEP); n = n_ok[g] + 0
         line = (dt == "" ? p[1] OFS p[2] OFS : "") p[3]
@@ -43,6 +45,6 @@ END {
             v = 0; for (k = 1; k <= n; k++) v += (val[g, q, k] - m) ^ 2
             line = line OFS (n > 0 ? sprintf("%.6g", m) : "nan") OFS (n > 1 ? sprintf("%.6g", sqrt(v / (n - 1) / n)) : "nan")
         }
-        print line, peaks[g] + 0, n, failed[g] + 0
+        print line, peaks[g] + 0, n, failed[g] + 0, not_made[g] + 0
     }
 }

@@ -85,6 +85,7 @@ include recipes/sweep.mk
 # what to run until then.
 FIGURES += $(if $(or $(filter quick,$(SCALE)),$(wildcard $(DATA_DIR)/fig5/summary.tsv)),fig5 figS4)
 PAPER_SECTIONS += paper/src/fig5.md
+PAPER_VALUES += $(wildcard $(DATA_DIR)/fig5/values.tsv)
 
 ifeq ($(SCALE),paper)
   FIG5_N := 1000
