@@ -267,6 +267,17 @@ static void keep(vel_ws_t *w, const frames_t *f, int which)
     }
 }
 
+/* The workspace's public view (cx, cy, Q, box, t) is frame a. */
+static void show_frame_a(vel_ws_t *w)
+{
+    w->cx = w->cxa;
+    w->cy = w->cya;
+    w->Qxx = w->Qxxa;
+    w->Qxy = w->Qxya;
+    w->box = w->boxa;
+    w->t = w->ta;
+}
+
 static void swap_ab(vel_ws_t *w)
 {
     double *t;
@@ -297,12 +308,7 @@ int vel_frame(vel_ws_t *w, frames_t *f, int k, char *err, int errlen)
         memcpy(w->vx, f->vx, n);
         memcpy(w->vy, f->vy, n);
         w->kb = -1;
-        w->cx = w->cxa;
-        w->cy = w->cya;
-        w->Qxx = w->Qxxa;
-        w->Qxy = w->Qxya;
-        w->box = w->boxa;
-        w->t = w->ta;
+        show_frame_a(w);
         return AN_OK;
     }
     if (f->F < 2) {
@@ -333,11 +339,6 @@ int vel_frame(vel_ws_t *w, frames_t *f, int k, char *err, int errlen)
         w->vx[c] /= dt;
         w->vy[c] /= dt;
     }
-    w->cx = w->cxa;
-    w->cy = w->cya;
-    w->Qxx = w->Qxxa;
-    w->Qxy = w->Qxya;
-    w->box = w->boxa;
-    w->t = w->ta;
+    show_frame_a(w);
     return AN_OK;
 }
