@@ -283,6 +283,19 @@ $(FIGS4_SNAPS): $(FIGS4_D)/snapshot_ab%.tsv: $$(call vm_data_deps,$$@,$$(call fi
 	  && $(BIN)/vmanalyze snapshot $(call fig5_snap_run,$*) frame=$(FIG5_SNAP_FRAME) cols=sigma_xy; } > $@.tmp
 	mv $@.tmp $@
 
+# ---- fig5-partial-data: the TSVs of Figs. 5 and S4 again from the runs made
+# so far (a sweep finished over several sessions): the sweep's partial TSV
+# (rows of runs not made have run_ok = -1, and the summaries count them as
+# not_made), then every other TSV with the missing runs taken as they are,
+# so that nothing is simulated.  Replaces the committed data/fig5, data/figS4.
+fig5_all_runs = $(fig5_runs_main) $(fig5_runs_dt2) $(fig5_runs_half)
+.PHONY: fig5-partial-data
+fig5-partial-data:
+	rm -f $(filter-out $(fig5_TSV),$(fig5_DATA)) $(figS4_DATA)
+	$(MAKE) --no-print-directory fig5-partial
+	$(MAKE) --no-print-directory -o $(fig5_TSV) $(foreach r,$(filter-out $(wildcard $(fig5_all_runs)),$(fig5_all_runs)),-o $(r) -o $(r).failed) \
+	    fig5-data figS4-data
+
 # ---- the figures; at SCALE=paper only from data that exists
 fig5_missing = $(if $(filter paper,$(SCALE)),$(filter-out $(wildcard $(1)),$(1)))
 .PHONY: fig5 figS4 fig5-data figS4-data
