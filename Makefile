@@ -110,6 +110,7 @@ help:
 	  'make timestep-runs      the study'"'"'s runs, most important first (make -j2 -k timestep-runs)' \
 	  'make fig5, make figS4   Fig. 5 and S4, shear rheology (recipes/fig5.mk; figS4-data its TSVs)' \
 	  'make fig5-runs          their runs, most important first (make -j2 -k fig5-runs)' \
+	  'make fig5-partial-data  their TSVs again from the runs made so far (simulates nothing)' \
 	  'make print-fig5-cost, make print-fig5-runs   their run count and core-hours, the run list' \
 	  'make fig6, fig1         the phase diagram (Fig. 6) and Fig. 1 from the sweep of recipes/fig6.mk' \
 	  'make table1, figS5      Table I (data/table1/table1.tsv and a chart) and Fig. S5; table1-data, figS5-data their TSVs' \
