@@ -61,7 +61,7 @@ set yrange [*:*]
 set y2range [0:*]
 set ytics nomirror
 set y2tics nomirror out
-set key outside top center horizontal maxrows 2 samplen 1.5 spacing 0.9 font ",7" width -1
+set key inside bottom left Left reverse samplen 1.5 spacing 0.9 font ",7" width -2 maxrows 3
 set tmargin 3
 set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead ls 9
 set arrow 2 from 1, graph 0 to 1, graph 1 nohead ls 9
