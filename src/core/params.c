@@ -92,7 +92,7 @@ void params_defaults(params_t *p)
     p->inject_nan_step = -1;  /* the hidden testing key (params_set) */
 }
 
-static int parse_double(const char *s, double *v)
+int params_parse_double(const char *s, double *v)
 {
     char *end;
     errno = 0;
@@ -143,7 +143,7 @@ int params_set(params_t *p, const char *key, const char *value, char *err, int e
     long l;
     switch (q->type) {
     case PT_DOUBLE:
-        if (parse_double(value, &d) != 0) {
+        if (params_parse_double(value, &d) != 0) {
             snprintf(err, (size_t)errlen, "%s: '%s' is not a finite number", key, value);
             return -1;
         }

@@ -88,4 +88,8 @@ int params_numeric(const params_t *p, const char *key, double *value);
 
 void params_print_help(FILE *f, const char *program, const char *summary);
 
+/* s as a whole finite double (strtod, nothing left over, no overflow):
+ * 0 and *v, or -1 (v untouched).  The one number parser of every program. */
+int params_parse_double(const char *s, double *v);
+
 #endif

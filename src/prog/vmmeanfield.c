@@ -51,16 +51,6 @@ static void usage(FILE *f)
 }
 
 /* Parse a finite double; 0 on success. */
-static int parse_double(const char *s, double *out)
-{
-    char *end;
-    double v;
-    errno = 0;
-    v = strtod(s, &end);
-    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v)) return -1;
-    *out = v;
-    return 0;
-}
 
 /* Grid point i: ab_min + i step, computed afresh (no accumulated rounding);
  * with n given, the last point is ab_max exactly. */
@@ -79,7 +69,7 @@ int main(int argc, char **argv)
     mf_params_t p;
     mf_state_t *st;
 
-    for (k = 0; k < K_COUNT; k++) parse_double(keys[k].def, &val[k]);
+    for (k = 0; k < K_COUNT; k++) params_parse_double(keys[k].def, &val[k]);
     for (a = 1; a < argc; a++) {
         const char *eq = strchr(argv[a], '=');
         size_t klen;
@@ -109,7 +99,7 @@ int main(int argc, char **argv)
                         argv[a]);
             return 2;
         }
-        if (parse_double(eq + 1, &val[k]) != 0) {
+        if (params_parse_double(eq + 1, &val[k]) != 0) {
             fprintf(stderr, "vmmeanfield: %s: '%s' is not a finite number\n", keys[k].key,
                     eq + 1);
             return 2;

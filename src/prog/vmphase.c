@@ -27,6 +27,7 @@
  *
  * Output: a '#' line naming the rules, the header, the rows.  Exit 0 ok, 2
  * bad input (one line on stderr), 1 other failure; nothing on stdout then. */
+#include "params.h"
 #include "phase.h"
 #include "powerfit.h"
 
@@ -175,16 +176,6 @@ static double num(const char *s)
 }
 
 /* ---- keys */
-static int parse_double(const char *s, double *out)
-{
-    char *end;
-    double v;
-    errno = 0;
-    v = strtod(s, &end);
-    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v)) return -1;
-    *out = v;
-    return 0;
-}
 
 static void usage(FILE *f)
 {
@@ -506,7 +497,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "vmphase %s: unknown argument '%s' (keys: ref q_min v_min T_min dev_frac)\n", cmd, argv[i]);
             return 2;
         }
-        if (parse_double(eq + 1, target) || *target < 0) {
+        if (params_parse_double(eq + 1, target) || *target < 0) {
             fprintf(stderr, "vmphase %s: %s: not a number >= 0\n", cmd, argv[i]);
             return 2;
         }
