@@ -3,6 +3,7 @@
 
 #include "obsdef.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -160,6 +161,19 @@ int sim_compute(sim_t *s, char *err, int errlen)
     return SIM_OK;
 }
 
+/* Whether any cell may have fallen below t2_area: a looser form of
+ * t2_pass's filter (at most MESH_KMAX sides; extruded cells have zero
+ * perimeter), branch-free and without the int sides, so that gcc
+ * vectorises it: nearly every step has no candidate at all. */
+static int t2_candidates(int N, const double *restrict area, const double *restrict perim,
+                         double d, double d2, double t2_area)
+{
+    double n = 0.0, slack = MESH_KMAX * d2;
+    for (int c = 0; c < N; c++)
+        n += (perim[c] > 0.0) & (area[c] - perim[c] * d - slack < t2_area) ? 1.0 : 0.0;
+    return n > 0.0;
+}
+
 /* The T2 pass of sim_advance: extrude every cell whose area fell below
  * t2_area in this step (sim.h).  Returns the number extruded, or
  * -SIM_ENUMERIC with err. */
@@ -172,6 +186,7 @@ static int t2_pass(sim_t *s, char *err, int errlen)
      * can swing with period two, so no looser rule will do) */
     double d = s->p.dt / s->p.nu * s->fmax * (1.0 + 1e-9) + 1e-15, d2 = d * d;
     const double *area = s->mw->area, *perim = s->mw->perim, t2_area = s->p.t2_area;
+    if (!t2_candidates(m->N, area, perim, d, d2, t2_area)) return 0;
     for (int c = 0; c < m->N; c++) {
         if (m->nv[c] == 0 || !(area[c] - perim[c] * d - m->nv[c] * d2 < t2_area)) continue;
         double a, per;
@@ -207,27 +222,52 @@ static int t2_pass(sim_t *s, char *err, int errlen)
     return t2;
 }
 
-/* Vertices moved by h f and wrapped into the box. */
-static void vertices_move(int lo, int hi, double h, const double *restrict fx,
-                          const double *restrict fy, box_t b, double *restrict x,
-                          double *restrict y)
+/* Any of the first nth per-thread flags set. */
+static int any_flag(const int *flag, int nth)
 {
-    for (int v = lo; v < hi; v++) {
-        x[v] += h * fx[v];
-        y[v] += h * fy[v];
-        box_wrap(&b, &x[v], &y[v]);
-    }
+    int any = 0;
+    for (int t = 0; t < nth; t++) any |= flag[t];
+    return any;
 }
 
-/* Q of cells lo..hi-1 advanced by dt dQ/dt. */
-static void cells_advance_q(int lo, int hi, double dt, const double *restrict dQxx,
-                            const double *restrict dQxy, double *restrict Qxx,
-                            double *restrict Qxy)
+/* Vertices moved by h f; returns nonzero if any left the box (or is not
+ * finite).  No branch in the loop, so that it vectorises: a vertex
+ * crosses the boundary in only a few steps of a hundred, and then
+ * vertices_wrap puts it back (box_wrap leaves the others alone). */
+static int vertices_move(int lo, int hi, double h, const double *restrict fx,
+                         const double *restrict fy, double Lx, double Ly, double *restrict x,
+                         double *restrict y)
 {
-    for (int c = lo; c < hi; c++) {
-        Qxx[c] += dt * dQxx[c];
-        Qxy[c] += dt * dQxy[c];
+    /* a count in a double (exact in any order) is what gcc vectorises */
+    double out = 0.0;
+    for (int v = lo; v < hi; v++) {
+        double nx = x[v] + h * fx[v], ny = y[v] + h * fy[v];
+        x[v] = nx;
+        y[v] = ny;
+        out += (nx >= 0.0) & (nx < Lx) & (ny >= 0.0) & (ny < Ly) ? 0.0 : 1.0;
     }
+    return out > 0.0;
+}
+
+static void vertices_wrap(int lo, int hi, box_t b, double *restrict x, double *restrict y)
+{
+    for (int v = lo; v < hi; v++) box_wrap(&b, &x[v], &y[v]);
+}
+
+/* Q of cells lo..hi-1 advanced by dt dQ/dt; returns nonzero if a new Q
+ * is not finite (branch-free, as above). */
+static int cells_advance_q(int lo, int hi, double dt, const double *restrict dQxx,
+                           const double *restrict dQxy, double *restrict Qxx,
+                           double *restrict Qxy)
+{
+    double bad = 0.0;
+    for (int c = lo; c < hi; c++) {
+        double a = Qxx[c] + dt * dQxx[c], b = Qxy[c] + dt * dQxy[c];
+        Qxx[c] = a;
+        Qxy[c] = b;
+        bad += (fabs(a) <= DBL_MAX) & (fabs(b) <= DBL_MAX) ? 0.0 : 1.0;
+    }
+    return bad > 0.0;
 }
 
 int sim_advance(sim_t *s, char *err, int errlen)
@@ -238,13 +278,16 @@ int sim_advance(sim_t *s, char *err, int errlen)
     const double *fx = s->fx, *fy = s->fy;
     /* of state k, found by the force loop: the T1 and T2 filters need it */
     s->fmax = sqrt(s->mw->f2max);
-    PAR_RANGE(nth, V, lo, hi, vertices_move(lo, hi, h, fx, fy, m->box, m->x, m->y));
-    double *Qxx = s->Qxx, *Qxy = s->Qxy, qsum = 0.0;
+    int *flag = s->flag;
+    for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
+    PAR_RANGE(nth, V, lo, hi,
+              flag[par_thread()] = vertices_move(lo, hi, h, fx, fy, m->box.Lx, m->box.Ly, m->x, m->y));
+    if (any_flag(flag, nth)) PAR_RANGE(nth, V, lo, hi, vertices_wrap(lo, hi, m->box, m->x, m->y));
+    double *Qxx = s->Qxx, *Qxy = s->Qxy;
     const double *dQxx = s->dQxx, *dQxy = s->dQxy;
-    PAR_RANGE(nth, N, lo, hi, cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy));
-    /* finite terms give a finite (or overflowing, then rescanned) sum */
-    for (int c = 0; c < N; c++) qsum += Qxx[c] + Qxy[c];
-    if (!isfinite(qsum)) {
+    for (int t = 0; t < nth; t++) flag[t] = 0;
+    PAR_RANGE(nth, N, lo, hi, flag[par_thread()] = cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy));
+    if (any_flag(flag, nth)) {
         for (int c = 0; c < N; c++)
             if (!isfinite(Qxx[c]) || !isfinite(Qxy[c]))
                 return numeric_failure(s, c, "has a non-finite Q", err, errlen);

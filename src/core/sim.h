@@ -21,6 +21,7 @@
 #define VM_SIM_H
 
 #include "nematic.h"
+#include "par.h"
 #include "params.h"
 #include "t1.h"
 
@@ -46,6 +47,7 @@ typedef struct {
     int computed;       /* forces and stress are those of the current state */
     int stress_fresh;   /* sxx.. hold the current elastic stress */
     double fmax;        /* largest vertex force of the current state */
+    int flag[PAR_MAX_THREADS];  /* per-thread flags of the parallel loops */
 } sim_t;
 
 /* Take ownership of mesh m; Q from Qxx, Qxy (NULL: zero), time t0 and
