@@ -10,7 +10,10 @@
 # its standard error sd / sqrt(n); nan for one seed); peaks: seeds whose curve
 # has a stress overshoot (rheology peak = 1); seeds: runs averaged; failed:
 # runs that failed numerically (run_ok = 0; their rows hold nan); not_made:
-# runs not made yet (run_ok = -1, rows of a partial sweep, make fig5-partial).
+# runs not made yet (run_ok = -1, rows of a partial sweep, make fig5-partial);
+# rigid: 1 if the tissue keeps a yield stress, sigma_py more than twice its
+# standard error above 0, else 0 (nan for one seed).  Where rigid = 0 the
+# stress wanders about 0 and gamma_c has no meaning (the figure omits it).
 # Groups appear in the order of their first row.
 BEGIN { FS = OFS = "\t"; nq = split("G0 gamma_c sigma_max sigma_py gamma_half", Q, " ") }
 /^#/ { next }
@@ -35,16 +38,19 @@ END {
     if (!h) { print "fig5.awk: no header" > "/dev/stderr"; exit 2 }
     hdr = (dt == "" ? "dt" OFS "dgamma" OFS : "") "alpha_beta"
     for (q = 1; q <= nq; q++) hdr = hdr OFS Q[q] OFS Q[q] "_se"
-    print hdr, "peaks", "seeds", "failed", "not_made"
+    print hdr, "peaks", "seeds", "failed", "not_made", "rigid"
     for (i = 1; i <= ng; i++) {
         g = order[i]; split(g, p, SUBSEP); n = n_ok[g] + 0
         line = (dt == "" ? p[1] OFS p[2] OFS : "") p[3]
+        rigid = "nan"
         for (q = 1; q <= nq; q++) {
             m = 0; for (k = 1; k <= n; k++) m += val[g, q, k]
             if (n > 0) m /= n
             v = 0; for (k = 1; k <= n; k++) v += (val[g, q, k] - m) ^ 2
-            line = line OFS (n > 0 ? sprintf("%.6g", m) : "nan") OFS (n > 1 ? sprintf("%.6g", sqrt(v / (n - 1) / n)) : "nan")
+            se = n > 1 ? sqrt(v / (n - 1) / n) : 0
+            line = line OFS (n > 0 ? sprintf("%.6g", m) : "nan") OFS (n > 1 ? sprintf("%.6g", se) : "nan")
+            if (Q[q] == "sigma_py" && n > 1) rigid = m > 2 * se ? 1 : 0
         }
-        print line, peaks[g] + 0, n, failed[g] + 0, not_made[g] + 0
+        print line, peaks[g] + 0, n, failed[g] + 0, not_made[g] + 0, rigid
     }
 }

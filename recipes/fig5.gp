@@ -57,24 +57,26 @@ set xlabel "activity {/Symbol ab}"
 set ylabel "G_0, {/Symbol s}_{max}, {/Symbol s}_{py}"
 set y2label "{/Symbol g}_c" offset -1.5, 0
 set xrange [-0.1:*]
-set yrange [*:*]
-set y2range [0:*]
+set yrange [-0.2:0.6]
+set y2range [0:2.5]
 set ytics nomirror
 set y2tics nomirror out
-set key inside bottom left Left reverse samplen 1.5 spacing 0.9 font ",7" width -2 maxrows 3
-set tmargin 3
+set key tmargin center horizontal Left reverse samplen 1 spacing 0.9 font ",7" width -4 maxrows 2 maxcols 3
+set tmargin 4
 set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead ls 9
 set arrow 2 from 1, graph 0 to 1, graph 1 nohead ls 9
 set arrow 3 from 2, graph 0 to 2, graph 1 nohead ls 9
 other(v) = (column("dt") != main_dt && column("dgamma") == main_dg) ? v : NaN
+# gamma_c only where the tissue keeps a yield stress (column rigid, fig5.awk)
+rig(v) = column("rigid") == 0 ? NaN : v
 plot summary using "alpha_beta":"G0":"G0_se" with yerrorlines ls 7 dt 2 title "G_0", \
      summary using "alpha_beta":"sigma_max":"sigma_max_se" with yerrorlines ls 1 dt 3 title "{/Symbol s}_{max}", \
      summary using "alpha_beta":"sigma_py":"sigma_py_se" with yerrorlines ls 2 dt 4 title "{/Symbol s}_{py}", \
-     summary using "alpha_beta":"gamma_c":"gamma_c_se" axes x1y2 with yerrorlines ls 3 title "{/Symbol g}_c", \
+     summary using "alpha_beta":(rig(column("gamma_c"))):"gamma_c_se" axes x1y2 with yerrorlines ls 3 title "{/Symbol g}_c", \
      checks using "alpha_beta":(other(column("G0"))) with points lc rgb c_black pt 6 ps 0.8 title sprintf("dt = %g", 0.01), \
      checks using "alpha_beta":(other(column("sigma_max"))) with points lc rgb c_q pt 6 ps 0.8 notitle, \
      checks using "alpha_beta":(other(column("sigma_py"))) with points lc rgb c_s pt 4 ps 0.8 notitle, \
-     checks using "alpha_beta":(other(column("gamma_c"))) axes x1y2 with points lc rgb c_v pt 6 ps 0.8 notitle
+     checks using "alpha_beta":(other(rig(column("gamma_c")))) axes x1y2 with points lc rgb c_v pt 6 ps 0.8 notitle
 unset arrow 1; unset arrow 2; unset arrow 3
 unset y2tics; unset y2label
 

@@ -63,7 +63,9 @@
 #   $(DATA_DIR)/fig5/summary.tsv      dt = 0.02, Delta gamma = 0.01, one row per ab:
 #                                     alpha_beta G0 G0_se gamma_c gamma_c_se sigma_max
 #                                     sigma_max_se sigma_py sigma_py_se gamma_half
-#                                     gamma_half_se peaks seeds (recipes/fig5.awk)
+#                                     gamma_half_se peaks seeds failed not_made rigid
+#                                     (recipes/fig5.awk; rigid: sigma_py > 2 standard
+#                                     errors, else gamma_c is not drawn)
 #   $(DATA_DIR)/fig5/checks.tsv       every (dt, Delta gamma, ab) group, the same columns
 #   $(DATA_DIR)/fig5/curves.tsv       panel (a): per ab, the curve averaged over seeds
 #                                     with the seeds' min and max (recipes/fig5_curves.awk)
@@ -75,6 +77,15 @@
 # Until the paper-scale runs are made, `make fig5` / `make figS4` at
 # SCALE=paper stop with a message: make the data with `make -j2 -k
 # fig5-runs`, then `make fig5-data`.
+#
+# Claims and what we find (paper/src/fig5.md has the numbers, from values.tsv):
+#   G0 falls about linearly with ab and vanishes near 1     holds, both steps
+#   soft nematic solid: stress ~ 0 up to a finite gamma_c    holds at dt = 0.02
+#                                                            (ab 1.2-2.0); at 0.01 the
+#                                                            soft range is narrower
+#   sigma_max, sigma_py finite, falling with activity        holds; at dt = 0.01 they
+#                                                            are 2x (0.6), 6x (1.4) smaller
+#   sigma_max, sigma_py vanish in the plastic solid          holds from ab = 2.2
 #
 # Regression tolerance: none (exact), as Fig. 3: the runs are deterministic.
 
