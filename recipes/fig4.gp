@@ -73,7 +73,7 @@ set size 0.5, 0.32
 eval panel("(c)")
 set ylabel "N_{dp}" offset 1, 0
 set yrange [-0.2:*]
-set key top right font ",7" samplen 1.5 spacing 0.9 maxrows 3 opaque
+set key at graph 0.98, graph 0.18 right bottom font ",7" samplen 1.5 spacing 0.9 maxrows 3
 if (have == 0) { eval pending_label("(c)"); set xrange [0:1]; set yrange [0:4]; plot NaN notitle } else {
     plot for [k = 1:3] (have_file(series(n1, word(ab1, k))) ? series(n1, word(ab1, k)) : "/dev/null") \
             using "time":(column("N_dp_pl") + 0.06 * (k - 2)) with steps lc rgb tcol(k) lw 0.8 \
@@ -105,7 +105,8 @@ set xtics auto nomirror out; set ytics auto nomirror out
 set lmargin 8; set rmargin 1; set tmargin 1.5; set bmargin 3
 set xlabel "{/Symbol ab}" offset 0, 0.4
 set xtics 0.5
-have_act = have_file(activity)
+# rows of this dt in activity.tsv (a partial sweep may have none yet)
+have_act = have_file(activity) ? int(system(sprintf("awk -F'\t' -v dt=%s '!/^#/ && h && $2 + 0 == dt + 0 { n++ } !/^#/ { h = 1 } END { print n + 0 }' '%s'", dt, activity))) > 0 : 0
 # rows of this dt only
 sel(x) = strcol("dt") eq dt ? x : NaN
 set origin 0.0, 0.0
