@@ -6,7 +6,7 @@
 #   awk -f recipes/fig5.awk sweep.tsv                             every (dt, dgamma, ab) group
 #
 # Columns: [dt dgamma] alpha_beta, then for X in G0 gamma_c sigma_max sigma_py
-# gamma_half: X X_se (mean over the seeds whose run finished, run_ok = 1, and
+# gamma_half gamma_peak (the strain of sigma_max): X X_se (mean over the seeds whose run finished, run_ok = 1, and
 # its standard error sd / sqrt(n); nan for one seed); peaks: seeds whose curve
 # has a stress overshoot (rheology peak = 1); seeds: runs averaged; failed:
 # runs that failed numerically (run_ok = 0; their rows hold nan); not_made:
@@ -15,11 +15,11 @@
 # standard error above 0, else 0 (nan for one seed).  Where rigid = 0 the
 # stress wanders about 0 and gamma_c has no meaning (the figure omits it).
 # Groups appear in the order of their first row.
-BEGIN { FS = OFS = "\t"; nq = split("G0 gamma_c sigma_max sigma_py gamma_half", Q, " ") }
+BEGIN { FS = OFS = "\t"; nq = split("G0 gamma_c sigma_max sigma_py gamma_half gamma_peak", Q, " ") }
 /^#/ { next }
 !h {
     for (i = 1; i <= NF; i++) c[$i] = i
-    need = "ab dt shear_dgamma run_ok peak G0 gamma_c sigma_max sigma_py gamma_half"
+    need = "ab dt shear_dgamma run_ok peak G0 gamma_c sigma_max sigma_py gamma_half gamma_peak"
     n = split(need, nd, " ")
     for (i = 1; i <= n; i++) if (!(nd[i] in c)) { print "fig5.awk: no column " nd[i] > "/dev/stderr"; exit 2 }
     h = 1; next

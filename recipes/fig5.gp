@@ -57,7 +57,7 @@ set xlabel "activity {/Symbol ab}"
 set ylabel "G_0, {/Symbol s}_{max}, {/Symbol s}_{py}"
 set y2label "{/Symbol g}_c" offset -1.5, 0
 set xrange [-0.1:*]
-set yrange [-0.2:0.6]
+set yrange [-0.3:0.6]
 set y2range [0:2.5]
 set ytics nomirror
 set y2tics nomirror out
@@ -73,10 +73,10 @@ plot summary using "alpha_beta":"G0":"G0_se" with yerrorlines ls 7 dt 2 title "G
      summary using "alpha_beta":"sigma_max":"sigma_max_se" with yerrorlines ls 1 dt 3 title "{/Symbol s}_{max}", \
      summary using "alpha_beta":"sigma_py":"sigma_py_se" with yerrorlines ls 2 dt 4 title "{/Symbol s}_{py}", \
      summary using "alpha_beta":(rig(column("gamma_c"))):"gamma_c_se" axes x1y2 with yerrorlines ls 3 title "{/Symbol g}_c", \
-     checks using "alpha_beta":(other(column("G0"))) with points lc rgb c_black pt 6 ps 0.8 title sprintf("dt = %g", 0.01), \
-     checks using "alpha_beta":(other(column("sigma_max"))) with points lc rgb c_q pt 6 ps 0.8 notitle, \
-     checks using "alpha_beta":(other(column("sigma_py"))) with points lc rgb c_s pt 4 ps 0.8 notitle, \
-     checks using "alpha_beta":(other(rig(column("gamma_c")))) axes x1y2 with points lc rgb c_v pt 6 ps 0.8 notitle
+     checks using "alpha_beta":(other(column("G0"))):"G0_se" with yerrorbars lc rgb c_black pt 6 ps 0.8 title sprintf("dt = %g", 0.01), \
+     checks using "alpha_beta":(other(column("sigma_max"))):"sigma_max_se" with yerrorbars lc rgb c_q pt 6 ps 0.8 notitle, \
+     checks using "alpha_beta":(other(column("sigma_py"))):"sigma_py_se" with yerrorbars lc rgb c_s pt 4 ps 0.8 notitle, \
+     checks using "alpha_beta":(other(rig(column("gamma_c")))):"gamma_c_se" axes x1y2 with yerrorbars lc rgb c_v pt 6 ps 0.8 notitle
 unset arrow 1; unset arrow 2; unset arrow 3
 unset y2tics; unset y2label
 
@@ -94,7 +94,10 @@ set border 15 lw 0.6
 set cbrange [0:qmax]
 set palette maxcolors 0
 set lmargin 1; set rmargin 1; set tmargin 2; set bmargin 1
-w = 0.29
+w = 0.28
+# what the snapshots share: the strain, the step, the seed
+set label 97 sprintf("strain {/Symbol g} = %g, dt = %g, seed 1", hdr(1, "gamma"), hdr(1, "dt =")) \
+    at screen 0.45, screen 0.47 center font ",8"
 do for [k = 1:nsnap] {
     g = hdr(k, "gamma")
     # the sheared box: a cell at (x, y) has images at (x + i L + j gamma L, y + j L)
@@ -103,9 +106,9 @@ do for [k = 1:nsnap] {
     set origin 0.015 + (k - 1) * w, 0.0
     set size w, 0.5
     eval panel_at(sprintf("(%c)", 98 + k), 0.015 + (k - 1) * w, 0.5)
-    set title sprintf("{/Symbol ab} = %s, {/Symbol g} = %g\n%s", snap_ab(k), g, name(real(snap_ab(k)))) font ",8" offset 0, -0.8
+    set title sprintf("{/Symbol ab} = %s\n%s", snap_ab(k), name(real(snap_ab(k)))) font ",8" offset 0, -0.8
     if (k < nsnap) { unset colorbox } else {
-        set colorbox user origin 0.9, 0.08 size 0.015, 0.33
+        set colorbox user origin 0.88, 0.08 size 0.015, 0.33
         set cbtics 0.25 out scale 0.5 font ",7"
         set cblabel "q_J" offset -0.5, 0
     }

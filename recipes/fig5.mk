@@ -63,7 +63,8 @@
 #   $(DATA_DIR)/fig5/summary.tsv      dt = 0.02, Delta gamma = 0.01, one row per ab:
 #                                     alpha_beta G0 G0_se gamma_c gamma_c_se sigma_max
 #                                     sigma_max_se sigma_py sigma_py_se gamma_half
-#                                     gamma_half_se peaks seeds failed not_made rigid
+#                                     gamma_half_se gamma_peak gamma_peak_se peaks seeds
+#                                     failed not_made rigid
 #                                     (recipes/fig5.awk; rigid: sigma_py > 2 standard
 #                                     errors, else gamma_c is not drawn)
 #   $(DATA_DIR)/fig5/checks.tsv       every (dt, Delta gamma, ab) group, the same columns
@@ -72,6 +73,10 @@
 #   $(DATA_DIR)/fig5/values.tsv       key value: the numbers the report quotes
 #   $(DATA_DIR)/fig5/snapshot_abX.tsv, centroids_abX.tsv   panels (c-e)
 #   $(DATA_DIR)/figS4/snapshot_abX.tsv                     Fig. S4: cells with sigma_xy
+#   $(DATA_DIR)/figS4/values.tsv      key value: per snapshot the mean sigma_xy, the
+#                                     fraction of cells with sigma_xy > 0, the 99th
+#                                     percentile of |sigma_xy| (recipes/figS4_values.awk);
+#                                     figS4_p99 over all three is the palette's half-range
 #   $(FIG_DIR)/fig5.pdf, .png, $(FIG_DIR)/figS4.pdf, .png
 #
 # Until the paper-scale runs are made, `make fig5` / `make figS4` at
@@ -84,7 +89,8 @@
 #                                                            (ab 1.2-2.0); at 0.01 the
 #                                                            soft range is narrower
 #   sigma_max, sigma_py finite, falling with activity        holds; at dt = 0.01 they
-#                                                            are 2x (0.6), 6x (1.4) smaller
+#                                                            are 1.6-2x (0.6), 6-7x (1.4)
+#                                                            smaller (values.tsv: fig5_ratio_*)
 #   sigma_max, sigma_py vanish in the plastic solid          holds from ab = 2.2
 #
 # Regression tolerance: none (exact), as Fig. 3: the runs are deterministic.
@@ -96,7 +102,7 @@ include recipes/sweep.mk
 # what to run until then.
 FIGURES += $(if $(or $(filter quick,$(SCALE)),$(wildcard $(DATA_DIR)/fig5/summary.tsv)),fig5 figS4)
 PAPER_SECTIONS += paper/src/fig5.md
-PAPER_VALUES += $(wildcard $(DATA_DIR)/fig5/values.tsv)
+PAPER_VALUES += $(wildcard $(DATA_DIR)/fig5/values.tsv $(DATA_DIR)/figS4/values.tsv)
 
 ifeq ($(SCALE),paper)
   FIG5_N := 1000
@@ -239,7 +245,7 @@ FIG5_CENTS := $(foreach ab,$(FIG5_SNAP_AB),$(FIG5_D)/centroids_ab$(ab).tsv)
 FIGS4_SNAPS := $(foreach ab,$(FIG5_SNAP_AB),$(FIGS4_D)/snapshot_ab$(ab).tsv)
 fig5_DATA := $(fig5_TSV) $(FIG5_D)/summary.tsv $(FIG5_D)/checks.tsv $(FIG5_D)/curves.tsv \
     $(FIG5_D)/values.tsv $(FIG5_SNAPS) $(FIG5_CENTS)
-figS4_DATA := $(FIGS4_SNAPS)
+figS4_DATA := $(FIGS4_SNAPS) $(FIGS4_D)/values.tsv
 fig5_TOL :=
 figS4_TOL :=
 
@@ -294,6 +300,11 @@ $(FIGS4_SNAPS): $(FIGS4_D)/snapshot_ab%.tsv: $$(call vm_data_deps,$$@,$$(call fi
 	  && $(BIN)/vmanalyze snapshot $(call fig5_snap_run,$*) frame=$(FIG5_SNAP_FRAME) cols=sigma_xy; } > $@.tmp
 	mv $@.tmp $@
 
+$(FIGS4_D)/values.tsv: $(call vm_data_deps,$(FIGS4_D)/values.tsv,$(FIGS4_SNAPS) recipes/figS4_values.awk)
+	{ $(call vm_provenance,Fig. S4: numbers quoted by the report and the palette range (recipes/figS4_values.awk),recipes/fig5.mk) \
+	  && awk -f recipes/figS4_values.awk $(FIGS4_SNAPS); } > $@.tmp
+	mv $@.tmp $@
+
 # ---- fig5-partial-data: the TSVs of Figs. 5 and S4 again from the runs made
 # so far (a sweep finished over several sessions): the sweep's partial TSV
 # (rows of runs not made have run_ok = -1, and the summaries count them as
@@ -331,7 +342,7 @@ $(FIG_DIR)/fig5.pdf: $(FIG5_PLOT_DEPS)
 	$(call vm_plot,recipes/fig5.gp,$(basename $@),pdf,$(FIG5_D))
 $(FIG_DIR)/fig5.png: $(FIG5_PLOT_DEPS)
 	$(call vm_plot,recipes/fig5.gp,$(basename $@),png,$(FIG5_D))
-FIGS4_PLOT_DEPS := $(FIGS4_SNAPS) recipes/figS4.gp recipes/style.gp
+FIGS4_PLOT_DEPS := $(FIGS4_SNAPS) $(FIGS4_D)/values.tsv recipes/figS4.gp recipes/style.gp
 $(FIG_DIR)/figS4.pdf: $(FIGS4_PLOT_DEPS)
 	$(call vm_plot,recipes/figS4.gp,$(basename $@),pdf,$(FIGS4_D))
 $(FIG_DIR)/figS4.png: $(FIGS4_PLOT_DEPS)

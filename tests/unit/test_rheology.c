@@ -2,8 +2,10 @@
  * solid (G0, sigma_py exact), a peak then a plateau (gamma_c at the peak,
  * G0, sigma_py, peak = 1), a soft solid that stays at 0 and rises into a
  * noisy plateau (gamma_c at the plateau's onset, gamma_half mid-rise,
- * peak = 0), the same answers at half the strain increment, the rows that
- * end an increment, and the refusals. */
+ * peak = 0), a broad maximum lower than the noise above its shoulder
+ * (gamma_c at the shoulder, well before the peak), the same answers at
+ * half the strain increment, the rows that end an increment, and the
+ * refusals. */
 #include "testlib.h"
 
 #include "anerr.h"
@@ -42,6 +44,16 @@ static double soft(double x)
     return base + (x >= 1.2 ? 0.01 * sin(6.283185307179586 * x / 0.07) : 0.0);
 }
 
+/* Rises with slope 1 to 0.3 at 0.3, creeps up to 0.305 at 1.0, falls to a
+ * plateau 0.2 with a wiggle of amplitude 0.02 (the noise) from 1.5 on. */
+static double broad(double x)
+{
+    if (x <= 0.3) return x;
+    if (x <= 1.0) return 0.3 + 0.005 * (x - 0.3) / 0.7;
+    if (x <= 1.5) return 0.305 - 0.105 * (x - 1.0) / 0.5;
+    return 0.2 + 0.02 * sin(6.283185307179586 * x / 0.2);
+}
+
 static void linear_solid(void)
 {
     int n = strains(0.01);
@@ -77,6 +89,31 @@ static void peak_then_plateau_at(double dg)
     CHECK(r.sigma_max <= 0.3 && r.sigma_max > 0.29, "sigma_max = %g", r.sigma_max);
     CHECK(r.peak == 1, "a peak above the plateau");
     CHECK(fabs(r.gamma_half - 0.15) <= 0.011, "gamma_half = %g", r.gamma_half);
+}
+
+static void broad_maximum_at(double dg)
+{
+    int n = strains(dg);
+    for (int i = 0; i < n; i++) s[i] = broad(g[i]);
+    rheo_result_t r;
+    CHECK(rheo_measure(g, s, n, &opts, work, &r, err, sizeof err) == AN_OK, "%s", err);
+    /* the wiggle survives the running mean (its period 0.2 is 4 windows) */
+    CHECK(r.noise > 0.01 && r.noise < 0.02, "noise %g", r.noise);
+    CHECK(fabs(r.gamma_peak - 1.0) <= 0.025 + dg, "gamma_peak = %g", r.gamma_peak);
+    /* on the slope-1 rise the running mean is the curve itself, so the
+     * first strain within 2 noise of sigma_max is sigma_max - 2 noise */
+    double shoulder = r.sigma_max - 2.0 * r.noise;
+    CHECK(shoulder < 0.3, "the level %g is on the rise", shoulder);
+    CHECK(fabs(r.gamma_c - shoulder) <= dg + 1e-9, "gamma_c = %g, expected %g (dg %g)", r.gamma_c,
+          shoulder, dg);
+    CHECK(r.gamma_c < r.gamma_peak - 0.5, "gamma_c %g well before the peak %g", r.gamma_c,
+          r.gamma_peak);
+}
+
+static void broad_maximum(void)
+{
+    broad_maximum_at(0.01);
+    broad_maximum_at(0.005);
 }
 
 static void peak_then_plateau(void)
@@ -153,6 +190,7 @@ int main(void)
     RUN(linear_solid);
     RUN(peak_then_plateau);
     RUN(soft_solid);
+    RUN(broad_maximum);
     RUN(increment_ends);
     RUN(refusals);
     TESTS_DONE();
