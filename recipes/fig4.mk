@@ -76,8 +76,9 @@ VM_FIG4_MK := 1
 
 FIGURES += fig4
 PAPER_SECTIONS += paper/src/fig4.md
-# PAPER_VALUES += $(DATA_DIR)/fig4/summary.tsv once the paper-scale data is committed
-# (before that `make paper` would have to simulate to make it; the section quotes no number)
+# the numbers the section quotes, once made (make fig4-partial or fig4-data):
+# `make paper` never simulates to make them
+PAPER_VALUES += $(wildcard $(DATA_DIR)/fig4/summary.tsv)
 
 ifeq ($(SCALE),paper)
   F4_N1 := 1000
