@@ -49,7 +49,7 @@ PROGS := $(patsubst src/prog/%.c,$(BIN)/%,$(wildcard src/prog/*.c))
 PROG_OBJ := $(patsubst src/prog/%.c,$(BUILD)/prog/%.o,$(wildcard src/prog/*.c))
 TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
 
-.PHONY: all check bench bench-instructions clean figures paper update-reference fuzz help
+.PHONY: all check check-large bench bench-instructions clean figures paper update-reference fuzz help
 .DEFAULT_GOAL := all
 all: $(PROGS) $(PROG_OBJ)
 
@@ -85,6 +85,10 @@ fuzz:
 bench: $(PROGS)
 	@tests/bench.sh $(BIN)
 
+# large tissues start: N = 4e4 (seeds 1-4) and 1e5 (tens of minutes; not in check)
+check-large: $(PROGS)
+	@BIN=$(BIN) tests/large.sh
+
 # instructions per vertex-step of bench (a), by callgrind (repeatable on a busy machine)
 bench-instructions: $(PROGS)
 	@tests/bench_instructions.sh $(BIN)
@@ -100,6 +104,7 @@ help:
 	  '                        CHECK_FIGURES=0 skips the gate, SAN=1 builds with ASan/UBSan (build/san/)' \
 	  'make bench              speed of the step loop (microseconds per step)' \
 	  'make bench-instructions instructions per vertex-step of bench (a) (callgrind)' \
+	  'make check-large        large tissues start: N = 4e4 seeds 1-4, N = 1e5 (tens of minutes)' \
 	  'make fuzz               the long fuzz run (5000 mutated inputs on the sanitizer build)' \
 	  'make demo               a short run and figures/demo.png (cells coloured by q_J, director sticks)' \
 	  'make fig2, make fig3    one figure of the paper from the committed data (FORCE=1: regenerate it)' \
