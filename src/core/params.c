@@ -33,6 +33,11 @@ const param_info_t params_table[] = {
      "initial relaxation ends when the largest two-step mean vertex force, "
      "max_v |f_k + f_k+1|/2, is below this (forward Euler swings short edges with period 2)"},
     {"relax_tmax", PT_DOUBLE, "20000", "give up relaxing after this time (exit 3)"},
+    {"relax_method", PT_RELAX, "auto",
+     "initial relaxation: euler (the run's own overdamped dynamics), fire (FIRE, an "
+     "inertial minimiser, far faster on the slow long-wavelength modes of large tissues; "
+     "ends when the largest vertex force is below relax_ftol), or auto: euler up to "
+     "N = 10000 (the figures' tissues), fire above"},
     {"relax_t2_area", PT_DOUBLE, "0.001",
      "during the initial relaxation, extrude (T2) a cell whose area falls below this "
      "(the tiny cells of a random Voronoi tissue collapse under the tension of P0 < 0); "
@@ -76,6 +81,7 @@ static void *field(params_t *p, const char *key)
 #undef F
     if (strcmp(key, "align") == 0) return &p->align;
     if (strcmp(key, "align_weight") == 0) return &p->align_area_weights;
+    if (strcmp(key, "relax_method") == 0) return &p->relax_fire;
     return NULL;
 }
 
@@ -193,6 +199,13 @@ int params_set(params_t *p, const char *key, const char *value, char *err, int e
             return 0;
         }
         snprintf(err, (size_t)errlen, "%s: '%s' is not 'area' or 'equal'", key, value);
+        return -1;
+    case PT_RELAX:
+        if (strcmp(value, "euler") == 0 || strcmp(value, "fire") == 0 || strcmp(value, "auto") == 0) {
+            p->relax_fire = value[0] == 'f' ? RELAX_FIRE : value[0] == 'e' ? RELAX_EULER : RELAX_AUTO;
+            return 0;
+        }
+        snprintf(err, (size_t)errlen, "%s: '%s' is not 'euler', 'fire' or 'auto'", key, value);
         return -1;
     }
     return -1;
@@ -351,6 +364,10 @@ void params_format(const params_t *p, const char *key, char *buf, int buflen)
         else snprintf(buf, (size_t)buflen, "radius:%d", p->align_n);
         break;
     case PT_WEIGHT: snprintf(buf, (size_t)buflen, p->align_area_weights ? "area" : "equal"); break;
+    case PT_RELAX:
+        snprintf(buf, (size_t)buflen, "%s",
+                 p->relax_fire == RELAX_FIRE ? "fire" : p->relax_fire == RELAX_EULER ? "euler" : "auto");
+        break;
     }
 }
 

@@ -12,6 +12,11 @@
 #define R0_HEX 1.075   /* centroid distance of the regular hexagonal tissue (Appendix B) */
 
 typedef enum { ALIGN_NEIGHBOURS = 0, ALIGN_RADIUS = 1 } align_mode_t;
+/* Initial relaxation.  Auto keeps forward Euler, which made every committed
+ * tissue (N <= 1e4), and takes FIRE above, where Euler is too slow (N = 4e4
+ * ran out of relax_tmax = 2e4 at relax_ftol = 1e-6; FIRE: 110 s). */
+enum { RELAX_EULER = 0, RELAX_FIRE = 1, RELAX_AUTO = -1 };
+#define RELAX_AUTO_MAX_N 10000
 
 typedef struct {
     /* model (paper Eqs. 1-7) */
@@ -26,6 +31,8 @@ typedef struct {
     double t2_area;            /* triangles below this area are extruded (0: never) */
     double relax_ftol, relax_tmax;
     double relax_t2_area;      /* T2 threshold during the initial relaxation (0: never) */
+    int relax_fire;            /* initial relaxation (sim_relax): RELAX_EULER, RELAX_FIRE,
+                                  or RELAX_AUTO (Euler up to RELAX_AUTO_MAX_N cells) */
     unsigned long seed;
     int init_lloyd;            /* Lloyd iterations of the initial Voronoi points */
     /* shear protocol (Appendix C) */
@@ -41,7 +48,7 @@ typedef struct {
                                   not in --help nor in the file's attributes */
 } params_t;
 
-typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN, PT_WEIGHT } param_type_t;
+typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN, PT_WEIGHT, PT_RELAX } param_type_t;
 
 typedef struct {
     const char *key;

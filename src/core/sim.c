@@ -329,6 +329,82 @@ void sim_shear(sim_t *s, double dgamma)
     s->computed = 0;
 }
 
+/* FIRE (Bitzek et al., PRL 97, 170201, 2006; the semi-implicit form of
+ * Guenole et al., Comput. Mater. Sci. 175, 109584, 2020) on the vertex
+ * positions, unit masses: v += dt' F, then v is mixed towards F, and the
+ * vertices move by dt' v through sim_advance (which wraps them and does the
+ * T1 and T2 passes, its slack bounds taken from the displacement itself).
+ * dt' grows while the power F.v stays positive and is halved, with v = 0,
+ * when it turns negative; a T1 or T2 also sets v = 0 (the flipped vertices
+ * jump).  Ends when the largest vertex force is below ftol; v is the
+ * caller's scratch [2V].  *steps counts the steps, the time is sum dt'. */
+static int relax_fire(sim_t *s, double *v, double ftol, double tmax, long *steps, char *err,
+                      int errlen)
+{
+    const int n_delay = 5;
+    const double f_inc = 1.1, f_dec = 0.5, a_start = 0.1, f_a = 0.99;
+    const double h = s->p.dt / s->p.nu, dt_max = 5.0 * s->p.dt, dt_min = 0.02 * s->p.dt;
+    int V = s->m->V, npos = 0;
+    double *vx = v, *vy = v + V, dtf = s->p.dt, a = a_start, t = 0.0;
+    memset(v, 0, sizeof(double) * 2 * (size_t)V);
+    for (long k = 0;; k++) {
+        int rc = sim_compute(s, err, errlen);
+        if (rc) return rc;
+        double *fx = s->fx, *fy = s->fy, pw = 0.0, f2 = 0.0, v2 = 0.0, f2max = 0.0;
+        for (int i = 0; i < V; i++) {
+            double g = fx[i] * fx[i] + fy[i] * fy[i];
+            pw += fx[i] * vx[i] + fy[i] * vy[i];
+            f2 += g;
+            if (g > f2max) f2max = g;
+        }
+        s->fmax = sqrt(f2max);
+        *steps = k;
+        if (s->fmax < ftol) return SIM_OK;
+        if (t >= tmax) {
+            snprintf(err, (size_t)errlen,
+                     "FIRE relaxation did not reach max force %g within time %g (max force %g)",
+                     ftol, tmax, s->fmax);
+            return -1;
+        }
+        if (pw > 0.0) {
+            if (++npos > n_delay) {
+                dtf = fmin(dtf * f_inc, dt_max);
+                a *= f_a;
+            }
+        } else {
+            npos = 0;
+            dtf = fmax(dtf * f_dec, dt_min);
+            a = a_start;
+            memset(v, 0, sizeof(double) * 2 * (size_t)V);
+        }
+        for (int i = 0; i < V; i++) {
+            vx[i] += dtf * fx[i];
+            vy[i] += dtf * fy[i];
+            v2 += vx[i] * vx[i] + vy[i] * vy[i];
+        }
+        double mix = f2 > 0.0 ? a * sqrt(v2 / f2) : 0.0, d2max = 0.0;
+        /* sim_advance moves each vertex by h * f: hand it dt' v / h, and
+         * the largest of those as the force bound of its T1 and T2 filters */
+        for (int i = 0; i < V; i++) {
+            vx[i] = (1.0 - a) * vx[i] + mix * fx[i];
+            vy[i] = (1.0 - a) * vy[i] + mix * fy[i];
+            fx[i] = dtf / h * vx[i];
+            fy[i] = dtf / h * vy[i];
+            double d2 = fx[i] * fx[i] + fy[i] * fy[i];
+            if (d2 > d2max) d2max = d2;
+        }
+        s->mw->f2max = d2max;
+        long long flips = s->tw->flips, t2 = s->t2_count;
+        rc = sim_advance(s, err, errlen);
+        if (rc) return rc;
+        if (s->tw->flips != flips || s->t2_count != t2) {
+            npos = 0;
+            memset(v, 0, sizeof(double) * 2 * (size_t)V);
+        }
+        t += dtf;
+    }
+}
+
 int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int errlen)
 {
     /* Relax the passive tissue: no activity, no nematic dynamics.
@@ -357,6 +433,12 @@ int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int er
     memset(s->Qxy, 0, sizeof(double) * (size_t)s->m->N);
     long nmax = (long)(tmax / s->p.dt), k = 0;
     int rc = SIM_OK;
+    int fire = s->p.relax_fire == RELAX_FIRE ||
+               (s->p.relax_fire == RELAX_AUTO && s->m->N > RELAX_AUTO_MAX_N);
+    if (fire) {
+        rc = relax_fire(s, pfx, ftol, tmax, &k, err, errlen);
+        goto done;
+    }
     for (;;) {
         rc = sim_compute(s, err, errlen);
         if (rc) break;
@@ -383,6 +465,7 @@ int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int er
         if (rc) break;
         k++;
     }
+done:
     free(pfx);
     s->p.alpha = alpha;
     s->p.beta = beta;

@@ -198,7 +198,7 @@ static int same_file(const char *a, const char *b)
 static int inherited(const char *key)
 {
     static const char *const own[] = {"N", "seed", "init_lloyd", "relax_ftol", "relax_tmax",
-                                      "relax_t2_area", "t_end", "checkpoint_every", "threads",
+                                      "relax_t2_area", "relax_method", "t_end", "checkpoint_every", "threads",
                                       "out", "init", "quiet", NULL};
     for (int i = 0; own[i]; i++)
         if (strcmp(own[i], key) == 0) return 0;
@@ -210,7 +210,7 @@ static int inherited(const char *key)
 static int stored_value(traj_reader_t *r, const param_info_t *q, char *buf, int n)
 {
     double v;
-    if (q->type == PT_STRING || q->type == PT_ALIGN || q->type == PT_WEIGHT)
+    if (q->type == PT_STRING || q->type == PT_ALIGN || q->type == PT_WEIGHT || q->type == PT_RELAX)
         return traj_attr_string(r, q->key, buf, n);
     if (traj_attr_double(r, q->key, &v) != 0) return -1;
     snprintf(buf, (size_t)n, "%.17g", v);

@@ -295,6 +295,68 @@ static void t2_keeps_a_collapsing_tissue_going(void)
     sim_free(s);
 }
 
+/* The tissue relaxed from seed S by FIRE (fire = 1) or Euler (0); its
+ * steps in *steps, its energy in *energy.  NULL on failure. */
+static sim_t *relaxed(int N, unsigned long seed, int fire, long *steps, double *energy)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = N;
+    p.relax_fire = fire ? RELAX_FIRE : RELAX_EULER;
+    mesh_t *m = voronoi_random_lloyd(p.N, seed, 0, err, sizeof err);
+    if (!m) return NULL;
+    sim_t *s = sim_create(&p, m, NULL, NULL, 0.0, 0);
+    if (sim_relax(s, 1e-6, 20000, steps, err, sizeof err) != 0) {
+        CHECK(0, "relax (fire = %d): %s", fire, err);
+        sim_free(s);
+        return NULL;
+    }
+    CHECK(sim_compute(s, err, sizeof err) == 0, "%s", err);
+    *energy = mech_energy(s->mw, &s->mp);
+    return s;
+}
+
+/* FIRE ends at a minimum of the energy (Eq. 1): every vertex force below
+ * ftol, and moving one vertex by eps in any direction raises the energy
+ * (by about eps^2, far above the eps * ftol a residual force allows); and
+ * it gets there in far fewer steps than the overdamped dynamics, to a
+ * minimum no higher than theirs (within 0.1 %): inertia may carry it past
+ * shallow barriers into a lower one (seed 4: 0.25 % lower). */
+static void fire_relaxation_ends_at_a_minimum(void)
+{
+    long se = 0, sf = 0;
+    double ee = 0.0, ef = 0.0;
+    sim_t *s = relaxed(300, 4, 1, &sf, &ef), *e = relaxed(300, 4, 0, &se, &ee);
+    if (!s || !e) {
+        sim_free(s);
+        sim_free(e);
+        return;
+    }
+    double f2 = 0.0;
+    for (int v = 0; v < s->m->V; v++)
+        if (s->fx[v] * s->fx[v] + s->fy[v] * s->fy[v] > f2) f2 = s->fx[v] * s->fx[v] + s->fy[v] * s->fy[v];
+    CHECK(sqrt(f2) < 1e-6, "largest force %g", sqrt(f2));
+    const double eps = 1e-4;
+    int raised = 0, tried = 0;
+    for (int v = 0; v < s->m->V; v += 37)
+        for (int d = 0; d < 4; d++) {
+            double dx = eps * cos(1.5707963267948966 * d + 0.3), dy = eps * sin(1.5707963267948966 * d + 0.3);
+            s->m->x[v] += dx;
+            s->m->y[v] += dy;
+            mech_geometry(s->m, s->mw);
+            double e1 = mech_energy(s->mw, &s->mp);
+            s->m->x[v] -= dx;
+            s->m->y[v] -= dy;
+            tried++;
+            raised += e1 > ef + 1e-6 * eps;
+        }
+    CHECK(raised == tried, "the energy rose for %d of %d displacements", raised, tried);
+    CHECK(sf * 5 < se, "FIRE %ld steps, Euler %ld", sf, se);
+    CHECK(ef < ee + 1e-3 * fabs(ee), "energies %.10g (FIRE) and %.10g (Euler)", ef, ee);
+    sim_free(s);
+    sim_free(e);
+}
+
 static void nan_is_reported_with_step_and_cell(void)
 {
     params_t p;
@@ -321,6 +383,7 @@ int main(void)
     RUN(filtered_t1_pass_equals_full_scan);
     RUN(shear_protocol_keeps_invariants);
     RUN(t2_keeps_a_collapsing_tissue_going);
+    RUN(fire_relaxation_ends_at_a_minimum);
     RUN(nan_is_reported_with_step_and_cell);
     TESTS_DONE();
 }
