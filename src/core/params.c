@@ -37,7 +37,7 @@ const param_info_t params_table[] = {
      "initial relaxation: euler (the run's own overdamped dynamics), fire (FIRE, an "
      "inertial minimiser, far faster on the slow long-wavelength modes of large tissues; "
      "ends when the largest vertex force is below relax_ftol), or auto: euler up to "
-     "N = 10000 (the figures' tissues), fire above"},
+     "N = 4000 (the tissues of the committed figure data), fire above"},
     {"relax_t2_area", PT_DOUBLE, "0.001",
      "during the initial relaxation, extrude (T2) a cell whose area falls below this "
      "(the tiny cells of a random Voronoi tissue collapse under the tension of P0 < 0); "

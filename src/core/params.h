@@ -13,10 +13,10 @@
 
 typedef enum { ALIGN_NEIGHBOURS = 0, ALIGN_RADIUS = 1 } align_mode_t;
 /* Initial relaxation.  Auto keeps forward Euler, which made every committed
- * tissue (N <= 1e4), and takes FIRE above, where Euler is too slow (N = 4e4
+ * tissue (N <= 4000), and takes FIRE above, where Euler is too slow (N = 4e4
  * ran out of relax_tmax = 2e4 at relax_ftol = 1e-6; FIRE: 110 s). */
 enum { RELAX_EULER = 0, RELAX_FIRE = 1, RELAX_AUTO = -1 };
-#define RELAX_AUTO_MAX_N 10000
+#define RELAX_AUTO_MAX_N 4000
 
 typedef struct {
     /* model (paper Eqs. 1-7) */
