@@ -72,8 +72,18 @@ set origin 0.5, 0.40
 set size 0.5, 0.32
 eval panel("(c)")
 set ylabel "N_{dp}" offset 1, 0
-set yrange [-0.2:*]
-set key at graph 0.98, graph 0.18 right bottom font ",7" samplen 1.5 spacing 0.9 maxrows 3
+# room above the curves for the key: the largest N_dp of the three series, times 1.45
+ndp_max = 0
+do for [k = 1:3] {
+    if (have_file(series(n1, word(ab1, k)))) {
+        stats series(n1, word(ab1, k)) using "N_dp_pl" name "ND" nooutput
+        if (ND_max > ndp_max) { ndp_max = ND_max }
+        stats series(n1, word(ab1, k)) using "N_dp" name "ND" nooutput
+        if (ND_max > ndp_max) { ndp_max = ND_max }
+    }
+}
+set yrange [-0.2:(ndp_max > 0 ? 1.45 * ndp_max : 4)]
+set key inside top right noopaque font ",7" samplen 1.5 spacing 0.9 maxrows 3
 if (have == 0) { eval pending_label("(c)"); set xrange [0:1]; set yrange [0:4]; plot NaN notitle } else {
     plot for [k = 1:3] (have_file(series(n1, word(ab1, k))) ? series(n1, word(ab1, k)) : "/dev/null") \
             using "time":(column("N_dp_pl") + 0.06 * (k - 2)) with steps lc rgb tcol(k) lw 0.8 \
@@ -124,7 +134,7 @@ set size 0.3, 0.38
 eval panel("(f)")
 set ylabel "N_{dp}" offset 1, 0
 set autoscale y
-set key top left font ",7" samplen 1.5
+set key inside top left font ",7" samplen 1.5 opaque
 if (!have_act) { eval pending_label("(f)"); set yrange [0:4]; plot NaN notitle } else {
     plot activity using (sel(column("ab")) - 0.01):"Ndp_pl":"Ndp_pl_sd" with yerrorlines ls 5 title "plaquette", \
          activity using (sel(column("ab")) + 0.01):"Ndp":"Ndp_sd" with yerrorlines ls 6 dt 3 title "paper"
@@ -142,7 +152,7 @@ set ylabel "C_v(R)" offset 1, 0
 set xrange [0:*]
 set yrange [-0.4:1.05]
 set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead ls 9
-set key bottom left font ",6" samplen 1 spacing 0.8 maxrows 6 title "{/Symbol ab}"
+set key inside bottom right noopaque font ",6" samplen 1 spacing 0.8 maxrows 4 title "{/Symbol ab}"
 set cbrange [2:3]
 unset colorbox
 nab = words(ab4)
@@ -169,9 +179,17 @@ set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb "
 if (!have_act) { set yrange [0:1]; plot NaN notitle } else {
     # about three labelled tics whatever the range of l_v
     stats activity using (sel(column("l_v"))) name "LV" nooutput
-    lv_step = LV_max > LV_min ? 10 ** floor(log10((LV_max - LV_min) / 2)) : 1
+    stats activity using (sel(column("l_v_disp"))) name "LD" nooutput
+    lv_lo = LV_min < LD_min ? LV_min : LD_min
+    lv_hi = LV_max > LD_max ? LV_max : LD_max
+    # about four labelled tics: steps of 1, 2 or 5 times a power of 10
+    lv_p = lv_hi > lv_lo ? 10 ** floor(log10(lv_hi - lv_lo)) : 1
+    lv_r = lv_hi > lv_lo ? (lv_hi - lv_lo) / lv_p : 1
+    lv_step = lv_r < 2 ? lv_p / 2 : lv_r < 5 ? lv_p : 2 * lv_p
     set ytics lv_step font ",6"
-    plot activity using (sel(column("ab"))):"l_v" with linespoints ls 7 notitle
+    # filled: the saved velocities; open, dashed: displacements over the frame interval
+    plot activity using (sel(column("ab"))):"l_v" with linespoints ls 7 notitle, \
+         activity using (sel(column("ab"))):"l_v_disp" with linespoints ls 7 pt 6 dt 2 notitle
 }
 
 unset multiplot

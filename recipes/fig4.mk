@@ -55,6 +55,9 @@
 #   series_N<N>_ab<ab>_dt<dt>.tsv          per frame: time v and the defect counts by
 #                                          both methods with net_charge (recipes/fig4_series.sh)
 #   corr_N<N>_ab<ab>_dt<dt>.tsv            C_v(R), C_Q(R) over the window (vmanalyze corr)
+#   corrdisp_N<N>_ab<ab>_dt<dt>.tsv        the same with the displacements over the frame
+#                                          interval (velocities=frames): the slow flow,
+#                                          without the step-scale noise (paper/src/fig4.md)
 #   field_N<N>_ab<ab>_dt<dt>_t<T>.tsv      coarse-grained Q and v on the grid (vmanalyze field)
 #   defects_N<N>_ab<ab>_dt<dt>_t<T>.tsv    the defects of that frame, both methods
 #                                          (vmanalyze defects list=1; column method)
@@ -168,6 +171,13 @@ $(6)/corr_N$(2)_ab$(4)_dt$(5).tsv: $$(call vm_data_deps,$(6)/corr_N$(2)_ab$(4)_d
 	   if [ -f $(call f4_run,$(1),$(4),$(5)).failed ]; then echo "# run failed"; echo 'R	C_v	C_Q	pairs'; \
 	   else $$(VMANALYZE) corr $(call f4_run,$(1),$(4),$(5)) from=$(F4_FROM) threads=$(F4_CORR_THREADS); fi; } > $$@.tmp
 	@mv $$@.tmp $$@
+$(6)/corrdisp_N$(2)_ab$(4)_dt$(5).tsv: $$(call vm_data_deps,$(6)/corrdisp_N$(2)_ab$(4)_dt$(5).tsv,$(call f4_made,$(1),$(4),$(5)) $$(VMANALYZE))
+	@mkdir -p $$(@D)
+	@{ $$(call vm_provenance,C_v(R) of the displacements over the frame interval $(F4_FRAME) (velocities=frames): N = $(2); ab = $(4); dt = $(5); seed $(F4_SEED); window [$(F4_FROM); $(F4_TEND)],recipes/fig4.mk); \
+	   echo '# run: $(call f4_run,$(1),$(4),$(5))'; \
+	   if [ -f $(call f4_run,$(1),$(4),$(5)).failed ]; then echo "# run failed"; echo 'R	C_v	C_Q	pairs'; \
+	   else $$(VMANALYZE) corr $(call f4_run,$(1),$(4),$(5)) from=$(F4_FROM) velocities=frames threads=$(F4_CORR_THREADS); fi; } > $$@.tmp
+	@mv $$@.tmp $$@
 endef
 F4_CORR_THREADS ?= 1
 $(foreach dt,$(F4_DTS),$(foreach ab,$(F4_AB1),$(eval $(call f4_run_rules,fig4time,$(F4_N1),$(F4_NX1),$(ab),$(dt),$(F4_D)))))
@@ -199,6 +209,7 @@ F4_SERIES_TSV := $(foreach dt,$(F4_DTS),$(foreach ab,$(F4_AB1),$(F4_D)/series_N$
     $(foreach ab,$(F4_AB4),$(F4_D)/series_N$(F4_N4)_ab$(ab)_dt$(dt).tsv))
 F4_CORR_TSV := $(foreach dt,$(F4_DTS),$(foreach ab,$(F4_AB1),$(F4_D)/corr_N$(F4_N1)_ab$(ab)_dt$(dt).tsv) \
     $(foreach ab,$(F4_AB4),$(F4_D)/corr_N$(F4_N4)_ab$(ab)_dt$(dt).tsv))
+F4_CORRD_TSV := $(subst /corr_,/corrdisp_,$(F4_CORR_TSV))
 F4_FIELD_TSV := $(foreach dt,$(F4_DTS),\
     $(foreach t,$(F4_SNAP_T),$(foreach k,field defects,$(F4_D)/$(k)_N$(F4_N1)_ab$(F4_SNAP_AB)_dt$(dt)_t$(t).tsv)) \
     $(foreach ab,$(F4_FIELD_AB),$(foreach k,field defects,$(F4_D)/$(k)_N$(F4_N4)_ab$(ab)_dt$(dt)_t$(F4_TEND).tsv)))
@@ -207,7 +218,7 @@ F4_FIELD_TSV := $(foreach dt,$(F4_DTS),\
 # under F4_PARTIAL=1 (make fig4-partial) from the series that exist
 F4_ACT_ROWS := $(foreach dt,$(F4_DTS),$(foreach ab,$(F4_AB4),$(ab):$(dt)))
 f4_existing = $(if $(filter 1,$(F4_PARTIAL)),$(wildcard $(1)),$(1))
-F4_ACT_IN := $(call f4_existing,$(filter $(F4_D)/series_N$(F4_N4)_% $(F4_D)/corr_N$(F4_N4)_%,$(F4_SERIES_TSV) $(F4_CORR_TSV)))
+F4_ACT_IN := $(call f4_existing,$(filter $(F4_D)/series_N$(F4_N4)_% $(F4_D)/corr_N$(F4_N4)_% $(F4_D)/corrdisp_N$(F4_N4)_%,$(F4_SERIES_TSV) $(F4_CORR_TSV) $(F4_CORRD_TSV)))
 F4_SUM_IN := $(call f4_existing,$(filter $(F4_D)/series_N$(F4_N1)_%,$(F4_SERIES_TSV)))
 $(F4_D)/activity.tsv: $(call vm_data_deps,$(F4_D)/activity.tsv,$(F4_ACT_IN) recipes/fig4_row.sh)
 	@mkdir -p $(@D)
@@ -215,7 +226,8 @@ $(F4_D)/activity.tsv: $(call vm_data_deps,$(F4_D)/activity.tsv,$(F4_ACT_IN) reci
 	  && sh recipes/fig4_row.sh --header \
 	  && for p in $(F4_ACT_ROWS); do ab=$${p%%:*}; dt=$${p#*:}; \
 	       s=$(F4_D)/series_N$(F4_N4)_ab$${ab}_dt$${dt}.tsv; c=$(F4_D)/corr_N$(F4_N4)_ab$${ab}_dt$${dt}.tsv; \
-	       if [ -f $$s ] && [ -f $$c ]; then sh recipes/fig4_row.sh $$ab $$dt $(F4_N4) $(F4_FROM) $$s $$c; fi; done; } > $@.tmp
+	       d=$(F4_D)/corrdisp_N$(F4_N4)_ab$${ab}_dt$${dt}.tsv; \
+	       if [ -f $$s ] && [ -f $$c ] && [ -f $$d ]; then sh recipes/fig4_row.sh $$ab $$dt $(F4_N4) $(F4_FROM) $$s $$c $$d; fi; done; } > $@.tmp
 	@mv $@.tmp $@
 
 $(F4_D)/summary.tsv: $(call vm_data_deps,$(F4_D)/summary.tsv,$(F4_D)/activity.tsv $(F4_SUM_IN) recipes/fig4.awk)
@@ -224,16 +236,16 @@ $(F4_D)/summary.tsv: $(call vm_data_deps,$(F4_D)/summary.tsv,$(F4_D)/activity.ts
 	  && awk -v from=$(F4_FROM) -f recipes/fig4.awk $(F4_D)/activity.tsv $(F4_SUM_IN) | LC_ALL=C sort; } > $@.tmp
 	@mv $@.tmp $@
 
-fig4_DATA := $(fig4time_TSV) $(fig4sweep_TSV) $(F4_SERIES_TSV) $(F4_CORR_TSV) $(F4_FIELD_TSV) \
+fig4_DATA := $(fig4time_TSV) $(fig4sweep_TSV) $(F4_SERIES_TSV) $(F4_CORR_TSV) $(F4_CORRD_TSV) $(F4_FIELD_TSV) \
     $(F4_D)/activity.tsv $(F4_D)/summary.tsv
 fig4_TOL :=
 
 # fig4-partial: the TSVs of the runs made so far (paper scale, in pieces)
 f4_if_made = $(if $(wildcard $(call f4_run,$(1),$(2),$(3)) $(call f4_run,$(1),$(2),$(3)).failed),$(4))
 F4_PARTIAL := $(foreach dt,$(F4_DTS),\
-    $(foreach ab,$(F4_AB1),$(call f4_if_made,fig4time,$(ab),$(dt),$(F4_D)/series_N$(F4_N1)_ab$(ab)_dt$(dt).tsv $(F4_D)/corr_N$(F4_N1)_ab$(ab)_dt$(dt).tsv \
+    $(foreach ab,$(F4_AB1),$(call f4_if_made,fig4time,$(ab),$(dt),$(F4_D)/series_N$(F4_N1)_ab$(ab)_dt$(dt).tsv $(F4_D)/corr_N$(F4_N1)_ab$(ab)_dt$(dt).tsv $(F4_D)/corrdisp_N$(F4_N1)_ab$(ab)_dt$(dt).tsv \
         $(if $(filter $(ab),$(F4_SNAP_AB)),$(foreach t,$(F4_SNAP_T),$(foreach k,field defects,$(F4_D)/$(k)_N$(F4_N1)_ab$(ab)_dt$(dt)_t$(t).tsv))))) \
-    $(foreach ab,$(F4_AB4),$(call f4_if_made,fig4sweep,$(ab),$(dt),$(F4_D)/series_N$(F4_N4)_ab$(ab)_dt$(dt).tsv $(F4_D)/corr_N$(F4_N4)_ab$(ab)_dt$(dt).tsv \
+    $(foreach ab,$(F4_AB4),$(call f4_if_made,fig4sweep,$(ab),$(dt),$(F4_D)/series_N$(F4_N4)_ab$(ab)_dt$(dt).tsv $(F4_D)/corr_N$(F4_N4)_ab$(ab)_dt$(dt).tsv $(F4_D)/corrdisp_N$(F4_N4)_ab$(ab)_dt$(dt).tsv \
         $(if $(filter $(ab),$(F4_FIELD_AB)),$(foreach k,field defects,$(F4_D)/$(k)_N$(F4_N4)_ab$(ab)_dt$(dt)_t$(F4_TEND).tsv)))))
 .PHONY: fig4-partial
 fig4-partial: fig4time-partial fig4sweep-partial $(F4_PARTIAL)

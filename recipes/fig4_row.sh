@@ -3,7 +3,7 @@
 # a run's series and correlation TSVs (recipes/fig4.mk).
 #
 #   sh recipes/fig4_row.sh --header
-#   sh recipes/fig4_row.sh AB DT N FROM SERIES.tsv CORR.tsv
+#   sh recipes/fig4_row.sh AB DT N FROM SERIES.tsv CORR.tsv CORRDISP.tsv
 #
 # Columns:
 #   ab dt N                   the run
@@ -19,15 +19,27 @@
 #                             C_v (the '# v = ..' line of vmanalyze corr)
 #   R_last Cv_last            the largest R of the C_v table (half the box,
 #                             rounded down) and C_v there
+#   Cv_disp l_v_disp          Cv and l_v of CORRDISP.tsv: C_v of the displacements
+#                             over the frame interval (vmanalyze corr velocities=frames);
+#                             nan without that file
 # A failed run (its series has no rows) gives NaN.
 if [ "$1" = --header ]; then
-    printf 'ab\tdt\tN\tframes\tv\tv_sd\tNdp\tNdp_sd\tNdp_pl\tNdp_pl_sd\tnet_abs\tunbalanced\tNdp_pl_min\tNdp_pl_max\tNdp_pl_is2\tCv\tl_v\tR_last\tCv_last\n'
+    printf 'ab\tdt\tN\tframes\tv\tv_sd\tNdp\tNdp_sd\tNdp_pl\tNdp_pl_sd\tnet_abs\tunbalanced\tNdp_pl_min\tNdp_pl_max\tNdp_pl_is2\tCv\tl_v\tR_last\tCv_last\tCv_disp\tl_v_disp\n'
     exit 0
 fi
-AB=$1 DT=$2 N=$3 FROM=$4 S=$5 C=$6
+AB=$1 DT=$2 N=$3 FROM=$4 S=$5 C=$6 D=$7
 awk -F'\t' -v ab="$AB" -v dt="$DT" -v N="$N" -v from="$FROM" '
     function sd(s, s2, n) { return n > 1 ? sqrt((s2 - s * s / n) / (n - 1)) : "nan" }
     FNR == 1 { f++ }
+    f == 3 && /^# v = / {
+        n3 = split($0, kv, ";")
+        for (i = 1; i <= n3; i++) {
+            if (kv[i] ~ /Cv_mean/) { sub(/.*= */, "", kv[i]); cvd = kv[i] }
+            if (kv[i] ~ /l_v/) { sub(/.*= */, "", kv[i]); lvd = kv[i] }
+        }
+        next
+    }
+    f == 3 { next }
     f == 2 && /^# v = / {
         n2 = split($0, kv, ";")
         for (i = 1; i <= n2; i++) {
@@ -48,7 +60,8 @@ awk -F'\t' -v ab="$AB" -v dt="$DT" -v N="$N" -v from="$FROM" '
     }
     END {
         if (cv == "") cv = "nan"; if (lv == "") lv = "nan"; if (rl == "") rl = cl = "nan"
-        if (n == 0) { printf "%s\t%s\t%s\t0\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t%s\t%s\t%s\t%s\n", ab, dt, N, cv, lv, rl, cl; exit }
-        printf "%s\t%s\t%s\t%d\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%d\t%d\t%.6g\t%s\t%s\t%s\t%s\n", ab, dt, N, n,
-            sv / n, sd(sv, sv2, n), sa / n, sd(sa, sa2, n), sb / n, sd(sb, sb2, n), sq / n, un / n, bmin, bmax, is2 / n, cv, lv, rl, cl
-    }' "$S" "$C"
+        if (cvd == "") cvd = "nan"; if (lvd == "") lvd = "nan"
+        if (n == 0) { printf "%s\t%s\t%s\t0\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t%s\t%s\t%s\t%s\t%s\t%s\n", ab, dt, N, cv, lv, rl, cl, cvd, lvd; exit }
+        printf "%s\t%s\t%s\t%d\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%d\t%d\t%.6g\t%s\t%s\t%s\t%s\t%s\t%s\n", ab, dt, N, n,
+            sv / n, sd(sv, sv2, n), sa / n, sd(sa, sa2, n), sb / n, sd(sb, sb2, n), sq / n, un / n, bmin, bmax, is2 / n, cv, lv, rl, cl, cvd, lvd
+    }' "$S" "$C" "${D:-/dev/null}"

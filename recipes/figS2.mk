@@ -64,7 +64,7 @@ $(eval $(call f4_field_rules,figS2size,$(FS2_N3),$(FS2_NX3),$(FS2_AB),0.02,$(F4_
 # the (N, dt) points: N1 and N4 from Fig. 4 at both steps, N3 at 0.02
 FS2_POINTS := $(foreach dt,$(F4_DTS),$(F4_N1):$(dt):$(F4_D) $(F4_N4):$(dt):$(F4_D)) $(FS2_N3):0.02:$(FS2_D)
 fs2_files = $(foreach p,$(FS2_POINTS),$(word 3,$(subst :, ,$(p)))/$(1)_N$(word 1,$(subst :, ,$(p)))_ab$(FS2_AB)_dt$(word 2,$(subst :, ,$(p))).tsv)
-FS2_IN := $(call f4_existing,$(call fs2_files,series) $(call fs2_files,corr))
+FS2_IN := $(call f4_existing,$(call fs2_files,series) $(call fs2_files,corr) $(call fs2_files,corrdisp))
 
 $(FS2_D)/sizes.tsv: $(call vm_data_deps,$(FS2_D)/sizes.tsv,$(FS2_IN) recipes/fig4_row.sh)
 	@mkdir -p $(@D)
@@ -72,7 +72,8 @@ $(FS2_D)/sizes.tsv: $(call vm_data_deps,$(FS2_D)/sizes.tsv,$(FS2_IN) recipes/fig
 	  && sh recipes/fig4_row.sh --header \
 	  && for p in $(FS2_POINTS); do n=$${p%%:*}; r=$${p#*:}; dt=$${r%%:*}; d=$${r#*:}; \
 	       s=$$d/series_N$${n}_ab$(FS2_AB)_dt$$dt.tsv; c=$$d/corr_N$${n}_ab$(FS2_AB)_dt$$dt.tsv; \
-	       if [ -f $$s ] && [ -f $$c ]; then sh recipes/fig4_row.sh $(FS2_AB) $$dt $$n $(F4_FROM) $$s $$c; fi; done; } > $@.tmp
+	       e=$$d/corrdisp_N$${n}_ab$(FS2_AB)_dt$$dt.tsv; [ -f $$e ] || e=; \
+	       if [ -f $$s ] && [ -f $$c ]; then sh recipes/fig4_row.sh $(FS2_AB) $$dt $$n $(F4_FROM) $$s $$c $$e; fi; done; } > $@.tmp
 	@mv $@.tmp $@
 
 $(FS2_D)/summary.tsv: $(call vm_data_deps,$(FS2_D)/summary.tsv,$(FS2_D)/sizes.tsv recipes/figS2.awk)

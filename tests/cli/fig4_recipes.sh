@@ -32,11 +32,15 @@ printf '%s\n' "0	9	9	9	9	0	9	9	9	0" "1	9	9	9	9	0	9	9	9	0" \
     "2	1	2	1	1	0.5	2	2	2	0" "3	2	2	2	2	0	2	2	2	0" \
     "4	3	1	2	1	-0.5	3	3	3	0" "5	4	2	2	2	0	2	2	2	0" >>"$T/ser"
 printf 'R\tC_v\tC_Q\tpairs\n1\t0.5\t0.9\t10\n2\t-0.1\t0.5\t20\n# v = 2.5; Cv_mean [2, 4] = 0.25; l_v = 1.833; l_Q = nan\n' >"$T/cor"
-row=$(sh recipes/fig4_row.sh 2.4 0.01 100 2 "$T/ser" "$T/cor")
+printf 'R\tC_v\tC_Q\tpairs\n1\t0.9\t0.9\t10\n# v = 0.1; Cv_mean [2, 4] = 0.6; l_v = 5.5; l_Q = nan\n' >"$T/cord"
+row=$(sh recipes/fig4_row.sh 2.4 0.01 100 2 "$T/ser" "$T/cor" "$T/cord")
+row0=$(sh recipes/fig4_row.sh 2.4 0.01 100 2 "$T/ser" "$T/cor")
 hdr=$(sh recipes/fig4_row.sh --header)
 # frames 4, v mean 2.5 sd sqrt(5/3), Ndp 1.5 sd sqrt(1/3), Ndp_pl 2.25 sd 0.5, net_abs 0.25,
-# unbalanced 0.5, min 2, max 3, is2 0.75, Cv 0.25, l_v 1.833, R_last 2, Cv_last -0.1
+# unbalanced 0.5, min 2, max 3, is2 0.75, Cv 0.25, l_v 1.833, R_last 2, Cv_last -0.1,
+# and from the displacement table Cv_disp 0.6, l_v_disp 5.5 (nan without it)
 want="2.4	0.01	100	4	2.5	1.29099	1.5	0.57735	2.25	0.5	0.25	0.5	2	3	0.75	0.25	1.833	2	-0.1"
-[ "$row" = "$want" ] && [ "$(echo "$hdr" | awk -F'\t' '{ print NF }')" = "$(echo "$row" | awk -F'\t' '{ print NF }')" ] &&
-    pass row_known_answers || fail row_known_answers "got '$row'"
+[ "$row" = "$want	0.6	5.5" ] && [ "$row0" = "$want	nan	nan" ] &&
+    [ "$(echo "$hdr" | awk -F'\t' '{ print NF }')" = "$(echo "$row" | awk -F'\t' '{ print NF }')" ] &&
+    pass row_known_answers || fail row_known_answers "got '$row' / '$row0'"
 exit 0
