@@ -186,6 +186,7 @@ if (!have_act) { set yrange [0:1]; plot NaN notitle } else {
     lv_p = lv_hi > lv_lo ? 10 ** floor(log10(lv_hi - lv_lo)) : 1
     lv_r = lv_hi > lv_lo ? (lv_hi - lv_lo) / lv_p : 1
     lv_step = lv_r < 2 ? lv_p / 2 : lv_r < 5 ? lv_p : 2 * lv_p
+    if (!(lv_step > 0)) { lv_step = 1 }
     set ytics lv_step font ",6"
     # filled: the saved velocities; open, dashed: displacements over the frame interval
     plot activity using (sel(column("ab"))):"l_v" with linespoints ls 7 notitle, \
