@@ -19,6 +19,10 @@
 #   n4_lv_falls_above_max        fraction of the steps above it where l_v falls
 #   n4_unbalanced                mean over the rows of the fraction of frames
 #                                whose paper-method net charge is not 0
+#   n4_Cv, n4_Cv_disp            mean over the rows of <C_v> over R in [2, 4], from
+#                                the saved velocities and from the displacements
+#                                over the frame interval (columns Cv, Cv_disp)
+#   n4_lv_disp_diff              largest |l_v - l_v_disp| over the rows
 # A key without data is "n/a".
 function out(k, v) { printf "fig4_%s\t%s\n", k, v }
 function g(x) { return sprintf("%.3g", x) }
@@ -33,6 +37,7 @@ isact {
     if ($c["frames"] + 0 == 0) next
     k = ++nr[d]; rab[d, k] = $c["ab"] + 0; rv[d, k] = $c["v"]; rn[d, k] = $c["Ndp_pl"]
     rl[d, k] = $c["l_v"]; ru[d, k] = $c["unbalanced"]
+    rc[d, k] = $c["Cv"]; rcd[d, k] = ("Cv_disp" in c) ? $c["Cv_disp"] : "nan"; rld[d, k] = ("l_v_disp" in c) ? $c["l_v_disp"] : "nan"
     next
 }
 $c["time"] >= from - 1e-9 {
@@ -64,6 +69,14 @@ END {
         }
         out(p "n4_v_rises", m > 1 ? g(up / (m - 1)) : "n/a"); out(p "n4_Ndp_pl_rises", m > 1 ? g(un / (m - 1)) : "n/a")
         out(p "n4_unbalanced", g(su / m))
+        sc = 0; scd = 0; ncd = 0; dmax = -1
+        for (k = 1; k <= m; k++) {
+            sc += rc[d, k]
+            if (rcd[d, k] != "nan") { scd += rcd[d, k]; ncd++ }
+            if (rl[d, k] != "nan" && rld[d, k] != "nan") { x = rl[d, k] - rld[d, k]; if (x < 0) x = -x; if (x > dmax) dmax = x }
+        }
+        out(p "n4_Cv", g(sc / m)); out(p "n4_Cv_disp", ncd ? g(scd / ncd) : "n/a")
+        out(p "n4_lv_disp_diff", dmax >= 0 ? g(dmax) : "n/a")
         if (rl[d, best] == "nan") { out(p "n4_lv_max_ab", "n/a"); out(p "n4_lv_max", "n/a"); out(p "n4_lv_falls_above_max", "n/a"); continue }
         out(p "n4_lv_max_ab", rab[d, best]); out(p "n4_lv_max", g(rl[d, best]))
         f = 0; nf = 0
