@@ -214,6 +214,8 @@ void frames_close(frames_t *f)
     free(f->cx);
     free(f->cy);
     free(f->vx);
+    free(f->svx);
+    free(f->svy);
     free(f->vy);
     free(f);
 }
@@ -243,6 +245,21 @@ int frames_parse_velocity_source(const char *s, int *source, char *err, int errl
         snprintf(err, (size_t)errlen, "velocities: '%s' is not auto, 2step, state or frames", s);
         return AN_EINPUT;
     }
+    return AN_OK;
+}
+
+/* The state velocities of frame k into f->svx, f->svy (allocated on first
+ * use): the fallback of frames_load for cells extruded in the next step. */
+static int state_velocity_fallback(frames_t *f, int k, char *err, int errlen)
+{
+    if (!f->svx) f->svx = malloc(sizeof(double) * (size_t)f->N);
+    if (!f->svy) f->svy = malloc(sizeof(double) * (size_t)f->N);
+    if (!f->svx || !f->svy) {
+        snprintf(err, (size_t)errlen, "out of memory");
+        return AN_EFAIL;
+    }
+    int rrc = traj_read_velocity(f->r, k, TRAJ_V_STATE, f->svx, f->svy, err, errlen);
+    if (rrc != 0) return rrc == TRAJ_EREAD ? AN_EFAIL : AN_EINPUT;
     return AN_OK;
 }
 
@@ -294,14 +311,31 @@ int frames_load(frames_t *f, int k, char *err, int errlen)
             snprintf(err, (size_t)errlen, "%s", e2);
             return rrc == TRAJ_EREAD ? AN_EFAIL : AN_EINPUT;
         }
+        int fell_back = 0;
         for (int c = 0; c < f->N; c++) {
             if (f->m->nv[c] == 0) {
                 f->vx[c] = f->vy[c] = NAN;  /* extruded: no velocity, whatever is stored */
-            } else if (!isfinite(f->vx[c]) || !isfinite(f->vy[c])) {
-                snprintf(err, (size_t)errlen, "frame %d: /frames/velocity of cell %d is not finite",
-                         k, c);
-                return AN_EINPUT;
+                continue;
             }
+            if (isfinite(f->vx[c]) && isfinite(f->vy[c])) continue;
+            /* a cell extruded in the step after the frame has no two-step
+             * mean (vmsim stores NaN): take its one-step velocity instead */
+            if (f->vel_which == TRAJ_V_2STEP && !fell_back) {
+                rrc = state_velocity_fallback(f, k, e2, sizeof e2);
+                if (rrc != AN_OK) {
+                    snprintf(err, (size_t)errlen, "%s", e2);
+                    return rrc;
+                }
+                fell_back = 1;
+            }
+            if (fell_back && isfinite(f->svx[c]) && isfinite(f->svy[c])) {
+                f->vx[c] = f->svx[c];
+                f->vy[c] = f->svy[c];
+                continue;
+            }
+            snprintf(err, (size_t)errlen, "frame %d: /frames/velocity of cell %d is not finite", k,
+                     c);
+            return AN_EINPUT;
         }
     }
     f->k = k;

@@ -61,7 +61,10 @@ typedef struct {
     int has_vel;         /* the file has /frames/velocity */
     int vel_saved;       /* velocities come from it (frames_velocity_source) */
     int vel_which;       /* then which: TRAJ_V_2STEP or TRAJ_V_STATE */
-    double *vx, *vy;     /* [N] the loaded frame's saved velocities (vel_saved; NaN: extruded) */
+    double *vx, *vy;     /* [N] the loaded frame's saved velocities (vel_saved; NaN: extruded);
+                            a live cell whose two-step mean is not finite (extruded in
+                            the next step) has its one-step (state) velocity there */
+    double *svx, *svy;   /* [N] scratch: the state velocities, read only for that case */
 } frames_t;
 
 /* Where velocities come from: FRAMES_V_AUTO (the default of frames_open)

@@ -143,4 +143,36 @@ PY
 else
     skip numpy_v_and_Cv "python3-h5py is not installed"
 fi
+# ---- a live cell extruded in the step after a frame has no two-step mean
+# (vmsim stores NaN): the analysis takes its one-step (state) velocity, and
+# a cell with no finite velocity at all is still refused ------------------
+if "$PYTHON" -c 'import h5py' 2>/dev/null; then
+    cp "$T/pre.h5" "$T/nan.h5"
+    "$PYTHON" - "$T/nan.h5" <<'PYEOF'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r+")
+v2 = f["frames/velocity_2step"]
+a = v2[1]; a[5] = np.nan; v2[1] = a
+f.close()
+PYEOF
+    "$A" snapshot "$T/nan.h5" frame=1 centroids=1 cols=vx,vy velocities=2step 2>"$T/e" | grep -v '^#' >"$T/nan.s" &&
+    "$A" snapshot "$T/pre.h5" frame=1 centroids=1 cols=vx,vy velocities=state | grep -v '^#' >"$T/st.s" &&
+    "$A" snapshot "$T/pre.h5" frame=1 centroids=1 cols=vx,vy velocities=2step | grep -v '^#' >"$T/two.s"
+    if [ -s "$T/nan.s" ] && paste "$T/nan.s" "$T/st.s" "$T/two.s" | awk 'NR > 1 { c = $1
+            if (c == 5) { if ($6 != $13 || $7 != $14) bad++ } else if ($6 != $20 || $7 != $21) bad++ }
+            END { exit bad > 0 }'; then pass nan_two_step_takes_state
+    else fail nan_two_step_takes_state "$(cat "$T/e")"; fi
+    "$PYTHON" - "$T/nan.h5" <<'PYEOF'
+import sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r+")
+v = f["frames/velocity"]
+a = v[1]; a[5] = np.nan; v[1] = a
+f.close()
+PYEOF
+    if "$A" snapshot "$T/nan.h5" frame=1 cols=vx,vy velocities=2step >/dev/null 2>"$T/e"; then
+        fail nan_both_refused "exit 0"
+    else grep -q 'cell 5 is not finite' "$T/e" && pass nan_both_refused || fail nan_both_refused "$(cat "$T/e")"; fi
+else
+    skip nan_two_step_takes_state "python3-h5py is not installed"
+fi
 exit 0
