@@ -31,23 +31,17 @@ AB=$1 DT=$2 N=$3 FROM=$4 S=$5 C=$6 D=$7
 awk -F'\t' -v ab="$AB" -v dt="$DT" -v N="$N" -v from="$FROM" '
     function sd(s, s2, n) { return n > 1 ? sqrt((s2 - s * s / n) / (n - 1)) : "nan" }
     FNR == 1 { f++ }
-    f == 3 && /^# v = / {
-        n3 = split($0, kv, ";")
-        for (i = 1; i <= n3; i++) {
-            if (kv[i] ~ /Cv_mean/) { sub(/.*= */, "", kv[i]); cvd = kv[i] }
-            if (kv[i] ~ /l_v/) { sub(/.*= */, "", kv[i]); lvd = kv[i] }
+    # the "# v = ..; Cv_mean [2, 4] = X; l_v = Y; .." line of vmanalyze corr into pcv, plv
+    function cv_line(line,    n, kv, i) {
+        n = split(line, kv, ";")
+        for (i = 1; i <= n; i++) {
+            if (kv[i] ~ /Cv_mean/) { sub(/.*= */, "", kv[i]); pcv = kv[i] }
+            if (kv[i] ~ /l_v/) { sub(/.*= */, "", kv[i]); plv = kv[i] }
         }
-        next
     }
+    f == 3 && /^# v = / { cv_line($0); cvd = pcv; lvd = plv; next }
     f == 3 { next }
-    f == 2 && /^# v = / {
-        n2 = split($0, kv, ";")
-        for (i = 1; i <= n2; i++) {
-            if (kv[i] ~ /Cv_mean/) { sub(/.*= */, "", kv[i]); cv = kv[i] }
-            if (kv[i] ~ /l_v/) { sub(/.*= */, "", kv[i]); lv = kv[i] }
-        }
-        next
-    }
+    f == 2 && /^# v = / { cv_line($0); cv = pcv; lv = plv; next }
     /^#/ { next }
     f == 2 { if (!h2) { for (i = 1; i <= NF; i++) c2[$i] = i; h2 = 1; next }
              rl = $c2["R"]; cl = $c2["C_v"]; next }

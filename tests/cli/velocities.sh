@@ -148,13 +148,17 @@ fi
 # a cell with no finite velocity at all is still refused ------------------
 if "$PYTHON" -c 'import h5py' 2>/dev/null; then
     cp "$T/pre.h5" "$T/nan.h5"
-    "$PYTHON" - "$T/nan.h5" <<'PYEOF'
+    # poison DATASET: cell 5 of frame 1 of /frames/DATASET in nan.h5 becomes NaN
+    poison() {
+        "$PYTHON" - "$T/nan.h5" "frames/$1" <<'PYEOF'
 import sys, h5py, numpy as np
 f = h5py.File(sys.argv[1], "r+")
-v2 = f["frames/velocity_2step"]
-a = v2[1]; a[5] = np.nan; v2[1] = a
+d = f[sys.argv[2]]
+a = d[1]; a[5] = np.nan; d[1] = a
 f.close()
 PYEOF
+    }
+    poison velocity_2step
     "$A" snapshot "$T/nan.h5" frame=1 centroids=1 cols=vx,vy velocities=2step 2>"$T/e" | grep -v '^#' >"$T/nan.s" &&
     "$A" snapshot "$T/pre.h5" frame=1 centroids=1 cols=vx,vy velocities=state | grep -v '^#' >"$T/st.s" &&
     "$A" snapshot "$T/pre.h5" frame=1 centroids=1 cols=vx,vy velocities=2step | grep -v '^#' >"$T/two.s"
@@ -162,13 +166,7 @@ PYEOF
             if (c == 5) { if ($6 != $13 || $7 != $14) bad++ } else if ($6 != $20 || $7 != $21) bad++ }
             END { exit bad > 0 }'; then pass nan_two_step_takes_state
     else fail nan_two_step_takes_state "$(cat "$T/e")"; fi
-    "$PYTHON" - "$T/nan.h5" <<'PYEOF'
-import sys, h5py, numpy as np
-f = h5py.File(sys.argv[1], "r+")
-v = f["frames/velocity"]
-a = v[1]; a[5] = np.nan; v[1] = a
-f.close()
-PYEOF
+    poison velocity
     if "$A" snapshot "$T/nan.h5" frame=1 cols=vx,vy velocities=2step >/dev/null 2>"$T/e"; then
         fail nan_both_refused "exit 0"
     else grep -q 'cell 5 is not finite' "$T/e" && pass nan_both_refused || fail nan_both_refused "$(cat "$T/e")"; fi
