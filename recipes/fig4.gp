@@ -27,7 +27,7 @@ set label 97 sprintf("dt = %s", dt) at screen 0.995, screen 0.012 right font ",7
 # circles, -1/2 blue triangles (filled: plaquette method, the figure's
 # count; open: the paper's algorithm), velocity arrows scaled so that the
 # largest is 0.9 grid spacings.
-field_panel(f, d, ttl, arrows) = sprintf("fld = '%s'; dfc = '%s'; ttl = '%s'; arrows = %d; load 'recipes/fig4_field.gp'", f, d, ttl, arrows)
+field_panel(f, d, ttl, arrows) = sprintf("fld = '%s'; dfc = '%s'; ttl = '%s'; arrows = %d; runs = 'fig4-runs'; load 'recipes/fig4_field.gp'", f, d, ttl, arrows)
 
 # ---------------------------------------------------------------- (a)
 w_a = 0.245
@@ -36,7 +36,7 @@ do for [k = 1:2] {
     set origin 0.005 + (k - 1) * w_a, 0.725
     set size w_a, 0.27
     if (k == 1) { eval panel_at("(a)", 0.01, 0.985) }
-    eval field_panel(field(n1, absnap, t), defects(n1, absnap, t), sprintf("{/Symbol ab} = %s, t = %s", absnap, t), 1)
+    eval field_panel(field(n1, absnap, t), defects(n1, absnap, t), sprintf("t = %s", t), 1)
     unset label 99
 }
 
@@ -46,9 +46,10 @@ unset xrange; unset yrange
 set autoscale
 set border 3
 set xtics auto nomirror out; set ytics auto nomirror out
-set lmargin 7; set rmargin 1; set tmargin 1; set bmargin 2.5
+set lmargin 7; set rmargin 2.5; set tmargin 1; set bmargin 2.5
 set xlabel "t" offset 0, 0.4
 set format x "%.0s%c"
+set xtics 1e4
 set origin 0.0, 0.40
 set size 0.5, 0.32
 eval panel("(b)")
@@ -71,8 +72,8 @@ set ytics auto
 set origin 0.5, 0.40
 set size 0.5, 0.32
 eval panel("(c)")
-set ylabel "N_{dp}" offset 1, 0
-# room above the curves for the key: the largest N_dp of the three series, times 1.45
+set ylabel "N_{dp}" offset -0.5, 0
+# room above the curves for the key: the largest N_dp of the three series, times 1.7
 ndp_max = 0
 do for [k = 1:3] {
     if (have_file(series(n1, word(ab1, k)))) {
@@ -82,19 +83,20 @@ do for [k = 1:3] {
         if (ND_max > ndp_max) { ndp_max = ND_max }
     }
 }
-set yrange [-0.2:(ndp_max > 0 ? 1.45 * ndp_max : 4)]
-set key inside top right noopaque font ",7" samplen 1.5 spacing 0.9 maxrows 3
+set yrange [-0.2:(ndp_max > 0 ? 1.7 * ndp_max : 4)]
+set key inside top right noopaque font ",7" samplen 1.5 spacing 0.9
+# solid: the plaquette count; dotted: the paper's algorithm
 if (have == 0) { eval pending_label("(c)"); set xrange [0:1]; set yrange [0:4]; plot NaN notitle } else {
     plot for [k = 1:3] (have_file(series(n1, word(ab1, k))) ? series(n1, word(ab1, k)) : "/dev/null") \
             using "time":(column("N_dp_pl") + 0.06 * (k - 2)) with steps lc rgb tcol(k) lw 0.8 \
-            title sprintf("%s plaquette", word(ab1, k)), \
+            title sprintf("{/Symbol ab} = %s", word(ab1, k)), \
          for [k = 1:3] (have_file(series(n1, word(ab1, k))) ? series(n1, word(ab1, k)) : "/dev/null") \
-            using "time":(column("N_dp") + 0.06 * (k - 2)) with steps lc rgb tcol(k) lw 0.5 dt 3 \
-            title sprintf("%s paper", word(ab1, k))
+            using "time":(column("N_dp") + 0.06 * (k - 2)) with steps lc rgb tcol(k) lw 0.5 dt 3 notitle, \
+         NaN with lines lc rgb c_grey lw 0.5 dt 3 title "paper method"
 }
 unset label 98
 unset yrange
-set format x "%g"
+set format x "%g"; set xtics autofreq
 
 # ---------------------------------------------------------------- (d)
 do for [k = 1:2] {
@@ -102,7 +104,7 @@ do for [k = 1:2] {
     set origin 0.505 + (k - 1) * w_a, 0.725
     set size w_a, 0.27
     if (k == 1) { eval panel_at("(d)", 0.51, 0.985) }
-    eval field_panel(field(n4, ab, tend), defects(n4, ab, tend), sprintf("N = %s, {/Symbol ab} = %s", n4, ab), 0)
+    eval field_panel(field(n4, ab, tend), defects(n4, ab, tend), sprintf("{/Symbol ab} = %s", ab), 0)
     unset label 99
 }
 
@@ -132,13 +134,15 @@ unset label 98
 set origin 0.3, 0.0
 set size 0.3, 0.38
 eval panel("(f)")
-set ylabel "N_{dp}" offset 1, 0
+set ylabel "N_{dp}" offset 0, 0
 set autoscale y
-set key inside top left font ",7" samplen 1.5 opaque
+set offsets 0, 0, graph 0.25, 0   # room at the top for the key
+set key inside top left font ",7" samplen 1.5 noopaque
 if (!have_act) { eval pending_label("(f)"); set yrange [0:4]; plot NaN notitle } else {
     plot activity using (sel(column("ab")) - 0.01):"Ndp_pl":"Ndp_pl_sd" with yerrorlines ls 5 title "plaquette", \
-         activity using (sel(column("ab")) + 0.01):"Ndp":"Ndp_sd" with yerrorlines ls 6 dt 3 title "paper"
+         activity using (sel(column("ab")) + 0.01):"Ndp" with linespoints ls 6 dt 3 pt 6 title "paper"
 }
+set offsets 0, 0, 0, 0
 unset label 98
 
 # ---------------------------------------------------------------- (g)
@@ -150,7 +154,8 @@ set xlabel "R" offset 0, 0.4
 set xtics auto
 set ylabel "C_v(R)" offset 1, 0
 set xrange [0:*]
-set yrange [-0.4:1.05]
+# the key in the room below the curves, the inset above them
+set yrange [-0.7:1.05]
 set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead ls 9
 set key inside bottom right noopaque font ",6" samplen 1 spacing 0.8 maxrows 4 title "{/Symbol ab}"
 set cbrange [2:3]
@@ -173,7 +178,7 @@ set size 0.21, 0.19
 set xrange [1.95:3.05]
 set autoscale y
 set xlabel "{/Symbol ab}" font ",7" offset 0, 0.6
-set ylabel "l_v" font ",7" offset 2, 0
+set ylabel "l_v" font ",7" offset 0.5, 0
 set xtics 0.5 font ",6"; set ytics font ",6"
 set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb "white" fs solid noborder
 if (!have_act) { set yrange [0:1]; plot NaN notitle } else {

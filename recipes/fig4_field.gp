@@ -4,6 +4,7 @@
 #   dfc     the defects TSV (method time x y charge; recipes/fig4.mk)
 #   ttl     the panel's title
 #   arrows  1: draw the coarse-grained velocity as arrows
+#   runs    the make target that makes the missing run (for "pending")
 # in the current origin and size.  Sticks: length 0.9 grid spacings times
 # q / q_max, centred on the grid points; defects: +1/2 red circles, -1/2
 # blue triangles, filled for the plaquette method (the figures' count),
@@ -17,7 +18,7 @@ set lmargin 1; set rmargin 1; set tmargin 1.5; set bmargin 0.5
 unset key
 if (!have_file(fld)) {
     set xrange [0:1]; set yrange [0:1]
-    set label 98 "pending\n(make fig4-runs)" at graph 0.5, graph 0.5 center front font ",7" tc rgb c_grey
+    set label 98 sprintf("pending\n(make %s)", runs) at graph 0.5, graph 0.5 center front font ",7" tc rgb c_grey
     plot NaN notitle
     unset label 98
 } else {

@@ -27,6 +27,7 @@ set size 0.36, 1.0
 eval panel("(a)")
 set xlabel "t" offset 0, 0.4
 set format x "%.0s%c"
+set xtics 1e4
 set ylabel "N_{dp}" offset 1, 0
 set xrange [0:real(tend)]
 if (nmiss == 3) { set yrange [-0.2:4] } else { set yrange [-0.2:*] }
@@ -40,7 +41,7 @@ plot for [k = 1:3] (have_file(series(word(sizes, k))) ? series(word(sizes, k)) :
      for [k = 1:3] NaN with lines lc rgb c_grey lw 0 \
         title (have_file(series(word(sizes, k))) ? "" : sprintf("N = %s: %s", word(sizes, k), missing(word(sizes, k))))
 unset yrange; unset xrange
-set format x "%g"
+set format x "%g"; set xtics autofreq
 
 # ---------------------------------------------------------------- (b)
 set origin 0.36, 0.0
@@ -65,11 +66,13 @@ fld = sprintf("%s/field_N%s_ab%s_dt%s_t%s.tsv", datadir, n3, ab, dt, tend)
 dfc = sprintf("%s/defects_N%s_ab%s_dt%s_t%s.tsv", datadir, n3, ab, dt, tend)
 if (dt ne "0.02") {
     set xrange [0:1]; set yrange [0:1]; unset xtics; unset ytics; unset xlabel; unset ylabel
-    set label 98 sprintf("N = %s: not run at dt = %s", n3, dt) at graph 0.5, graph 0.5 center tc rgb c_grey
+    unset border
+    set label 98 sprintf("N = %s\nnot run at dt = %s", n3, dt) at graph 0.5, graph 0.5 center font ",7" tc rgb c_grey
     plot NaN notitle
 } else {
     ttl = sprintf("N = %s, t = %s", n3, tend)
     arrows = 0
+    runs = "figS2-runs"
     load 'recipes/fig4_field.gp'
 }
 unset multiplot
