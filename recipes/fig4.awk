@@ -23,6 +23,10 @@
 #                                the saved velocities and from the displacements
 #                                over the frame interval (columns Cv, Cv_disp)
 #   n4_lv_disp_diff              largest |l_v - l_v_disp| over the rows
+#   n4_lv_lo, n4_lv_hi           l_v at the smallest and the largest ab
+# and, with no dt prefix, where both steps have N4 rows (fig4_n4_...):
+#   n4_ab_both_lo, n4_ab_both_hi the smallest and largest ab with a row at both
+#   n4_{v,Ndp_pl,lv}_ratio_{lo,hi}   the dt = 0.01 value over the dt = 0.02 one there
 # A key without data is "n/a".
 function out(k, v) { printf "fig4_%s\t%s\n", k, v }
 function g(x) { return sprintf("%.3g", x) }
@@ -36,6 +40,7 @@ isact {
     d = $c["dt"]; dts[d] = 1
     if ($c["frames"] + 0 == 0) next
     k = ++nr[d]; rab[d, k] = $c["ab"] + 0; rv[d, k] = $c["v"]; rn[d, k] = $c["Ndp_pl"]
+    at[d, $c["ab"] + 0] = k
     rl[d, k] = $c["l_v"]; ru[d, k] = $c["unbalanced"]
     rc[d, k] = $c["Cv"]; rcd[d, k] = ("Cv_disp" in c) ? $c["Cv_disp"] : "nan"; rld[d, k] = ("l_v_disp" in c) ? $c["l_v_disp"] : "nan"
     next
@@ -77,10 +82,26 @@ END {
         }
         out(p "n4_Cv", g(sc / m)); out(p "n4_Cv_disp", ncd ? g(scd / ncd) : "n/a")
         out(p "n4_lv_disp_diff", dmax >= 0 ? g(dmax) : "n/a")
+        out(p "n4_lv_lo", rl[d, 1] == "nan" ? "none" : g(rl[d, 1]))
+        out(p "n4_lv_hi", rl[d, m] == "nan" ? "none" : g(rl[d, m]))
         if (rl[d, best] == "nan") { out(p "n4_lv_max_ab", "n/a"); out(p "n4_lv_max", "n/a"); out(p "n4_lv_falls_above_max", "n/a"); continue }
         out(p "n4_lv_max_ab", rab[d, best]); out(p "n4_lv_max", g(rl[d, best]))
         f = 0; nf = 0
         for (k = best + 1; k <= m; k++) if (rl[d, k] != "nan" && rl[d, k - 1] != "nan") { nf++; f += rl[d, k] + 0 < rl[d, k - 1] + 0 }
         out(p "n4_lv_falls_above_max", nf ? g(f / nf) : "n/a")
+    }
+    # the two steps side by side, at the smallest and largest ab both have
+    lo = ""; hi = ""
+    for (k = 1; k <= nr["0.02"] + 0; k++) if (("0.01", rab["0.02", k]) in at) { if (lo == "") lo = k; hi = k }
+    if (lo == "") { out("n4_ab_both_lo", "n/a"); out("n4_ab_both_hi", "n/a") }
+    else {
+        out("n4_ab_both_lo", rab["0.02", lo]); out("n4_ab_both_hi", rab["0.02", hi])
+        split("lo hi", w, " "); ks[1] = lo; ks[2] = hi
+        for (i = 1; i <= 2; i++) {
+            a2 = ks[i]; a1 = at["0.01", rab["0.02", a2]]
+            out("n4_v_ratio_" w[i], g(rv["0.01", a1] / rv["0.02", a2]))
+            out("n4_Ndp_pl_ratio_" w[i], g(rn["0.01", a1] / rn["0.02", a2]))
+            out("n4_lv_ratio_" w[i], (rl["0.01", a1] == "nan" || rl["0.02", a2] == "nan") ? "n/a" : g(rl["0.01", a1] / rl["0.02", a2]))
+        }
     }
 }
