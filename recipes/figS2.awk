@@ -6,6 +6,7 @@
 # Keys, for each row (N = X, dt = D; prefix figS2_dtD_NX_):
 #   Ndp_pl, Ndp             time means of N_dp over the window (plaquette, paper)
 #   Ndp_pl_is2              fraction of the window's frames with N_dp = 2 (plaquette)
+#   Ndp_pl_per1000          Ndp_pl per 1000 cells (a density: the box area is N)
 #   unbalanced              fraction of frames whose paper-method net charge is not 0
 #   v                       time mean of <v>
 #   lv, lv_over_L           first zero of C_v ("none" when C_v stays positive
@@ -22,6 +23,7 @@ BEGIN { FS = "\t" }
     if ($c["frames"] + 0 == 0) { out(p "Ndp_pl", "n/a"); next }
     out(p "Ndp_pl", g($c["Ndp_pl"])); out(p "Ndp", g($c["Ndp"]))
     out(p "Ndp_pl_is2", g($c["Ndp_pl_is2"])); out(p "unbalanced", g($c["unbalanced"]))
+    out(p "Ndp_pl_per1000", g(1000 * $c["Ndp_pl"] / $c["N"]))
     out(p "v", g($c["v"]))
     lv = $c["l_v"]
     out(p "lv", lv == "nan" ? "none" : g(lv)); out(p "lv_over_L", lv == "nan" ? "none" : g(lv / L))
