@@ -24,6 +24,13 @@
 #                                over the frame interval (columns Cv, Cv_disp)
 #   n4_lv_disp_diff              largest |l_v - l_v_disp| over the rows
 #   n4_lv_lo, n4_lv_hi           l_v at the smallest and the largest ab
+#   n4_Ndp_pl_min, n4_Ndp_pl_min_ab   the smallest N_dp (plaquette) and its ab
+#   n4_Ndp_min, n4_Ndp_max       range over the rows of N_dp by the paper's algorithm
+#   n4_Cv1_min, n4_Cv1_max       range over the rows of C_v at R = 1 (saved velocities)
+#   n4_Cv1_disp_min, n4_Cv1_disp_max  the same from the displacements
+#   n4_disp_cut                  rows whose displacement speed is below 5e-4, where
+#                                the paper's rule sets <C_v> to 0 (Cv_disp = 0)
+#   n4_Cv_disp_moving            mean of Cv_disp over the other rows
 # and, with no dt prefix, where both steps have N4 rows (fig4_n4_...):
 #   n4_ab_both_lo, n4_ab_both_hi the smallest and largest ab with a row at both
 #   n4_{v,Ndp_pl,lv}_ratio_{lo,hi}   the dt = 0.01 value over the dt = 0.02 one there
@@ -41,6 +48,9 @@ isact {
     if ($c["frames"] + 0 == 0) next
     k = ++nr[d]; rab[d, k] = $c["ab"] + 0; rv[d, k] = $c["v"]; rn[d, k] = $c["Ndp_pl"]
     at[d, $c["ab"] + 0] = k
+    rc1[d, k] = ("Cv1" in c) ? $c["Cv1"] : "nan"; rc1d[d, k] = ("Cv1_disp" in c) ? $c["Cv1_disp"] : "nan"
+    rvd[d, k] = ("v_disp" in c) ? $c["v_disp"] : "nan"
+    rnp[d, k] = $c["Ndp"]
     rl[d, k] = $c["l_v"]; ru[d, k] = $c["unbalanced"]
     rc[d, k] = $c["Cv"]; rcd[d, k] = ("Cv_disp" in c) ? $c["Cv_disp"] : "nan"; rld[d, k] = ("l_v_disp" in c) ? $c["l_v_disp"] : "nan"
     next
@@ -82,6 +92,20 @@ END {
         }
         out(p "n4_Cv", g(sc / m)); out(p "n4_Cv_disp", ncd ? g(scd / ncd) : "n/a")
         out(p "n4_lv_disp_diff", dmax >= 0 ? g(dmax) : "n/a")
+        nmin = 1; c1lo = c1hi = c1dlo = c1dhi = ""; ncut = 0; smv = 0; nmv = 0
+        for (k = 1; k <= m; k++) {
+            if (rn[d, k] + 0 < rn[d, nmin] + 0) nmin = k
+            if (rc1[d, k] != "nan") { if (c1lo == "" || rc1[d, k] + 0 < c1lo) c1lo = rc1[d, k] + 0; if (c1hi == "" || rc1[d, k] + 0 > c1hi) c1hi = rc1[d, k] + 0 }
+            if (rc1d[d, k] != "nan") { if (c1dlo == "" || rc1d[d, k] + 0 < c1dlo) c1dlo = rc1d[d, k] + 0; if (c1dhi == "" || rc1d[d, k] + 0 > c1dhi) c1dhi = rc1d[d, k] + 0 }
+            if (rvd[d, k] != "nan" && rcd[d, k] != "nan") { if (rvd[d, k] + 0 < 5e-4) ncut++; else { smv += rcd[d, k]; nmv++ } }
+        }
+        out(p "n4_Ndp_pl_min", g(rn[d, nmin])); out(p "n4_Ndp_pl_min_ab", rab[d, nmin])
+        plo = phi = rnp[d, 1] + 0
+        for (k = 2; k <= m; k++) { if (rnp[d, k] + 0 < plo) plo = rnp[d, k] + 0; if (rnp[d, k] + 0 > phi) phi = rnp[d, k] + 0 }
+        out(p "n4_Ndp_min", g(plo)); out(p "n4_Ndp_max", g(phi))
+        out(p "n4_Cv1_min", c1lo == "" ? "n/a" : g(c1lo)); out(p "n4_Cv1_max", c1hi == "" ? "n/a" : g(c1hi))
+        out(p "n4_Cv1_disp_min", c1dlo == "" ? "n/a" : g(c1dlo)); out(p "n4_Cv1_disp_max", c1dhi == "" ? "n/a" : g(c1dhi))
+        out(p "n4_disp_cut", ncut); out(p "n4_Cv_disp_moving", nmv ? g(smv / nmv) : "n/a")
         out(p "n4_lv_lo", rl[d, 1] == "nan" ? "none" : g(rl[d, 1]))
         out(p "n4_lv_hi", rl[d, m] == "nan" ? "none" : g(rl[d, m]))
         if (rl[d, best] == "nan") { out(p "n4_lv_max_ab", "n/a"); out(p "n4_lv_max", "n/a"); out(p "n4_lv_falls_above_max", "n/a"); continue }

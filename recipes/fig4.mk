@@ -46,7 +46,7 @@
 #   fig4sweep  N4, ab x dt     $(RUN_DIR)/fig4sweep/abX_dtY.h5
 # Cost at SCALE=paper (one core; a dt = 0.02 N = 1000 run to 4e4 ~ 3 min,
 #   N = 4000 ~ 4.5x per step): fig4time 4 runs x (3 + 6) min = 36 min;
-#   fig4sweep 11 x (13.5 + 27) min = 7.4 h; 26 runs, ~8.0 core-hours
+#   fig4sweep 11 x (13.5 + 27) min = 7.4 h; 30 runs, ~8.0 core-hours
 #   (`make print-fig4-cost`).  Run two at a time: `make -j2 -k fig4-runs`.
 #   Analysis: corr over the window of an N4 run is ~ 6e6 pairs per frame.
 #

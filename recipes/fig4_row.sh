@@ -22,9 +22,13 @@
 #   Cv_disp l_v_disp          Cv and l_v of CORRDISP.tsv: C_v of the displacements
 #                             over the frame interval (vmanalyze corr velocities=frames);
 #                             nan without that file
+#   Cv1 Cv1_disp v_disp       C_v in the first bin (R = 1) of CORR.tsv and of
+#                             CORRDISP.tsv, and the mean displacement speed of
+#                             CORRDISP.tsv (the '# v = ' of its line; Cv_disp is 0
+#                             by the paper's rule when it is below 5e-4)
 # A failed run (its series has no rows) gives NaN.
 if [ "$1" = --header ]; then
-    printf 'ab\tdt\tN\tframes\tv\tv_sd\tNdp\tNdp_sd\tNdp_pl\tNdp_pl_sd\tnet_abs\tunbalanced\tNdp_pl_min\tNdp_pl_max\tNdp_pl_is2\tCv\tl_v\tR_last\tCv_last\tCv_disp\tl_v_disp\n'
+    printf 'ab\tdt\tN\tframes\tv\tv_sd\tNdp\tNdp_sd\tNdp_pl\tNdp_pl_sd\tnet_abs\tunbalanced\tNdp_pl_min\tNdp_pl_max\tNdp_pl_is2\tCv\tl_v\tR_last\tCv_last\tCv_disp\tl_v_disp\tCv1\tCv1_disp\tv_disp\n'
     exit 0
 fi
 AB=$1 DT=$2 N=$3 FROM=$4 S=$5 C=$6 D=$7
@@ -34,17 +38,20 @@ awk -F'\t' -v ab="$AB" -v dt="$DT" -v N="$N" -v from="$FROM" '
     # the "# v = ..; Cv_mean [2, 4] = X; l_v = Y; .." line of vmanalyze corr into pcv, plv
     function cv_line(line,    n, kv, i) {
         n = split(line, kv, ";")
+        pv = kv[1]; sub(/.*= */, "", pv)
         for (i = 1; i <= n; i++) {
             if (kv[i] ~ /Cv_mean/) { sub(/.*= */, "", kv[i]); pcv = kv[i] }
             if (kv[i] ~ /l_v/) { sub(/.*= */, "", kv[i]); plv = kv[i] }
         }
     }
-    f == 3 && /^# v = / { cv_line($0); cvd = pcv; lvd = plv; next }
-    f == 3 { next }
+    f == 3 && /^# v = / { cv_line($0); cvd = pcv; lvd = plv; vd = pv; next }
+    f == 3 && /^#/ { next }
+    f == 3 { if (!h3) { for (i = 1; i <= NF; i++) c3[$i] = i; h3 = 1; next }
+             if (cd1 == "") cd1 = $c3["C_v"]; next }
     f == 2 && /^# v = / { cv_line($0); cv = pcv; lv = plv; next }
     /^#/ { next }
     f == 2 { if (!h2) { for (i = 1; i <= NF; i++) c2[$i] = i; h2 = 1; next }
-             rl = $c2["R"]; cl = $c2["C_v"]; next }
+             rl = $c2["R"]; cl = $c2["C_v"]; if (c1 == "") c1 = $c2["C_v"]; next }
     !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
     $c["time"] >= from - 1e-9 {
         n++; v = $c["v"]; a = $c["N_dp"]; b = $c["N_dp_pl"]; q = $c["net_charge"]
@@ -55,7 +62,8 @@ awk -F'\t' -v ab="$AB" -v dt="$DT" -v N="$N" -v from="$FROM" '
     END {
         if (cv == "") cv = "nan"; if (lv == "") lv = "nan"; if (rl == "") rl = cl = "nan"
         if (cvd == "") cvd = "nan"; if (lvd == "") lvd = "nan"
-        if (n == 0) { printf "%s\t%s\t%s\t0\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t%s\t%s\t%s\t%s\t%s\t%s\n", ab, dt, N, cv, lv, rl, cl, cvd, lvd; exit }
-        printf "%s\t%s\t%s\t%d\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%d\t%d\t%.6g\t%s\t%s\t%s\t%s\t%s\t%s\n", ab, dt, N, n,
-            sv / n, sd(sv, sv2, n), sa / n, sd(sa, sa2, n), sb / n, sd(sb, sb2, n), sq / n, un / n, bmin, bmax, is2 / n, cv, lv, rl, cl, cvd, lvd
+        if (c1 == "") c1 = "nan"; if (cd1 == "") cd1 = "nan"; if (vd == "") vd = "nan"
+        if (n == 0) { printf "%s\t%s\t%s\t0\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", ab, dt, N, cv, lv, rl, cl, cvd, lvd, c1, cd1, vd; exit }
+        printf "%s\t%s\t%s\t%d\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%d\t%d\t%.6g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", ab, dt, N, n,
+            sv / n, sd(sv, sv2, n), sa / n, sd(sa, sa2, n), sb / n, sd(sb, sb2, n), sq / n, un / n, bmin, bmax, is2 / n, cv, lv, rl, cl, cvd, lvd, c1, cd1, vd
     }' "$S" "$C" "${D:-/dev/null}"

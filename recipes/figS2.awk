@@ -13,6 +13,9 @@
 #                           up to half the box) and it over L = sqrt(N)
 #   Cv_last, R_last_over_L  C_v at the largest R of the table (L/2 rounded
 #                           down) and that R over L
+#   lv_disp, lv_disp_over_L l_v from the displacements over the frame interval
+#   Cv1, Cv1_disp           C_v at R = 1 from the saved velocities and from the
+#                           displacements ("n/a" where a column is missing)
 function out(k, v) { printf "figS2_%s\t%s\n", k, v }
 function g(x) { return sprintf("%.3g", x) }
 BEGIN { FS = "\t" }
@@ -28,4 +31,8 @@ BEGIN { FS = "\t" }
     lv = $c["l_v"]
     out(p "lv", lv == "nan" ? "none" : g(lv)); out(p "lv_over_L", lv == "nan" ? "none" : g(lv / L))
     out(p "Cv_last", g($c["Cv_last"])); out(p "R_last_over_L", g($c["R_last"] / L))
+    ld = ("l_v_disp" in c) ? $c["l_v_disp"] : "nan"
+    out(p "lv_disp", ld == "nan" ? "n/a" : g(ld)); out(p "lv_disp_over_L", ld == "nan" ? "n/a" : g(ld / L))
+    out(p "Cv1", ("Cv1" in c) && $c["Cv1"] != "nan" ? g($c["Cv1"]) : "n/a")
+    out(p "Cv1_disp", ("Cv1_disp" in c) && $c["Cv1_disp"] != "nan" ? g($c["Cv1_disp"]) : "n/a")
 }

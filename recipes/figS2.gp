@@ -11,8 +11,9 @@ have_file(f) = int(system(sprintf("test -s '%s' && echo 1 || echo 0", f)))
 dir(n) = n eq n3 ? datadir : fig4dir
 series(n) = sprintf("%s/series_N%s_ab%s_dt%s.tsv", dir(n), n, ab, dt)
 corr(n) = sprintf("%s/corr_N%s_ab%s_dt%s.tsv", dir(n), n, ab, dt)
+corrd(n) = sprintf("%s/corrdisp_N%s_ab%s_dt%s.tsv", dir(n), n, ab, dt)
 scol(k) = k == 1 ? c_green : k == 2 ? c_orange : c_blue
-missing(n) = (n eq n3 && dt ne "0.02") ? "not run at this dt" : "pending (make figS2-runs)"
+missing(n) = (n eq n3 && dt ne "0.02") ? "not run" : "pending"
 nmiss = 0
 do for [k = 1:3] { nmiss = nmiss + (have_file(series(word(sizes, k))) ? 0 : 1) }
 
@@ -30,8 +31,17 @@ set format x "%.0s%c"
 set xtics 1e4
 set ylabel "N_{dp}" offset 1, 0
 set xrange [0:real(tend)]
-if (nmiss == 3) { set yrange [-0.2:4] } else { set yrange [-0.2:*] }
-set key top right font ",7" samplen 1.5 spacing 0.9
+# the steady state sets the scale (the early coarsening runs off it), with
+# room above for the key
+ymax = 0
+do for [k = 1:3] {
+    if (have_file(series(word(sizes, k)))) {
+        stats series(word(sizes, k)) using (column("time") >= real(from) ? column("N_dp_pl") : NaN) name "YS" nooutput
+        if (YS_max > ymax) { ymax = YS_max }
+    }
+}
+if (nmiss == 3) { set yrange [-0.2:4] } else { set yrange [-0.2:(ymax > 0 ? 2.0 * ymax : 4)] }
+set key top right Right noreverse font ",7" samplen 1.5 spacing 0.9
 plot for [k = 1:3] (have_file(series(word(sizes, k))) ? series(word(sizes, k)) : "/dev/null") \
         using "time":(column("N_dp_pl") + 0.06 * (k - 2)) with steps lc rgb scol(k) lw 0.8 \
         title sprintf("N = %s", word(sizes, k)), \
@@ -39,7 +49,8 @@ plot for [k = 1:3] (have_file(series(word(sizes, k))) ? series(word(sizes, k)) :
         using "time":(column("N_dp") + 0.06 * (k - 2)) with steps lc rgb scol(k) lw 0.5 dt 3 notitle, \
      NaN with lines lc rgb c_grey lw 0.5 dt 3 title "paper method", \
      for [k = 1:3] NaN with lines lc rgb c_grey lw 0 \
-        title (have_file(series(word(sizes, k))) ? "" : sprintf("N = %s: %s", word(sizes, k), missing(word(sizes, k))))
+        title ((have_file(series(word(sizes, k))) || missing(word(sizes, k)) eq "not run") ? "" \
+               : sprintf("N = %s: %s", word(sizes, k), missing(word(sizes, k))))
 unset yrange; unset xrange
 set format x "%g"; set xtics autofreq
 
@@ -54,7 +65,10 @@ set yrange [-0.4:1.05]
 set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead ls 9
 plot for [k = 1:3] (have_file(corr(word(sizes, k))) ? corr(word(sizes, k)) : "/dev/null") \
         using (column("R") / sqrt(real(word(sizes, k)))):"C_v" with linespoints lc rgb scol(k) pt 7 ps 0.3 lw 0.8 \
-        title sprintf("N = %s", word(sizes, k))
+        title sprintf("N = %s", word(sizes, k)), \
+     for [k = 1:3] (have_file(corrd(word(sizes, k))) ? corrd(word(sizes, k)) : "/dev/null") \
+        using (column("R") / sqrt(real(word(sizes, k)))):"C_v" with lines lc rgb scol(k) lw 0.6 dt 2 notitle, \
+     NaN with lines lc rgb c_grey lw 0.6 dt 2 title "displacements"
 unset arrow 1
 unset xrange; unset yrange
 

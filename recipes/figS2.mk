@@ -82,6 +82,7 @@ $(FS2_D)/summary.tsv: $(call vm_data_deps,$(FS2_D)/summary.tsv,$(FS2_D)/sizes.ts
 	@mv $@.tmp $@
 
 FS2_OWN := $(FS2_D)/series_N$(FS2_N3)_ab$(FS2_AB)_dt0.02.tsv $(FS2_D)/corr_N$(FS2_N3)_ab$(FS2_AB)_dt0.02.tsv \
+    $(FS2_D)/corrdisp_N$(FS2_N3)_ab$(FS2_AB)_dt0.02.tsv \
     $(foreach k,field defects,$(FS2_D)/$(k)_N$(FS2_N3)_ab$(FS2_AB)_dt0.02_t$(F4_TEND).tsv)
 figS2_DATA := $(figS2size_TSV) $(FS2_OWN) $(FS2_D)/sizes.tsv $(FS2_D)/summary.tsv
 figS2_TOL :=
