@@ -38,9 +38,11 @@ row0=$(sh recipes/fig4_row.sh 2.4 0.01 100 2 "$T/ser" "$T/cor")
 hdr=$(sh recipes/fig4_row.sh --header)
 # frames 4, v mean 2.5 sd sqrt(5/3), Ndp 1.5 sd sqrt(1/3), Ndp_pl 2.25 sd 0.5, net_abs 0.25,
 # unbalanced 0.5, min 2, max 3, is2 0.75, Cv 0.25, l_v 1.833, R_last 2, Cv_last -0.1,
-# and from the displacement table Cv_disp 0.6, l_v_disp 5.5 (nan without it)
+# and from the displacement table Cv_disp 0.6, l_v_disp 5.5 (nan without it);
+# then C_v(1) of each table, 0.5 and 0.9 (nan without it), and the
+# displacement speed of its summary line, 0.1 (nan without it)
 want="2.4	0.01	100	4	2.5	1.29099	1.5	0.57735	2.25	0.5	0.25	0.5	2	3	0.75	0.25	1.833	2	-0.1"
-[ "$row" = "$want	0.6	5.5" ] && [ "$row0" = "$want	nan	nan" ] &&
+[ "$row" = "$want	0.6	5.5	0.5	0.9	0.1" ] && [ "$row0" = "$want	nan	nan	0.5	nan	nan" ] &&
     [ "$(echo "$hdr" | awk -F'\t' '{ print NF }')" = "$(echo "$row" | awk -F'\t' '{ print NF }')" ] &&
     pass row_known_answers || fail row_known_answers "got '$row' / '$row0'"
 exit 0
