@@ -25,6 +25,7 @@
 #   n4_lv_disp_diff              largest |l_v - l_v_disp| over the rows
 #   n4_lv_lo, n4_lv_hi           l_v at the smallest and the largest ab
 #   n4_Ndp_pl_min, n4_Ndp_pl_min_ab   the smallest N_dp (plaquette) and its ab
+#   n4_Ndp_pl_max, n4_Ndp_pl_max_ab   the largest and its ab
 #   n4_Ndp_min, n4_Ndp_max       range over the rows of N_dp by the paper's algorithm
 #   n4_Cv1_min, n4_Cv1_max       range over the rows of C_v at R = 1 (saved velocities)
 #   n4_Cv1_disp_min, n4_Cv1_disp_max  the same from the displacements
@@ -92,14 +93,16 @@ END {
         }
         out(p "n4_Cv", g(sc / m)); out(p "n4_Cv_disp", ncd ? g(scd / ncd) : "n/a")
         out(p "n4_lv_disp_diff", dmax >= 0 ? g(dmax) : "n/a")
-        nmin = 1; c1lo = c1hi = c1dlo = c1dhi = ""; ncut = 0; smv = 0; nmv = 0
+        nmin = nmax = 1; c1lo = c1hi = c1dlo = c1dhi = ""; ncut = 0; smv = 0; nmv = 0
         for (k = 1; k <= m; k++) {
             if (rn[d, k] + 0 < rn[d, nmin] + 0) nmin = k
+            if (rn[d, k] + 0 > rn[d, nmax] + 0) nmax = k
             if (rc1[d, k] != "nan") { if (c1lo == "" || rc1[d, k] + 0 < c1lo) c1lo = rc1[d, k] + 0; if (c1hi == "" || rc1[d, k] + 0 > c1hi) c1hi = rc1[d, k] + 0 }
             if (rc1d[d, k] != "nan") { if (c1dlo == "" || rc1d[d, k] + 0 < c1dlo) c1dlo = rc1d[d, k] + 0; if (c1dhi == "" || rc1d[d, k] + 0 > c1dhi) c1dhi = rc1d[d, k] + 0 }
             if (rvd[d, k] != "nan" && rcd[d, k] != "nan") { if (rvd[d, k] + 0 < 5e-4) ncut++; else { smv += rcd[d, k]; nmv++ } }
         }
         out(p "n4_Ndp_pl_min", g(rn[d, nmin])); out(p "n4_Ndp_pl_min_ab", rab[d, nmin])
+        out(p "n4_Ndp_pl_max", g(rn[d, nmax])); out(p "n4_Ndp_pl_max_ab", rab[d, nmax])
         plo = phi = rnp[d, 1] + 0
         for (k = 2; k <= m; k++) { if (rnp[d, k] + 0 < plo) plo = rnp[d, k] + 0; if (rnp[d, k] + 0 > phi) phi = rnp[d, k] + 0 }
         out(p "n4_Ndp_min", g(plo)); out(p "n4_Ndp_max", g(phi))
