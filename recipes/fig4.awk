@@ -38,6 +38,17 @@
 # A key without data is "n/a".
 function out(k, v) { printf "fig4_%s\t%s\n", k, v }
 function g(x) { return sprintf("%.3g", x) }
+# LO, HI: the range of a[d, 1..m] over its numbers ("" when all are nan)
+function range(a, d, m,    k) {
+    LO = HI = ""
+    for (k = 1; k <= m; k++) if (a[d, k] != "nan") {
+        if (LO == "" || a[d, k] + 0 < LO) LO = a[d, k] + 0
+        if (HI == "" || a[d, k] + 0 > HI) HI = a[d, k] + 0
+    }
+}
+function out_range(key, a, d, m) {
+    range(a, d, m); out(key "_min", LO == "" ? "n/a" : g(LO)); out(key "_max", HI == "" ? "n/a" : g(HI))
+}
 BEGIN { FS = "\t" }
 FNR == 1 { file++; h = 0; isact = FILENAME ~ /activity/
     if (!isact) { ab = FILENAME; sub(/.*_ab/, "", ab); sub(/_dt.*/, "", ab)
@@ -93,21 +104,16 @@ END {
         }
         out(p "n4_Cv", g(sc / m)); out(p "n4_Cv_disp", ncd ? g(scd / ncd) : "n/a")
         out(p "n4_lv_disp_diff", dmax >= 0 ? g(dmax) : "n/a")
-        nmin = nmax = 1; c1lo = c1hi = c1dlo = c1dhi = ""; ncut = 0; smv = 0; nmv = 0
+        nmin = nmax = 1; ncut = 0; smv = 0; nmv = 0
         for (k = 1; k <= m; k++) {
             if (rn[d, k] + 0 < rn[d, nmin] + 0) nmin = k
             if (rn[d, k] + 0 > rn[d, nmax] + 0) nmax = k
-            if (rc1[d, k] != "nan") { if (c1lo == "" || rc1[d, k] + 0 < c1lo) c1lo = rc1[d, k] + 0; if (c1hi == "" || rc1[d, k] + 0 > c1hi) c1hi = rc1[d, k] + 0 }
-            if (rc1d[d, k] != "nan") { if (c1dlo == "" || rc1d[d, k] + 0 < c1dlo) c1dlo = rc1d[d, k] + 0; if (c1dhi == "" || rc1d[d, k] + 0 > c1dhi) c1dhi = rc1d[d, k] + 0 }
             if (rvd[d, k] != "nan" && rcd[d, k] != "nan") { if (rvd[d, k] + 0 < 5e-4) ncut++; else { smv += rcd[d, k]; nmv++ } }
         }
         out(p "n4_Ndp_pl_min", g(rn[d, nmin])); out(p "n4_Ndp_pl_min_ab", rab[d, nmin])
         out(p "n4_Ndp_pl_max", g(rn[d, nmax])); out(p "n4_Ndp_pl_max_ab", rab[d, nmax])
-        plo = phi = rnp[d, 1] + 0
-        for (k = 2; k <= m; k++) { if (rnp[d, k] + 0 < plo) plo = rnp[d, k] + 0; if (rnp[d, k] + 0 > phi) phi = rnp[d, k] + 0 }
-        out(p "n4_Ndp_min", g(plo)); out(p "n4_Ndp_max", g(phi))
-        out(p "n4_Cv1_min", c1lo == "" ? "n/a" : g(c1lo)); out(p "n4_Cv1_max", c1hi == "" ? "n/a" : g(c1hi))
-        out(p "n4_Cv1_disp_min", c1dlo == "" ? "n/a" : g(c1dlo)); out(p "n4_Cv1_disp_max", c1dhi == "" ? "n/a" : g(c1dhi))
+        out_range(p "n4_Ndp", rnp, d, m)
+        out_range(p "n4_Cv1", rc1, d, m); out_range(p "n4_Cv1_disp", rc1d, d, m)
         out(p "n4_disp_cut", ncut); out(p "n4_Cv_disp_moving", nmv ? g(smv / nmv) : "n/a")
         out(p "n4_lv_lo", rl[d, 1] == "nan" ? "none" : g(rl[d, 1]))
         out(p "n4_lv_hi", rl[d, m] == "nan" ? "none" : g(rl[d, m]))

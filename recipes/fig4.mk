@@ -154,6 +154,18 @@ print-fig4-cost:
 	  printf "fig4: about %.1f core-hours (3 min per N = 1000 run to 4e4 at dt = 0.02, twice at 0.01, N = 4000 4.5x)\n", h }'
 
 # ---- per-run analyses: series and correlations of every run, fields of some
+# $(call f4_corr_rule,SWEEP,N,AB,DT,DIR,NAME,OPTIONS,WHAT): DIR/NAME_N.._ab.._dt...tsv,
+# vmanalyze corr OPTIONS over the window (called inside f4_run_rules, so its
+# $$ are expanded by that call and again by eval)
+define f4_corr_rule
+$(5)/$(6)_N$(2)_ab$(3)_dt$(4).tsv: $$(call vm_data_deps,$(5)/$(6)_N$(2)_ab$(3)_dt$(4).tsv,$(call f4_made,$(1),$(3),$(4)) $$(VMANALYZE))
+	@mkdir -p $$(@D)
+	@{ $$(call vm_provenance,$(8): N = $(2); ab = $(3); dt = $(4); seed $(F4_SEED); window [$(F4_FROM); $(F4_TEND)],recipes/fig4.mk); \
+	   echo '# run: $(call f4_run,$(1),$(3),$(4))'; \
+	   if [ -f $(call f4_run,$(1),$(3),$(4)).failed ]; then echo "# run failed"; echo 'R	C_v	C_Q	pairs'; \
+	   else $$(VMANALYZE) corr $(call f4_run,$(1),$(3),$(4)) from=$(F4_FROM) $(7)threads=$(F4_CORR_THREADS); fi; } > $$@.tmp
+	@mv $$@.tmp $$@
+endef
 # $(call f4_run_rules,SWEEP,N,NX,AB,DT,DIR)
 define f4_run_rules
 $(6)/series_N$(2)_ab$(4)_dt$(5).tsv: $$(call vm_data_deps,$(6)/series_N$(2)_ab$(4)_dt$(5).tsv,$(call f4_made,$(1),$(4),$(5)) recipes/fig4_series.sh $$(VMANALYZE))
@@ -164,20 +176,8 @@ $(6)/series_N$(2)_ab$(4)_dt$(5).tsv: $$(call vm_data_deps,$(6)/series_N$(2)_ab$(
 	     echo 'time	v	N_plus	N_minus	N_dp	net_charge	N_plus_pl	N_minus_pl	N_dp_pl	net_charge_pl'; \
 	   else sh recipes/fig4_series.sh $$(VMANALYZE) $(call f4_run,$(1),$(4),$(5)) $(3); fi; } > $$@.tmp
 	@mv $$@.tmp $$@
-$(6)/corr_N$(2)_ab$(4)_dt$(5).tsv: $$(call vm_data_deps,$(6)/corr_N$(2)_ab$(4)_dt$(5).tsv,$(call f4_made,$(1),$(4),$(5)) $$(VMANALYZE))
-	@mkdir -p $$(@D)
-	@{ $$(call vm_provenance,C_v(R) and C_Q(R): N = $(2); ab = $(4); dt = $(5); seed $(F4_SEED); window [$(F4_FROM); $(F4_TEND)],recipes/fig4.mk); \
-	   echo '# run: $(call f4_run,$(1),$(4),$(5))'; \
-	   if [ -f $(call f4_run,$(1),$(4),$(5)).failed ]; then echo "# run failed"; echo 'R	C_v	C_Q	pairs'; \
-	   else $$(VMANALYZE) corr $(call f4_run,$(1),$(4),$(5)) from=$(F4_FROM) threads=$(F4_CORR_THREADS); fi; } > $$@.tmp
-	@mv $$@.tmp $$@
-$(6)/corrdisp_N$(2)_ab$(4)_dt$(5).tsv: $$(call vm_data_deps,$(6)/corrdisp_N$(2)_ab$(4)_dt$(5).tsv,$(call f4_made,$(1),$(4),$(5)) $$(VMANALYZE))
-	@mkdir -p $$(@D)
-	@{ $$(call vm_provenance,C_v(R) of the displacements over the frame interval $(F4_FRAME) (velocities=frames): N = $(2); ab = $(4); dt = $(5); seed $(F4_SEED); window [$(F4_FROM); $(F4_TEND)],recipes/fig4.mk); \
-	   echo '# run: $(call f4_run,$(1),$(4),$(5))'; \
-	   if [ -f $(call f4_run,$(1),$(4),$(5)).failed ]; then echo "# run failed"; echo 'R	C_v	C_Q	pairs'; \
-	   else $$(VMANALYZE) corr $(call f4_run,$(1),$(4),$(5)) from=$(F4_FROM) velocities=frames threads=$(F4_CORR_THREADS); fi; } > $$@.tmp
-	@mv $$@.tmp $$@
+$(call f4_corr_rule,$(1),$(2),$(4),$(5),$(6),corr,,C_v(R) and C_Q(R))
+$(call f4_corr_rule,$(1),$(2),$(4),$(5),$(6),corrdisp,velocities=frames ,C_v(R) of the displacements over the frame interval $(F4_FRAME) (velocities=frames))
 endef
 F4_CORR_THREADS ?= 1
 $(foreach dt,$(F4_DTS),$(foreach ab,$(F4_AB1),$(eval $(call f4_run_rules,fig4time,$(F4_N1),$(F4_NX1),$(ab),$(dt),$(F4_D)))))

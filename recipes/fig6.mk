@@ -347,8 +347,10 @@ fig1_TOL :=
 table1_TOL :=
 figS5_TOL :=
 
-# 1 at SCALE=paper until the sweep's TSV exists (see the plots below)
-F6_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(F6_SWEEP)),,1))
+# 1 at SCALE=paper until the sweep's TSV exists and is complete: a TSV of
+# `make fig6-partial` (its '# partial:' line, recipes/sweep.mk) is not, and
+# the figures' other TSVs would need the runs still missing (see the plots below)
+F6_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(F6_SWEEP)),$(shell grep -q '^# partial:' $(F6_SWEEP) && echo 1),1))
 .PHONY: fig6 fig1 table1 figS5 fig6-data fig1-data table1-data figS5-data
 fig6-data: $(fig6_DATA)
 fig1-data: $(fig1_DATA)
@@ -359,21 +361,21 @@ fig1: $(FIG_DIR)/fig1.pdf $(FIG_DIR)/fig1.png
 table1: $(FIG_DIR)/table1.pdf $(FIG_DIR)/table1.png $(if $(F6_PENDING),,$(T1_TSV))
 figS5: $(FIG_DIR)/figS5.pdf $(FIG_DIR)/figS5.png
 
-# ---- the plots.  At SCALE=paper before the sweep's data exists (its TSV
+# ---- the plots.  At SCALE=paper before the sweep's data is complete (its TSV
 # is made by `make fig6-runs` then `make fig6-data`, or `make fig6-partial`
 # for the runs made so far), each figure is a page that says so and draws
 # nothing else (recipes/fig6_pending.gp), so that `make figures` and
 # `make paper` still work; the make prints the same note.
-f6_pending_note = @echo "$(1): the paper-scale data is not made yet ($(F6_SWEEP) is missing): make -j2 fig6-runs (make print-fig6-cost), then make $(1)-data; drawing a page that says so" >&2
+f6_pending_note = @echo "$(1): the paper-scale data is not made yet ($(F6_SWEEP) is missing or partial): make -j2 fig6-runs (make print-fig6-cost), then rm $(F6_SWEEP) and make $(1)-data; drawing a page that says so" >&2
 define f6_plot_rules
 ifeq ($(F6_PENDING),1)
 $(FIG_DIR)/$(1).pdf: recipes/fig6_pending.gp
 	$$(call f6_pending_note,$(1))
-	@mkdir -p $$(@D) && TZ=UTC $(GNUPLOT) -e "fmt='pdf'; out='$$@.tmp'; what='$(1)'" recipes/fig6_pending.gp \
+	@mkdir -p $$(@D) && TZ=UTC $(GNUPLOT) -e "fmt='pdf'; out='$$@.tmp'; what='$(1)'; sweep='$(F6_SWEEP)'" recipes/fig6_pending.gp \
 	  && $$(VM_PDF_FIXDATE) $$@.tmp && mv $$@.tmp $$@
 $(FIG_DIR)/$(1).png: recipes/fig6_pending.gp
 	$$(call f6_pending_note,$(1))
-	@mkdir -p $$(@D) && TZ=UTC $(GNUPLOT) -e "fmt='png'; out='$$@.tmp'; what='$(1)'" recipes/fig6_pending.gp && mv $$@.tmp $$@
+	@mkdir -p $$(@D) && TZ=UTC $(GNUPLOT) -e "fmt='png'; out='$$@.tmp'; what='$(1)'; sweep='$(F6_SWEEP)'" recipes/fig6_pending.gp && mv $$@.tmp $$@
 else
 $(FIG_DIR)/$(1).pdf: $($(1)_DATA) recipes/$(1).gp recipes/style.gp
 	$$(call vm_plot,recipes/$(1).gp,$$(basename $$@),pdf,$(F6_D))

@@ -35,8 +35,7 @@ VM_FIGS2_MK := 1
 
 FIGURES += figS2
 PAPER_SECTIONS += paper/src/figS2.md
-PAPER_VALUES += $(wildcard $(DATA_DIR)/figS2/summary.tsv)
-# (before that `make paper` would have to simulate to make it; the section quotes no number)
+PAPER_VALUES += $(wildcard $(DATA_DIR)/figS2/summary.tsv)   # committed: make paper never simulates for it
 
 ifeq ($(SCALE),paper)
   FS2_N3 := 10000

@@ -81,7 +81,7 @@ static void *field(params_t *p, const char *key)
 #undef F
     if (strcmp(key, "align") == 0) return &p->align;
     if (strcmp(key, "align_weight") == 0) return &p->align_area_weights;
-    if (strcmp(key, "relax_method") == 0) return &p->relax_fire;
+    if (strcmp(key, "relax_method") == 0) return &p->relax_method;
     return NULL;
 }
 
@@ -202,7 +202,7 @@ int params_set(params_t *p, const char *key, const char *value, char *err, int e
         return -1;
     case PT_RELAX:
         if (strcmp(value, "euler") == 0 || strcmp(value, "fire") == 0 || strcmp(value, "auto") == 0) {
-            p->relax_fire = value[0] == 'f' ? RELAX_FIRE : value[0] == 'e' ? RELAX_EULER : RELAX_AUTO;
+            p->relax_method = value[0] == 'f' ? RELAX_FIRE : value[0] == 'e' ? RELAX_EULER : RELAX_AUTO;
             return 0;
         }
         snprintf(err, (size_t)errlen, "%s: '%s' is not 'euler', 'fire' or 'auto'", key, value);
@@ -366,7 +366,7 @@ void params_format(const params_t *p, const char *key, char *buf, int buflen)
     case PT_WEIGHT: snprintf(buf, (size_t)buflen, p->align_area_weights ? "area" : "equal"); break;
     case PT_RELAX:
         snprintf(buf, (size_t)buflen, "%s",
-                 p->relax_fire == RELAX_FIRE ? "fire" : p->relax_fire == RELAX_EULER ? "euler" : "auto");
+                 p->relax_method == RELAX_FIRE ? "fire" : p->relax_method == RELAX_EULER ? "euler" : "auto");
         break;
     }
 }

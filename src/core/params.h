@@ -31,7 +31,7 @@ typedef struct {
     double t2_area;            /* triangles below this area are extruded (0: never) */
     double relax_ftol, relax_tmax;
     double relax_t2_area;      /* T2 threshold during the initial relaxation (0: never) */
-    int relax_fire;            /* initial relaxation (sim_relax): RELAX_EULER, RELAX_FIRE,
+    int relax_method;          /* initial relaxation (sim_relax): RELAX_EULER, RELAX_FIRE,
                                   or RELAX_AUTO (Euler up to RELAX_AUTO_MAX_N cells) */
     unsigned long seed;
     int init_lloyd;            /* Lloyd iterations of the initial Voronoi points */

@@ -433,8 +433,8 @@ int sim_relax(sim_t *s, double ftol, double tmax, long *steps, char *err, int er
     memset(s->Qxy, 0, sizeof(double) * (size_t)s->m->N);
     long nmax = (long)(tmax / s->p.dt), k = 0;
     int rc = SIM_OK;
-    int fire = s->p.relax_fire == RELAX_FIRE ||
-               (s->p.relax_fire == RELAX_AUTO && s->m->N > RELAX_AUTO_MAX_N);
+    int fire = s->p.relax_method == RELAX_FIRE ||
+               (s->p.relax_method == RELAX_AUTO && s->m->N > RELAX_AUTO_MAX_N);
     if (fire) {
         rc = relax_fire(s, pfx, ftol, tmax, &k, err, errlen);
         goto done;

@@ -302,7 +302,7 @@ static sim_t *relaxed(int N, unsigned long seed, int fire, long *steps, double *
     params_t p;
     params_defaults(&p);
     p.N = N;
-    p.relax_fire = fire ? RELAX_FIRE : RELAX_EULER;
+    p.relax_method = fire ? RELAX_FIRE : RELAX_EULER;
     mesh_t *m = voronoi_random_lloyd(p.N, seed, 0, err, sizeof err);
     if (!m) return NULL;
     sim_t *s = sim_create(&p, m, NULL, NULL, 0.0, 0);
