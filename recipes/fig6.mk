@@ -72,12 +72,16 @@
 #   core-hours.  `make -j2 fig6-runs` makes the runs in the order of
 #   F6_POINTS (coarse grid first, then dt = 0.01, the cuts and lines, then
 #   the refinement); fig6-runs-1 .. fig6-runs-4 make one stage each, so a
-#   session can stop after any stage.  `make fig6-partial` then writes
-#   sweep.tsv from the runs made so far (rows of the rest: run_ok = -1, no
-#   data on the maps); the C_v(R) and snapshot TSVs need their own runs
-#   (stage 3 and the representative points, stages 1 and 2), which
-#   `make fig6-data` makes if they are missing.  SCALE=quick: 52 runs of
-#   about a second.
+#   session can stop after any stage.  What a run leaves is committed, not
+#   the run: its row (DATA_DIR/fig6/runs/STEM.row, recipes/sweep.mk "Kept
+#   rows"), for the runs of (f), S5(c) and Table I its velocity
+#   correlations (runs/STEM.corr.tsv, STEM.corrsum.tsv), and for the
+#   representative points at dt = 0.02 the Fig. 1(c) snapshots; a run is
+#   made again only if one of those is missing.  `make fig6-partial` makes
+#   these for the runs made so far on this machine and writes sweep.tsv
+#   (rows of the runs not made anywhere yet: run_ok = -1, no data on the
+#   maps); commit data/fig6/runs, data/fig1 and sweep.tsv after it.
+#   SCALE=quick: 52 runs of about a second.
 #
 # Regression tolerance: none (exact), as Fig. 3: deterministic runs on the
 #   machine that made the reference.
@@ -166,19 +170,23 @@ fig6_COLUMNS := q q_se s s_se v v_se Cv tension tension_se dev_sigma_el dev_sigm
     shape_index shape_index_se N_T1 k_T1 k_T1_se N_T2 cells_end twisted from to tau N
 fig6_TITLE := Fig. 6 phase-diagram sweep over P0 and ab (alpha = beta = -sqrt(ab)); N = $(F6_N); each run from the tissue relaxed at its P0; window [$(F6_FROM), $(F6_TEND)]
 fig6_DIR := $(RUN_DIR)/fig6
+# the rows are committed as they come (sweep.mk, "Kept rows"): the sweep
+# resumes from them on any machine, the run files need not survive a session
+fig6_KEEP_DIR := $(F6_D)/runs
 fig6_TSV := $(F6_D)/sweep.tsv
 $(call vm_sweep,fig6)
 
 # the run at P0, ab, dt (or RUN.failed)
 f6_run = $(RUN_DIR)/fig6/P0$(1)_ab$(2)_dt$(3).h5
 f6_made = $(call vm_sw_made,$(call f6_run,$(1),$(2),$(3)))
-# the stages of fig6-runs
-f6_stage_runs = $(foreach p,$(1),$(call f6_run,$(word 2,$(subst =, ,$(word 1,$(subst $(vm_comma), ,$(p))))),$(word 2,$(subst =, ,$(word 2,$(subst $(vm_comma), ,$(p))))),$(word 2,$(subst =, ,$(word 3,$(subst $(vm_comma), ,$(p)))))))
-.PHONY: fig6-runs-1 fig6-runs-2 fig6-runs-3 fig6-runs-4 print-fig6-cost
-fig6-runs-1: $(call f6_stage_runs,$(F6_STAGE1))
-fig6-runs-2: $(call f6_stage_runs,$(F6_STAGE2))
-fig6-runs-3: $(call f6_stage_runs,$(F6_STAGE3))
-fig6-runs-4: $(call f6_stage_runs,$(F6_STAGE4))
+# the velocity correlations of the run at P0, ab, dt, KIND corr (vmanalyze
+# corr RUN from=F6_FROM) or corrsum (the same with summary=1), kept beside
+# the sweep's rows and committed like them: Fig. 6(f), S5(c) and Table I
+# need them after the run files are gone (rules below, with Fig. 1(c))
+f6_corr = $(fig6_KEEP_DIR)/P0$(1)_ab$(2)_dt$(3).$(4).tsv
+# the stem of a point P0=X,ab=Y,dt=Z
+f6_pt_kv = $(patsubst $(2)=%,%,$(filter $(2)=%,$(subst $(vm_comma), ,$(1))))
+f6_pt_stem = P0$(call f6_pt_kv,$(1),P0)_ab$(call f6_pt_kv,$(1),ab)_dt$(call f6_pt_kv,$(1),dt)
 # cost: 3 min per dt = 0.02 run, 6 per dt = 0.01 run (N = 1000, t = 4e4, one core)
 F6_N002 := $(words $(filter %dt=0.02,$(F6_POINTS)))
 F6_N001 := $(words $(filter %dt=0.01,$(F6_POINTS)))
@@ -252,15 +260,15 @@ $(F6_D)/triple$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/triple$(call f
 	  && $$(VMPHASE) triple $(F6_D)/grid$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
 	mv $$@.tmp $$@
 # C_v(R) and l_v at P0 = 2 (panel f), C_v(R) at ab = 2 (S5 c)
-$(F6_D)/cvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_made,$(F6_F_P0),$(ab),$(1))) recipes/fig6_cv.sh $$(VMANALYZE))
+$(F6_D)/cvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_corr,$(F6_F_P0),$(ab),$(1),corr)) recipes/fig6_cv.sh)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(f) at dt = $(1): C_v(R) at P0 = $(F6_F_P0) (vmanalyze corr from=$(F6_FROM)); N = $(F6_N),recipes/fig6.mk) \
-	  && sh recipes/fig6_cv.sh curves $$(VMANALYZE) $(F6_FROM) ab $(foreach ab,$(call f6_f_AB,$(1)),$(ab)=$(call f6_run,$(F6_F_P0),$(ab),$(1))); } > $$@.tmp
+	  && sh recipes/fig6_cv.sh curves ab $(foreach ab,$(call f6_f_AB,$(1)),$(ab)=$(call f6_corr,$(F6_F_P0),$(ab),$(1),corr)); } > $$@.tmp
 	mv $$@.tmp $$@
-$(F6_D)/lvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_made,$(F6_F_P0),$(ab),$(1))) $(F6_D)/lineP02$(call f6_L,$(1)).tsv recipes/fig6_cv.sh $$(VMANALYZE))
+$(F6_D)/lvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_corr,$(F6_F_P0),$(ab),$(1),corrsum)) $(F6_D)/lineP02$(call f6_L,$(1)).tsv recipes/fig6_cv.sh)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(f) inset at dt = $(1): l_v = first zero of C_v at P0 = $(F6_F_P0); state from lineP02$(call f6_L,$(1)).tsv; N = $(F6_N),recipes/fig6.mk) \
-	  && sh recipes/fig6_cv.sh lengths $$(VMANALYZE) $(F6_FROM) ab $(foreach ab,$(call f6_f_AB,$(1)),$(ab)=$(call f6_run,$(F6_F_P0),$(ab),$(1))) \
+	  && sh recipes/fig6_cv.sh lengths ab $(foreach ab,$(call f6_f_AB,$(1)),$(ab)=$(call f6_corr,$(F6_F_P0),$(ab),$(1),corrsum)) \
 	     | awk -F'\t' -v OFS='\t' 'FNR == NR { if (/^#/) next; if (!h) { for (i = 1; i <= NF; i++) c[$$$$i] = i; h = 1; next } \
 	         st[$$$$c["alpha_beta"] + 0] = $$$$c["state_name"]; next } \
 	         /^#/ { print; next } !g { print $$$$1, "ab_minus_1", $$$$2, $$$$3, $$$$4, $$$$5, $$$$6, "state_name"; g = 1; next } \
@@ -273,10 +281,10 @@ $(F6_D)/lvfit$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvfit$(call f6_
 	  && awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$$$i == "state_name") c = i; h = 1; print; next } $$$$c == "liquid"' \
 	       $(F6_D)/lvP02$(call f6_L,$(1)).tsv | $$(VMPHASE) powerlaw - x=ab_minus_1 y=l_v; } > $$@.tmp
 	mv $$@.tmp $$@
-$(FS5_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(FS5_D)/cvab2$(call f6_L,$(1)).tsv,$(foreach p,$(call f6_s5_P0,$(1)),$(call f6_made,$(p),$(F6_S5_AB),$(1))) recipes/fig6_cv.sh $$(VMANALYZE))
+$(FS5_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(FS5_D)/cvab2$(call f6_L,$(1)).tsv,$(foreach p,$(call f6_s5_P0,$(1)),$(call f6_corr,$(p),$(F6_S5_AB),$(1),corr)) recipes/fig6_cv.sh)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. S5(c) at dt = $(1): C_v(R) at ab = $(F6_S5_AB) for several P0 (vmanalyze corr from=$(F6_FROM)); N = $(F6_N),recipes/fig6.mk) \
-	  && sh recipes/fig6_cv.sh curves $$(VMANALYZE) $(F6_FROM) P0 $(foreach p,$(call f6_s5_P0,$(1)),$(p)=$(call f6_run,$(p),$(F6_S5_AB),$(1))); } > $$@.tmp
+	  && sh recipes/fig6_cv.sh curves P0 $(foreach p,$(call f6_s5_P0,$(1)),$(p)=$(call f6_corr,$(p),$(F6_S5_AB),$(1),corr)); } > $$@.tmp
 	mv $$@.tmp $$@
 endef
 $(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt))))
@@ -302,19 +310,49 @@ $(F6_FIELDS): $(F1_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$
 	  && $(BIN)/vmanalyze field $(call f6_rep_run,$*,0.02) frame=-1 nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $@.tmp
 	mv $@.tmp $@
 
+# the per-run velocity correlations (f6_corr): the runs of panel (f), S5(c)
+# and the representative points, both steps
+F6_CORR_STEMS := $(sort $(foreach dt,$(F6_DTS),$(foreach ab,$(call f6_f_AB,$(dt)),P0$(F6_F_P0)_ab$(ab)_dt$(dt)) \
+    $(foreach p,$(call f6_s5_P0,$(dt)),P0$(p)_ab$(F6_S5_AB)_dt$(dt)) \
+    $(foreach s,$(F6_REP_STATES),P0$(call f6_rep_P0,$(s))_ab$(call f6_rep_ab,$(s))_dt$(dt))))
+F6_CORR := $(foreach k,corr corrsum,$(F6_CORR_STEMS:%=$(fig6_KEEP_DIR)/%.$(k).tsv))
+$(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(RUN_DIR)/fig6/$$(basename $$*).h5) $(BIN)/vmanalyze)
+	@mkdir -p $(@D)
+	@r=$(RUN_DIR)/fig6/$(basename $*).h5; \
+	if [ ! -f $$r ] && [ -f $$r.failed ]; then printf '# failed: %s\n' "$$(tr '\n' ' ' < $$r.failed)" > $@.tmp; \
+	else echo "$(BIN)/vmanalyze corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@"; \
+	  $(BIN)/vmanalyze corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@.tmp; fi
+	@mv $@.tmp $@
+
+# The stages of fig6-runs: each makes its runs' kept rows, and the per-run
+# files of those runs that the figures need (velocity correlations, Fig.
+# 1(c)), so that a stage's products can be committed and its runs dropped.
+f6_stage_stems = $(foreach p,$(1),$(call f6_pt_stem,$(p)))
+f6_stage = $(foreach st,$(call f6_stage_stems,$(1)),$(fig6_KEEP_DIR)/$(st).row \
+    $(filter $(F6_CORR),$(fig6_KEEP_DIR)/$(st).corr.tsv $(fig6_KEEP_DIR)/$(st).corrsum.tsv) \
+    $(foreach s,$(F6_REP_STATES),$(if $(filter P0$(call f6_rep_P0,$(s))_ab$(call f6_rep_ab,$(s))_dt0.02,$(st)),$(F1_D)/snap_$(s).tsv $(F1_D)/field_$(s).tsv)))
+.PHONY: fig6-runs-1 fig6-runs-2 fig6-runs-3 fig6-runs-4 print-fig6-cost
+fig6-runs-1: $(call f6_stage,$(F6_STAGE1))
+fig6-runs-2: $(call f6_stage,$(F6_STAGE2))
+fig6-runs-3: $(call f6_stage,$(F6_STAGE3))
+fig6-runs-4: $(call f6_stage,$(F6_STAGE4))
+# fig6-partial (recipes/sweep.mk) also makes the per-run files of the runs
+# made so far on this machine
+fig6-partial: $(foreach st,$(F6_CORR_STEMS),$(if $(wildcard $(RUN_DIR)/fig6/$(st).h5 $(RUN_DIR)/fig6/$(st).h5.failed),$(filter \
+    $(fig6_KEEP_DIR)/$(st).%,$(F6_CORR)))) $(foreach s,$(F6_REP_STATES),$(if $(wildcard $(call f6_rep_run,$(s),0.02)),$(F1_D)/snap_$(s).tsv $(F1_D)/field_$(s).tsv))
+
 # Table I: the representative points at both steps
 T1_D := $(DATA_DIR)/table1
 T1_TSV := $(T1_D)/table1.tsv
 T1_LV := $(T1_D)/lv.tsv
-$(T1_LV): $(call vm_data_deps,$(T1_LV),$(foreach dt,$(F6_DTS),$(foreach s,$(F6_REP_STATES),$(call vm_sw_made,$(call f6_rep_run,$(s),$(dt))))) recipes/fig6_cv.sh $(BIN)/vmanalyze)
+f6_rep_corr = $(call f6_corr,$(call f6_rep_P0,$(1)),$(call f6_rep_ab,$(1)),$(2),$(3))
+$(T1_LV): $(call vm_data_deps,$(T1_LV),$(foreach dt,$(F6_DTS),$(foreach s,$(F6_REP_STATES),$(call f6_rep_corr,$(s),$(dt),corrsum))) recipes/fig6_cv.sh)
 	@mkdir -p $(@D)
 	{ $(call vm_provenance,Table I: l_v at the representative points (vmanalyze corr summary=1),recipes/fig6.mk) \
-	  && for dt in $(F6_DTS); do \
-	    sh recipes/fig6_cv.sh lengths $(BIN)/vmanalyze $(F6_FROM) point \
-	      $(foreach s,$(F6_REP_STATES),$(s)=$(call f6_run,$(call f6_rep_P0,$(s)),$(call f6_rep_ab,$(s)),$$dt)) \
-	      | awk -F'\t' -v OFS='\t' -v dt=$$dt -v first=$$([ $$dt = 0.02 ] && echo 1) \
-	          '/^#/ { print; next } !h { h = 1; if (first) print "dt", $$0; next } { print dt, $$0 }'; \
-	  done; } > $@.tmp
+	  $(foreach dt,$(F6_DTS),&& sh recipes/fig6_cv.sh lengths point \
+	      $(foreach s,$(F6_REP_STATES),$(s)=$(call f6_rep_corr,$(s),$(dt),corrsum)) \
+	      | awk -F'\t' -v OFS='\t' -v dt=$(dt) -v first=$(if $(filter 0.02,$(dt)),1) \
+	          '/^#/ { print; next } !h { h = 1; if (first) print "dt", $$0; next } { print dt, $$0 }'); } > $@.tmp
 	mv $@.tmp $@
 $(T1_TSV): $(call vm_data_deps,$(T1_TSV),$(call f6_files,states) $(T1_LV) recipes/table1.awk)
 	@mkdir -p $(@D)

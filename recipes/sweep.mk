@@ -15,6 +15,8 @@
 #   NAME_NAME    := ab seed                    keys naming a run (default: the grid's)
 #   NAME_TITLE   := what the TSV is            its first comment line
 #   NAME_DIR, NAME_TSV   default $(RUN_DIR)/NAME/ and $(DATA_DIR)/NAME/sweep.tsv
+#   NAME_KEEP_DIR := $(DATA_DIR)/NAME/runs    keep the rows there, committed
+#                                              (below; default: none)
 #   $(call vm_sweep,NAME)
 #
 # Every point sets the same keys, in the same order; $(call vm_join,0 0.6 1.2)
@@ -51,6 +53,18 @@
 # A TSV without that line (made before this template) is taken as it is.
 # Committed data made from a remade TSV (through vm_data_deps) is remade too.
 #
+# Kept rows (NAME_KEEP_DIR): for a sweep finished over several sessions on
+# machines that do not keep data/runs.  The row of each run is then
+# NAME_KEEP_DIR/STEM.row, holding only NAME_COLUMNS and a line
+# '# sweep run: ...' (the run's expanded point, analysis keys and columns),
+# and is committed as it comes.  A kept row stands for its run: the run is
+# made only when its row is missing, under FORCE=1, or when the row's
+# '# sweep run:' line differs from the declaration's (a changed key or
+# analysis: recipes/sweep_kept.awk lists those rows when make reads the
+# sweep; their runs join VM_STALE_DATA, so committed data made from those
+# runs is remade too).  NAME-runs then makes the rows, a run only where
+# its row needs one.
+
 # Runs that stop: exit 3 is recorded (above).  Any other failure stops make;
 # an interrupted run (SIGTERM, time limit) is made again by the same command,
 # and vmsim resumes it from its checkpoint (OUT.ckpt) when it has one.  The
@@ -121,6 +135,15 @@ vm_sw_args = $(subst @RUN_DIR@,$(RUN_DIR),$(wordlist 4,100000,$(vm_sw_f)))
 vm_sw_init = $(patsubst init=%,%,$(filter init=%,$(vm_sw_args)))
 # what stands for run R: R.failed when vmsim failed on it (and not FORCE=1), else R
 vm_sw_made = $(if $(and $(wildcard $(1).failed),$(filter-out 1,$(FORCE))),$(1).failed,$(1))
+# the row of an expanded run: in NAME_KEEP_DIR when the sweep keeps its rows
+vm_sw_row = $(if $($(1)_KEEP_DIR),$($(1)_KEEP_DIR)/$(firstword $(vm_sw_f)).row,$(call vm_sw_run,$(1),$(2)).row)
+# the '# sweep run:' record of a kept row (recipes/sweep_kept.awk builds the same string)
+vm_sw_record_tail = ; $(call vm_sweep_command,$(1)) $(strip $($(1)_SUMMARY)) ; $(strip $($(1)_COLUMNS))
+# $(call vm_sw_row_deps,NAME,LINE,DEPS): what a row needs: DEPS, and for a kept
+# row only when it is missing, stale or FORCE=1 (see "Kept rows")
+vm_sw_row_deps = $(if $($(1)_KEEP_DIR),$(if $(filter 1,$(FORCE)),vm-force $(3),$(if \
+    $(wildcard $(call vm_sw_row,$(1),$(2))),$(if $(filter $(firstword $(vm_sw_f)),$($(1)_STALE)),$(eval \
+    VM_STALE_DATA += $(call vm_sw_run,$(1),$(2)))$(3)),$(3))),$(3))
 
 # $(call vm_sweep_simulate,NAME,RUN): the recipe of one run
 vm_sweep_simulate = @mkdir -p $(dir $(2)); \
@@ -135,38 +158,46 @@ vm_sweep_simulate = @mkdir -p $(dir $(2)); \
 # the vmanalyze command of a sweep's rows (NAME_ANALYSIS, default summary)
 vm_sweep_command = $(or $(strip $($(1)_ANALYSIS)),summary)
 
-# $(call vm_sweep_analyse,NAME,RUN,COLS,VALS): the recipe of one row
+# $(call vm_sweep_analyse,NAME,RUN,COLS,VALS,ROW,LINE): the recipe of one row;
+# a kept row (NAME_KEEP_DIR) gets its record line and only NAME_COLUMNS
 vm_sweep_analyse = @set -e; \
-    c='$(subst :, ,$(3))'; v='$(subst :, ,$(4))'; \
+    c='$(subst :, ,$(3))'; v='$(subst :, ,$(4))'; o='$(5)'; mkdir -p $(dir $(5)); \
+    { $(if $($(1)_KEEP_DIR),printf '\043 sweep run: %s\n' '$(6)$(call vm_sw_record_tail,$(1))';) \
     if [ -f $(2).failed ]; then \
-      { printf '\# failed: %s\n' "$$(tr '\n' ' ' < $(2).failed)"; \
-        printf '%s\t' $$c; echo run_ok; printf '%s\t' $$v; echo 0; } > $(2).row.tmp; \
+        printf '\# failed: %s\n' "$$(tr '\n' ' ' < $(2).failed)"; \
+        printf '%s\t' $$c; echo run_ok; printf '%s\t' $$v; echo 0; \
     else \
-      $(VMANALYZE) $(call vm_sweep_command,$(1)) $(2) $(strip $($(1)_SUMMARY)) > $(2).row.tmp.s; \
-      awk -v c="$$c" -v v="$$v" 'BEGIN { gsub(/ /, "\t", c); gsub(/ /, "\t", v) } \
-          /^\#/ { print; next } !h { print c "\trun_ok\t" $$0; h = 1; next } \
-          { print v "\t1\t" $$0 }' $(2).row.tmp.s > $(2).row.tmp; rm -f $(2).row.tmp.s; \
-    fi; mv $(2).row.tmp $(2).row
+      $(VMANALYZE) $(call vm_sweep_command,$(1)) $(2) $(strip $($(1)_SUMMARY)) > $$o.tmp.s; \
+      awk -v c="$$c" -v v="$$v" -v keep='$(if $($(1)_KEEP_DIR),$(strip $($(1)_COLUMNS)))' \
+          'BEGIN { gsub(/ /, "\t", c); gsub(/ /, "\t", v); nk = split(keep, k, " ") } \
+          /^\#/ { print; next } \
+          !h { n = nk ? nk : NF; for (j = 1; j <= n; j++) { ix[j] = j; if (nk) { ix[j] = 0; \
+                 for (i = 1; i <= NF; i++) if ($$i == k[j]) ix[j] = i; \
+                 if (!ix[j]) { print "sweep: $(2): no summary column " k[j] > "/dev/stderr"; exit 1 } } } } \
+          { s = ""; for (j = 1; j <= n; j++) s = s "\t" $$ix[j]; \
+            if (!h) { print c "\trun_ok" s; h = 1 } else print v "\t1" s }' $$o.tmp.s; \
+      rm -f $$o.tmp.s; \
+    fi; } > $$o.tmp; mv $$o.tmp $$o
 
 # the rules of one run ($1 NAME, $2 its expanded line)
 define vm_sweep_run_rules
 $(1)_RUNS += $(call vm_sw_run,$(1),$(2))
-$(1)_ROWS += $(call vm_sw_run,$(1),$(2)).row
+$(1)_ROWS += $(call vm_sw_row,$(1),$(2))
 $(call vm_sw_run,$(1),$(2)).args: vm-sweep-check
 	$$(call vm_sweep_args,$(call vm_sw_run,$(1),$(2)),$(call vm_sw_args,$(1),$(2)))
 $(call vm_sw_run,$(1),$(2)) $(call vm_sw_run,$(1),$(2)).failed: $(call vm_sw_run,$(1),$(2)).args \
     $$(VM_FORCE) | $$(VMSIM) $(call vm_sw_init,$(1),$(2))
 	$$(call vm_sweep_simulate,$(1),$(call vm_sw_run,$(1),$(2)))
 $(1)_MADE += $(call vm_sw_made,$(call vm_sw_run,$(1),$(2)))
-$(call vm_sw_run,$(1),$(2)).row: $(call vm_sw_made,$(call vm_sw_run,$(1),$(2))) \
-    $($(1)_DIR)/summary.args $$(VMANALYZE)
-	$$(call vm_sweep_analyse,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)))
+$(call vm_sw_row,$(1),$(2)): $(call vm_sw_row_deps,$(1),$(2),$(call vm_sw_made,$(call vm_sw_run,$(1),$(2))) \
+    $($(1)_DIR)/summary.args $$(VMANALYZE))
+	$$(call vm_sweep_analyse,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)),$(call vm_sw_row,$(1),$(2)),$(2))
 endef
 
 # the sweep's own rules ($1 NAME)
 define vm_sweep_rules
 .PHONY: $(1)-runs $(1)-rows $(1)-data
-$(1)-runs: $($(1)_MADE)
+$(1)-runs: $(if $($(1)_KEEP_DIR),$($(1)_ROWS),$($(1)_MADE))
 $(1)-rows: $($(1)_ROWS)
 $(1)-data: $($(1)_TSV)
 $($(1)_DIR)/summary.args: vm-sweep-check
@@ -186,11 +217,12 @@ endef
 # $(call vm_sweep_partial_rules,NAME): NAME-partial (see the header)
 define vm_sweep_partial_rules
 .PHONY: $(1)-partial
-$(1)-partial: $(foreach l,$($(1)_LINES),$(if $(wildcard $(call vm_sw_run,$(1),$(l)) $(call vm_sw_run,$(1),$(l)).failed),$(call vm_sw_run,$(1),$(l)).row)) recipes/sweep_cat.awk
+$(1)-partial: $(foreach l,$($(1)_LINES),$(if $(wildcard $(call vm_sw_run,$(1),$(l)) $(call vm_sw_run,$(1),$(l)).failed),$(call vm_sw_row,$(1),$(l)))) recipes/sweep_cat.awk
 	@mkdir -p $$(dir $($(1)_TSV))
 	@set -e; t=$$$$(mktemp -d); rows=; \
 	for l in $(foreach l,$($(1)_LINES),$(word 1,$(subst |, ,$(l)))@$(word 2,$(subst |, ,$(l)))@$(word 3,$(subst |, ,$(l)))); do \
-	  stem=$$$${l%%@*}; rest=$$$${l#*@}; c=$$$${rest%%@*}; v=$$$${rest#*@}; r=$($(1)_DIR)/$$$$stem.h5.row; \
+	  stem=$$$${l%%@*}; rest=$$$${l#*@}; c=$$$${rest%%@*}; v=$$$${rest#*@}; \
+	  r=$(if $($(1)_KEEP_DIR),$($(1)_KEEP_DIR)/$$$$stem.row,$($(1)_DIR)/$$$$stem.h5.row); \
 	  if [ ! -f $$$$r ]; then r=$$$$t/$$$$stem.h5.row; \
 	    { echo '# failed: not made yet'; echo "$$$$c:run_ok" | tr ':' '\t'; echo "$$$$v:-1" | tr ':' '\t'; } > $$$$r; fi; \
 	  rows="$$$$rows $$$$r"; done; \
@@ -217,14 +249,19 @@ $(1)_TITLE := $(or $($(1)_TITLE),sweep $(1))
 $(1)_RUNS :=
 $(1)_MADE :=
 $(1)_ROWS :=
-$(1)_LINES := $(shell awk -v sweep='$(1)' -v axes='$(strip $($(1)_AXES))' -v grid='$(strip $($(1)_GRID))' \
-    -v fixed='$(strip $($(1)_FIXED))' -v namekeys='$(strip $($(1)_NAME))' -f recipes/sweep_expand.awk \
-    $($(1)_GRID_TSV) </dev/null || echo VM_SWEEP_ERROR)
+$(1)_LINES := $(shell $(call vm_sweep_expand_cmd,$(1)) || echo VM_SWEEP_ERROR)
+$(1)_STALE := $(if $(wildcard $($(1)_KEEP_DIR)/*.row),$(shell $(call vm_sweep_expand_cmd,$(1)) | \
+    awk -v dir='$($(1)_KEEP_DIR)' -v tail='$(call vm_sw_record_tail,$(1))' -f recipes/sweep_kept.awk))
 endef
+vm_sweep_expand_cmd = awk -v sweep='$(1)' -v axes='$(strip $($(1)_AXES))' -v grid='$(strip $($(1)_GRID))' \
+    -v fixed='$(strip $($(1)_FIXED))' -v namekeys='$(strip $($(1)_NAME))' -f recipes/sweep_expand.awk \
+    $($(1)_GRID_TSV) </dev/null
 
 # the runs still to make (for the progress line) and the declaration's checksum
 define vm_sweep_count
-$(1)_TODO := $(words $(if $(filter 1,$(FORCE)),$($(1)_RUNS),$(foreach r,$($(1)_RUNS),$(if $(wildcard $(r) $(r).failed),,$(r)))))
+$(1)_TODO := $(words $(if $(filter 1,$(FORCE)),$($(1)_RUNS),$(foreach l,$($(1)_LINES),$(if $(wildcard \
+    $(call vm_sw_run,$(1),$(l)) $(call vm_sw_run,$(1),$(l)).failed)$(if $($(1)_KEEP_DIR),$(if $(filter \
+    $(word 1,$(subst |, ,$(l))),$($(1)_STALE)),,$(wildcard $(call vm_sw_row,$(1),$(l))))),,x))))
 $(1)_SPEC := $(firstword $(shell printf '%s\n' $(subst |,/,$($(1)_LINES)) '$(if $($(1)_ANALYSIS),analysis=$($(1)_ANALYSIS) )$(strip $($(1)_SUMMARY))' '$(strip $($(1)_COLUMNS))' | cksum))
 endef
 

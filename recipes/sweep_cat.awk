@@ -18,7 +18,7 @@ FNR == 1 { nrow++; state = 0; file[nrow] = FILENAME }
     if (match($0, /git_commit [^,]*/)) {
         g = substr($0, RSTART + 11, RLENGTH - 11)
         if (!(g in used)) { order[++ng] = g; used[g] = "" }
-        f = FILENAME; sub(/.*\//, "", f); sub(/\.h5\.row$/, "", f)
+        f = FILENAME; sub(/.*\//, "", f); sub(/(\.h5)?\.row$/, "", f)
         used[g] = used[g] (used[g] == "" ? "" : " ") f
     }
     next
@@ -61,7 +61,7 @@ END {
         nc = split(columns, c, " ")   # every run failed: the columns are still known
     }
     for (k = 1; k <= ng; k++) printf "# vmsim git commit %s: runs %s\n", order[k], used[order[k]]
-    for (r = 1; r <= nrow; r++) if (!isok[r]) { f = file[r]; sub(/.*\//, "", f); sub(/\.h5\.row$/, "", f)
+    for (r = 1; r <= nrow; r++) if (!isok[r]) { f = file[r]; sub(/.*\//, "", f); sub(/(\.h5)?\.row$/, "", f)
         if (v[r, ngrid + 1] == -1) printf "# run not made yet (row of nan, run_ok = -1): %s\n", f
         else printf "# failed run (row of nan, run_ok = 0): %s: %s\n", f, msg[r] }
     s = ""

@@ -310,7 +310,11 @@ static void edges_geometry(int lo, int hi, box_t b, const double *restrict x,
         ex[e] = dx;
         ey[e] = dy;
         el[e] = len;
-        ei[e] = 1.0 / len;
+        /* an edge of zero length (its two vertices coincide, which a
+         * floppy tissue, P0 beyond the rigidity transition, reaches: no T1
+         * lowers its zero energy) has no direction: its tension pulls
+         * neither end, instead of inf * 0 = NaN */
+        ei[e] = len > 0.0 ? 1.0 / len : 0.0;
     }
 }
 

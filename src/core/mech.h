@@ -49,7 +49,7 @@ typedef struct {
      * (eu < ev) in the list of cell ecl[e], and back in that of ecr[e] */
     int E;
     int *eu, *ev, *ecl, *ecr;
-    double *ex, *ey, *el, *ei;   /* [E] minimum-image vector r_ev - r_eu, length, 1/length */
+    double *ex, *ey, *el, *ei;   /* [E] minimum-image vector r_ev - r_eu, length, 1/length (0 at length 0) */
     double *fe;             /* [4E] force on eu (x, y) then on ev (x, y) from the edge */
     double *te;             /* [3E] tension tensor T e (x) e / |e|: xx, xy, yy */
     double *hm;             /* [3N] half of M_J = Ka (A - A0) I + alpha Q: xx, xy, yy */

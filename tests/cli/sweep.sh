@@ -18,7 +18,7 @@ set -u
 cd "$(dirname "$0")/../.."
 BIN=${BIN:-bin}
 T=$(mktemp -d "${TMPDIR:-/tmp}/vmsweep.XXXXXX")
-trap 'rm -rf "$T"' EXIT
+trap '[ -n "${KEEP_T:-}" ] || rm -rf "$T"' EXIT
 unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
 pass() { echo "PASS: sweep.sh:$1"; }
 fail() { echo "FAIL: sweep.sh:$1${2:+: $2}"; }
@@ -119,6 +119,34 @@ check other_args_not_resumed test ! -s "$T/resumed"
 for i in 1 2 3 4 5; do mk swt-data SWT_T2=3 VMSIM="$T/fakevmsim" >"$T/log" 2>&1 && break; done
 check resumed_to_the_end test "$(col t_end)" = "6 3 6 3 " -a "$(sort -u "$T/resumed" | wc -l)" = 2
 check resumed_cleans_up test -z "$(ls "$R"/*.ckpt "$R"/*.started 2>/dev/null)"
+
+# ---- kept rows (swt_KEEP_DIR): the sweep resumes from its committed rows alone
+K=$T/keep; KR=$K/runs/swt; KD=$K/data/swt/runs; KT=$K/data/swt/sweep.tsv
+mkk() { mk DATA_DIR="$K/data" RUN_DIR="$K/runs" SWT_KEEP="$KD" SWT_COLUMNS='q v k_T1' "$@"; }
+kchanged() { find "$KR" -newer "$T/marker" -name '*.h5' -printf '%f ' 2>/dev/null | tr ' ' '\n' | sort | tr '\n' ' '; }
+if mkk -j2 swt-data SWT_T2=3 >"$T/log" 2>&1; then pass kept_make; else fail kept_make "$(tail -5 "$T/log")"; fi
+check kept_rows test "$(ls "$KD"/*.row 2>/dev/null | wc -l)" = 4 -a "$(grep -l '^# sweep run: ab2_s1|' "$KD"/*.row | wc -l)" = 1
+check kept_columns test "$(grep -v '^#' "$KT" | head -1 | cut -f5-)" = "$(printf 'inject_nan_step\trun_ok\tq\tv\tk_T1')"
+check kept_same_numbers test "$(col q "$KT") $(col v "$KT")" = "$(col q) $(col v)"
+cp "$KT" "$T/kept.before"
+rm -rf "$K/runs"; rm "$KT"; mark
+mkk -j2 swt-runs swt-data SWT_T2=3 >"$T/log" 2>&1
+check kept_rows_stand_for_runs test ! -d "$KR" -a -f "$KT"
+check kept_same_tsv diff <(grep -v '^#' "$T/kept.before") <(grep -v '^#' "$KT")
+mark
+mkk -j2 swt-data SWT_T2=4 >"$T/log" 2>&1
+check kept_changed_key_reruns_two test "$(kchanged)" = "ab0.5_s2.h5 ab2_s2.h5 " -a "$(col t_end "$KT")" = "6 4 6 4 "
+rm "$KD/ab0.5_s1.row"; mark
+mkk -j2 swt-runs SWT_T2=4 >"$T/log" 2>&1
+check kept_missing_row_one_run test "$(kchanged)" = "ab0.5_s1.h5 " -a "$(ls "$KD"/*.row | wc -l)" = 4
+rm -rf "$K/runs"; mark
+mkk -j2 swt-partial SWT_T2=4 SWT_EXTRA=ab=1,seed=1,t_end=6,inject_nan_step=-1 >"$T/log" 2>&1
+check kept_partial test "$(col run_ok "$KT")" = "1 1 1 1 -1 " -a ! -d "$KR"
+mkk -j2 swt-data SWT_T2=4 SWT_NAN=30 >"$T/log" 2>&1
+check kept_failure_row test "$(col run_ok "$KT")" = "1 1 0 1 " -a "$(grep -c '^# failed: ' "$KD/ab2_s1.row")" = 1
+rm -rf "$K/runs"; mark
+mkk -j2 swt-runs swt-data SWT_T2=4 SWT_NAN=30 >"$T/log" 2>&1
+check kept_failure_not_retried test ! -d "$KR" -a "$(col run_ok "$KT")" = "1 1 0 1 "
 
 # ---- the three ways of declaring a grid give the same runs; bad ones fail
 X=recipes/sweep_expand.awk

@@ -6,6 +6,7 @@
 #include "mech.h"
 #include "voronoi.h"
 
+#include <math.h>
 #include <stdlib.h>
 
 static char err[256];
@@ -281,6 +282,58 @@ static void local_topology_update_matches_full_rebuild(void)
     mesh_free(m);
 }
 
+/* A zero-length edge (its two vertices coincide: floppy tissues beyond the
+ * rigidity transition reach it, and no T1 lowers its energy) has no
+ * direction.  Its tension must not give NaN (inf * 0); the forces stay
+ * finite and still equal -dE/dr wherever the energy is differentiable:
+ * every vertex off the edge, and the two ends moved together. */
+static void zero_length_edge_forces_finite(void)
+{
+    mesh_t *m = voronoi_random(60, 9, err, sizeof err);
+    CHECK(m != NULL, "%s", err);
+    if (!m) return;
+    mech_ws_t *w = mech_ws_alloc(m->N, m->V);
+    double *fx = malloc(sizeof(double) * m->V), *fy = malloc(sizeof(double) * m->V);
+    mech_params_t p = {1.3, 0.9, 0.7, 4.1};
+    mech_geometry(m, w);
+    int u = w->eu[0], v = w->ev[0];
+    m->x[v] = m->x[u];
+    m->y[v] = m->y[u];
+    mech_geometry(m, w);
+    CHECK(w->el[0] == 0.0 && w->ei[0] == 0.0, "edge 0: length %g, 1/length %g", w->el[0], w->ei[0]);
+    mech_forces(m, w, &p, 0.0, NULL, NULL, fx, fy);
+    int finite = 1;
+    for (int k = 0; k < m->V; k++) finite &= isfinite(fx[k]) && isfinite(fy[k]);
+    CHECK(finite, "a force is not finite");
+    double h = 1e-6, worst = 0.0, fscale = 0.0;
+    for (int k = 0; k < m->V; k++)
+        if (hypot(fx[k], fy[k]) > fscale) fscale = hypot(fx[k], fy[k]);
+    for (int k = 0; k < m->V; k++) {
+        if (k == v) continue;
+        /* vertex k alone, or (k = u) both ends of the zero edge together */
+        double *px[2] = {&m->x[k], &m->x[v]}, *py[2] = {&m->y[k], &m->y[v]};
+        int n = k == u ? 2 : 1;
+        double g[2];
+        for (int d = 0; d < 2; d++) {
+            double e[2];
+            for (int sgn = 0; sgn < 2; sgn++) {
+                for (int i = 0; i < n; i++) *(d ? py[i] : px[i]) += sgn ? -h : h;
+                e[sgn] = energy_of(m, w, &p);
+                for (int i = 0; i < n; i++) *(d ? py[i] : px[i]) -= sgn ? -h : h;
+            }
+            g[d] = -(e[0] - e[1]) / (2 * h);
+        }
+        double fxk = fx[k] + (n == 2 ? fx[v] : 0.0), fyk = fy[k] + (n == 2 ? fy[v] : 0.0);
+        double dd = hypot(g[0] - fxk, g[1] - fyk);
+        if (dd > worst) worst = dd;
+    }
+    CHECK(worst / fscale < 1e-6, "force vs -dE/dr relative error %g", worst / fscale);
+    free(fx);
+    free(fy);
+    mech_ws_free(w);
+    mesh_free(m);
+}
+
 int main(void)
 {
     RUN(passive_forces_match_finite_differences);
@@ -289,5 +342,6 @@ int main(void)
     RUN(hexagon_stress_matches_closed_form);
     RUN(energy_is_sum_over_cells);
     RUN(local_topology_update_matches_full_rebuild);
+    RUN(zero_length_edge_forces_finite);
     TESTS_DONE();
 }
