@@ -37,6 +37,11 @@ LDFLAGS := $(SANFLAGS) -fopenmp
 GIT_COMMIT := $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell \
     git diff --quiet HEAD -- src 2>/dev/null || echo -dirty)
 $(BUILD)/prog/%.o: CFLAGS += -DVM_GIT_COMMIT='"$(GIT_COMMIT)"'
+# the programs are recompiled when the commit changes, not only their
+# sources: else a build made before a commit names the old (or -dirty) one
+VM_COMMIT_STAMP := $(BUILD)/git_commit
+$(shell mkdir -p $(BUILD) && { echo '$(GIT_COMMIT)' | cmp -s - $(VM_COMMIT_STAMP) || echo '$(GIT_COMMIT)' > $(VM_COMMIT_STAMP); })
+$(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/prog/*.c)): $(VM_COMMIT_STAMP)
 
 CORE_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/core/*.c))
 ANALYSIS_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/analysis/*.c))
