@@ -299,15 +299,15 @@ f6_rep_run = $(call f6_run,$(call f6_rep_P0,$(1)),$(call f6_rep_ab,$(1)),$(2))
 F1_D := $(DATA_DIR)/fig1
 F6_SNAPS := $(foreach s,$(F6_REP_STATES),$(F1_D)/snap_$(s).tsv)
 F6_FIELDS := $(foreach s,$(F6_REP_STATES),$(F1_D)/field_$(s).tsv)
-$(F6_SNAPS): $(F1_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(BIN)/vmanalyze)
+$(F6_SNAPS): $(F1_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(VMANALYZE))
 	@mkdir -p $(@D)
 	{ $(call vm_provenance,Fig. 1(c): cells of the last frame at the $* point (P0 = $(call f6_rep_P0,$*); ab = $(call f6_rep_ab,$*); dt = 0.02),recipes/fig6.mk) \
-	  && $(BIN)/vmanalyze snapshot $(call f6_rep_run,$*,0.02) frame=-1; } > $@.tmp
+	  && $(VMANALYZE) snapshot $(call f6_rep_run,$*,0.02) frame=-1; } > $@.tmp
 	mv $@.tmp $@
-$(F6_FIELDS): $(F1_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(BIN)/vmanalyze)
+$(F6_FIELDS): $(F1_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(VMANALYZE))
 	@mkdir -p $(@D)
 	{ $(call vm_provenance,Fig. 1(c): coarse-grained velocity of the last frame at the $* point (dt = 0.02),recipes/fig6.mk) \
-	  && $(BIN)/vmanalyze field $(call f6_rep_run,$*,0.02) frame=-1 nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $@.tmp
+	  && $(VMANALYZE) field $(call f6_rep_run,$*,0.02) frame=-1 nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $@.tmp
 	mv $@.tmp $@
 
 # the per-run velocity correlations (f6_corr): the runs of panel (f), S5(c)
@@ -316,12 +316,12 @@ F6_CORR_STEMS := $(sort $(foreach dt,$(F6_DTS),$(foreach ab,$(call f6_f_AB,$(dt)
     $(foreach p,$(call f6_s5_P0,$(dt)),P0$(p)_ab$(F6_S5_AB)_dt$(dt)) \
     $(foreach s,$(F6_REP_STATES),P0$(call f6_rep_P0,$(s))_ab$(call f6_rep_ab,$(s))_dt$(dt))))
 F6_CORR := $(foreach k,corr corrsum,$(F6_CORR_STEMS:%=$(fig6_KEEP_DIR)/%.$(k).tsv))
-$(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(RUN_DIR)/fig6/$$(basename $$*).h5) $(BIN)/vmanalyze)
+$(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(RUN_DIR)/fig6/$$(basename $$*).h5) $(VMANALYZE))
 	@mkdir -p $(@D)
 	@r=$(RUN_DIR)/fig6/$(basename $*).h5; \
 	if [ ! -f $$r ] && [ -f $$r.failed ]; then printf '# failed: %s\n' "$$(tr '\n' ' ' < $$r.failed)" > $@.tmp; \
-	else echo "$(BIN)/vmanalyze corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@"; \
-	  $(BIN)/vmanalyze corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@.tmp; fi
+	else echo "$(VMANALYZE) corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@"; \
+	  $(VMANALYZE) corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@.tmp; fi
 	@mv $@.tmp $@
 
 # The stages of fig6-runs: each makes its runs' kept rows, and the per-run

@@ -61,9 +61,11 @@ END {
         nc = split(columns, c, " ")   # every run failed: the columns are still known
     }
     for (k = 1; k <= ng; k++) printf "# vmsim git commit %s: runs %s\n", order[k], used[order[k]]
+    nnot = 0; notmade = ""
     for (r = 1; r <= nrow; r++) if (!isok[r]) { f = file[r]; sub(/.*\//, "", f); sub(/(\.h5)?\.row$/, "", f)
-        if (v[r, ngrid + 1] == -1) printf "# run not made yet (row of nan, run_ok = -1): %s\n", f
+        if (v[r, ngrid + 1] == -1) { nnot++; notmade = notmade " " f }
         else printf "# failed run (row of nan, run_ok = 0): %s: %s\n", f, msg[r] }
+    if (nnot) printf "# runs not made yet (rows of nan, run_ok = -1): %d of %d:%s\n", nnot, nrow, notmade
     s = ""
     for (j = 1; j <= nout; j++) s = s (j > 1 ? "\t" : "") (full ? h[full, out[j]] : h[1, out[j]])
     if (!full) for (j = 1; j <= nc; j++) s = s "\t" c[j]
