@@ -105,7 +105,7 @@ vm_provenance = printf '\# %s\n' \
 # data always gives the same bytes (the PNG is reproducible as it is).
 VM_PDF_FIXDATE := LC_ALL=C sed -i 's|/CreationDate (D:[0-9]\{14\}|/CreationDate (D:19700101000000|'
 vm_plot = @echo "gnuplot $(1) -> $(2).$(3)" && mkdir -p $(dir $(2)) \
-    && TZ=UTC $(GNUPLOT) -e "fmt='$(3)'; out='$(2).$(3).tmp'; datadir='$(4)'" $(1) \
+    && TZ=UTC $(GNUPLOT) -e "fmt='$(3)'; out='$(2).$(3).tmp'; datadir='$(4)'$(if $(5),; $(5))" $(1) \
     $(if $(filter pdf,$(3)),&& $(VM_PDF_FIXDATE) $(2).$(3).tmp) \
     && mv $(2).$(3).tmp $(2).$(3)
 

@@ -5,6 +5,9 @@
 # bin/vmphase: IN dotted, SP dashed, P0^L solid, P0^G dash-dotted, triple
 # points IN-L (square) and IN-G (triangle).  Row 3: (f) C_v(R) at P0 = 2,
 # l_v against ab - 1 with the power-law fit; (g) the cut at ab = 1.875.
+#   preview=1: a partial sweep (make fig6-preview): rows 1 and 2 from the
+#   points made, row 3 a note
+if (!exists("preview")) preview = 0
 fig_w = 18.0
 fig_h = 17.0
 load 'recipes/style.gp'
@@ -38,7 +41,7 @@ mw = 0.16
 mh = 0.27
 do for [k = 1:2] {
     do for [m = 1:5] {
-        x0 = 0.01 + (m - 1) * 0.198
+        x0 = 0.01 + (m - 1) * 0.193
         y0 = 1.0 - k * 0.31
         set lmargin at screen x0 + 0.035
         set rmargin at screen x0 + 0.15
@@ -55,7 +58,7 @@ do for [k = 1:2] {
         eval "set cbrange " . cbr(m)
         set colorbox user origin x0 + 0.155, y0 + 0.06 size 0.008, 0.19
         set cbtics font ",5" scale 0.4
-        if (k == 1) { eval panel_at(sprintf("(%c)", 96 + m), 0.01 + (m - 1) * 0.198, 0.995) } else { unset label 99 }
+        if (k == 1) { eval panel_at(sprintf("(%c)", 96 + m), 0.01 + (m - 1) * 0.193, 0.995) } else { unset label 99 }
         plot st(k) using "P0":"alpha_beta":"P0_lo":"P0_hi":"ab_lo":"ab_hi":(val(m)) with boxxy fc palette, \
              ln(k) using (isline("IN") ? $2 : NaN):3 with lines lc rgb "white" lw 1.2 dt 3, \
              ln(k) using (isline("SP") ? $2 : NaN):3 with lines lc rgb "white" lw 1.2 dt 2, \
@@ -70,6 +73,24 @@ unset title
 unset lmargin; unset rmargin; unset bmargin; unset tmargin
 set format y "%g"
 
+if (preview) {
+    # how many points of each grid are made (stats obeys the ranges: reset them)
+    set xrange [*:*]; set yrange [*:*]
+    stats st(1) using (strcol("state_name") eq "none" ? 0 : 1) nooutput
+    n1 = int(STATS_sum); N1 = int(STATS_records)
+    stats st(2) using (strcol("state_name") eq "none" ? 0 : 1) nooutput
+    n2 = int(STATS_sum); N2 = int(STATS_records)
+    set origin 0.0, 0.0
+    set size 1.0, 0.36
+    unset border; unset xtics; unset ytics; unset xlabel; unset ylabel; unset key
+    set xrange [0:1]; set yrange [0:1]
+    set label 97 sprintf("Preview of a partial sweep: the grid points made so far, %d at dt = 0.02 and %d at dt = 0.01", n1, n2) at graph 0.5, 0.75 center font ",7"
+    set label 96 "(a hole in the map: a point not made yet; make print-fig6-cost lists the stages)" at graph 0.5, 0.62 center font ",7"
+    set label 98 "Panels (f) and (g) are drawn when the sweep is complete (make fig6)." at graph 0.5, 0.5 center font ",7"
+    plot 2 notitle
+    unset multiplot
+    exit
+}
 # ---------------------------------------------------------------- (f)
 set origin 0.0, 0.0
 set size 0.31, 0.36

@@ -214,14 +214,34 @@ f6_cut_P0 = $(if $(filter 0.01,$(1)),$(F6C_CUT_P0),$(F6_CUT_P0))
 f6_f_AB = $(if $(filter 0.01,$(1)),$(F6C_F_AB),$(F6_F_AB))
 f6_s5_P0 = $(if $(filter 0.01,$(1)),$(F6C_S5_P0),$(F6_S5_P0))
 
-define f6_dt_rules
-# the grid, the cut, the P0 = 2 line at dt = $(1)
-$(F6_D)/grid$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/grid$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
+# the grid and what vmphase finds on it at dt = $(1), in directory $(2); $(3)
+# gives the prerequisites (vm_data_deps for the committed data, f6_plain_deps
+# for the preview of a partial sweep), $(4) options of fig6_select.awk
+define f6_map_rules
+$(2)/grid$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/grid$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6 grid at dt = $(1): one row per (P0; ab); N = $(F6_N); window [$(F6_FROM); $(F6_TEND)],recipes/fig6.mk) \
 	  && echo '# source: $(F6_SWEEP); t2_count: T2 extrusions in the window; Cv: <C_v> over R in [2; 4], 0 when v < 5e-4' \
-	  && awk -v dt=$(1) -v P0list='$(call f6_grid_P0,$(1))' -v ablist='$(call f6_grid_AB,$(1))' -f recipes/fig6_select.awk $(F6_SWEEP); } > $$@.tmp
+	  && awk -v dt=$(1) -v P0list='$(call f6_grid_P0,$(1))' -v ablist='$(call f6_grid_AB,$(1))' $(4) -f recipes/fig6_select.awk $(F6_SWEEP); } > $$@.tmp
 	mv $$@.tmp $$@
+$(2)/states$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/states$(call f6_L,$(1)).tsv,$(2)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6 states at dt = $(1) (bin/vmphase states),recipes/fig6.mk) \
+	  && $$(VMPHASE) states $(2)/grid$(call f6_L,$(1)).tsv ref=$(2)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+$(2)/lines$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/lines$(call f6_L,$(1)).tsv,$(2)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6 boundaries at dt = $(1) (bin/vmphase lines: IN SP L G),recipes/fig6.mk) \
+	  && $$(VMPHASE) lines $(2)/grid$(call f6_L,$(1)).tsv ref=$(2)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+$(2)/triple$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/triple$(call f6_L,$(1)).tsv,$(2)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6 triple points at dt = $(1) (bin/vmphase triple),recipes/fig6.mk) \
+	  && $$(VMPHASE) triple $(2)/grid$(call f6_L,$(1)).tsv ref=$(2)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+endef
+define f6_dt_rules
+# the cut and the P0 = 2 line at dt = $(1)
 $(F6_D)/cut$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(g) at dt = $(1): the cut at ab = $(F6_CUT_AB) against P0; N = $(F6_N),recipes/fig6.mk) \
@@ -233,31 +253,16 @@ $(F6_D)/lineP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lineP02$(call
 	  && awk -v dt=$(1) -v P0list='$(F6_F_P0)' -v ablist='$(call f6_f_AB,$(1))' -f recipes/fig6_select.awk $(F6_SWEEP) \
 	     | $$(VMPHASE) states - ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
 	mv $$@.tmp $$@
-# states, lines and triple points (dev_ref from the dt = 0.02 grid)
-$(F6_D)/states$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/states$(call f6_L,$(1)).tsv,$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
-	@mkdir -p $$(@D)
-	{ $$(call vm_provenance,Fig. 6 states at dt = $(1) (bin/vmphase states),recipes/fig6.mk) \
-	  && $$(VMPHASE) states $(F6_D)/grid$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
-	mv $$@.tmp $$@
+# the cut's states and lines (dev_ref from the grid of the same dt)
 $(F6_D)/cut_states$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut_states$(call f6_L,$(1)).tsv,$(F6_D)/cut$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(g) states at dt = $(1) (bin/vmphase states),recipes/fig6.mk) \
 	  && $$(VMPHASE) states $(F6_D)/cut$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
 	mv $$@.tmp $$@
-$(F6_D)/lines$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lines$(call f6_L,$(1)).tsv,$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
-	@mkdir -p $$(@D)
-	{ $$(call vm_provenance,Fig. 6 boundaries at dt = $(1) (bin/vmphase lines: IN SP L G),recipes/fig6.mk) \
-	  && $$(VMPHASE) lines $(F6_D)/grid$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
-	mv $$@.tmp $$@
 $(F6_D)/cut_lines$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut_lines$(call f6_L,$(1)).tsv,$(F6_D)/cut$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(g) P0^L and P0^G on the cut at dt = $(1) (bin/vmphase lines),recipes/fig6.mk) \
 	  && $$(VMPHASE) lines $(F6_D)/cut$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
-	mv $$@.tmp $$@
-$(F6_D)/triple$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/triple$(call f6_L,$(1)).tsv,$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
-	@mkdir -p $$(@D)
-	{ $$(call vm_provenance,Fig. 6 triple points at dt = $(1) (bin/vmphase triple),recipes/fig6.mk) \
-	  && $$(VMPHASE) triple $(F6_D)/grid$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
 	mv $$@.tmp $$@
 # C_v(R) and l_v at P0 = 2 (panel f), C_v(R) at ab = 2 (S5 c)
 $(F6_D)/cvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_corr,$(F6_F_P0),$(ab),$(1),corr)) recipes/fig6_cv.sh)
@@ -287,7 +292,22 @@ $(FS5_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(FS5_D)/cvab2$(call f
 	  && sh recipes/fig6_cv.sh curves P0 $(foreach p,$(call f6_s5_P0,$(1)),$(p)=$(call f6_corr,$(p),$(F6_S5_AB),$(1),corr)); } > $$@.tmp
 	mv $$@.tmp $$@
 endef
+f6_plain_deps = $(2)
+$(foreach dt,$(F6_DTS),$(eval $(call f6_map_rules,$(dt),$(F6_D),vm_data_deps)))
 $(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt))))
+
+# ---- the preview of a partial sweep (make fig6-preview): the maps (a-e) at
+# both steps from the runs made so far (the points not made are blank, the
+# lines are vmphase's on the points made), in DATA_DIR/fig6/preview/, and
+# FIG_DIR/fig6_preview; panels (f) and (g) wait for the sweep's stage 3.
+# Its inputs are committed (sweep.tsv), so it is remade whenever they change.
+F6P_D := $(F6_D)/preview
+$(foreach dt,$(F6_DTS),$(eval $(call f6_map_rules,$(dt),$(F6P_D),f6_plain_deps,-v made_only=1)))
+F6P_DATA := $(foreach k,grid states lines triple,$(foreach dt,$(F6_DTS),$(F6P_D)/$(k)$(call f6_L,$(dt)).tsv))
+.PHONY: fig6-preview
+fig6-preview: $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png
+$(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(FIG_DIR)/fig6_preview.%: $(F6P_DATA) recipes/fig6.gp recipes/style.gp
+	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1)
 
 f6_files = $(foreach dt,$(F6_DTS),$(F6_D)/$(1)$(call f6_L,$(dt)).tsv)
 F6_REP_STATES := $(foreach r,$(F6_REP),$(word 1,$(subst :, ,$(r))))

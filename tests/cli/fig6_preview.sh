@@ -1,0 +1,41 @@
+#!/bin/bash
+# The Fig. 6 sweep taken in part, at SCALE=quick (recipes/fig6.mk): four of
+# its runs (P0 = -0.5, 1.5 x ab = 0, 0.5 at dt = 0.02, a few seconds):
+#   - their kept rows, and nothing else simulated;
+#   - make fig6-partial: the sweep's TSV with those four rows made and
+#     run_ok = -1 for every other point, marked partial;
+#   - make fig6-preview: the preview grid holds exactly the points made (the
+#     dt = 0.01 grid, with none made, all of its points and no state), and
+#     the figure is drawn;
+#   - the committed rows alone remake the same partial TSV after the runs
+#     are deleted (a new session on another machine).
+# Prints "PASS: name" / "FAIL: name" lines.  Environment: BIN, SAN.
+set -u
+cd "$(dirname "$0")/../.."
+T=$(mktemp -d "${TMPDIR:-/tmp}/vmf6p.XXXXXX")
+trap '[ -n "${KEEP_T:-}" ] || rm -rf "$T"' EXIT
+unset MAKEFLAGS MFLAGS MAKELEVEL MAKEOVERRIDES
+pass() { echo "PASS: fig6_preview.sh:$1"; }
+fail() { echo "FAIL: fig6_preview.sh:$1${2:+: $2}"; }
+check() { local name=$1; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
+mk() { make --no-print-directory -s SAN="${SAN:-}" SCALE=quick DATA_DIR="$T/data" RUN_DIR="$T/runs" FIG_DIR="$T/fig" "$@"; }
+D=$T/data/fig6
+rows=
+for p in -0.5 1.5; do for ab in 0 0.5; do rows="$rows $D/runs/P0${p}_ab${ab}_dt0.02.row"; done; done
+if mk -j2 $rows >"$T/log" 2>&1; then pass rows; else fail rows "$(tail -5 "$T/log")"; exit 0; fi
+check only_four_runs test "$(ls "$T/runs/fig6"/*.h5 | wc -l)" = 4
+mk fig6-partial >"$T/log" 2>&1 || fail partial "$(tail -3 "$T/log")"
+ok() { awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($i == "run_ok") c = i; h = 1; next } { print $c }' "$1" | sort | uniq -c | awk '{ printf "%s:%s ", $2, $1 }'; }
+check partial_rows test "$(ok "$D/sweep.tsv")" = "-1:48 1:4 " -a "$(grep -c '^# partial:' "$D/sweep.tsv")" = 1
+mk fig6-preview >"$T/log" 2>&1 || fail preview "$(grep -v warning "$T/log" | tail -3)"
+pts() { awk -F'\t' '/^#/ { next } !h { h = 1; next } { printf "%s/%s ", $1, $2 }' "$1"; }
+check preview_grid_made_points test "$(pts "$D/preview/grid.tsv")" = "-0.5/0 1.5/0 -0.5/0.5 1.5/0.5 "
+check preview_dt001_no_states test "$(grep -v '^#' "$D/preview/states_dt0.01.tsv" | tail -n +2 | wc -l)" = 16 -a \
+    -z "$(awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($i == "state_name") c = i; h = 1; next } $c != "none"' "$D/preview/states_dt0.01.tsv")"
+check preview_figure test -s "$T/fig/fig6_preview.png" -a -s "$T/fig/fig6_preview.pdf"
+cp "$D/sweep.tsv" "$T/partial.before"
+rm -rf "$T/runs" "$D/sweep.tsv"
+mk fig6-partial >"$T/log" 2>&1 || fail partial_again "$(tail -3 "$T/log")"
+check rows_stand_for_runs test ! -d "$T/runs/fig6" -a -n "$(grep -v '^#' "$D/sweep.tsv")"
+check same_partial diff <(grep -v '^#' "$T/partial.before") <(grep -v '^#' "$D/sweep.tsv")
+exit 0
