@@ -131,7 +131,8 @@ paper/report.md: $$(PAPER_SECTIONS) $$(PAPER_VALUES) recipes/fill.awk \
 # `make update-reference [FIGS="fig2 fig3"]`: recompute the SCALE=quick data
 # of every figure (or of FIGS), from fresh runs as the gate does (or from
 # REF_RUN_DIR=data/runs/quick, cached), and make it the new reference of the
-# regression gate, data/reference/quick/figN/.  Review `git diff data/reference`
+# regression gate, data/reference/quick/figN/ (its TSVs only: the gate compares
+# those; a sweep's kept rows, DATA_DIR/figN/runs/, are not references).  Review `git diff data/reference`
 # before committing it.
 FIGS ?= $(FIGURES)
 REF_RUN_DIR ?=
@@ -141,6 +142,7 @@ update-reference:
 	for f in $(FIGS); do \
 	  echo "update-reference: $$f (SCALE=quick, runs in $$runs)"; \
 	  $(MAKE) --no-print-directory $$f-data SCALE=quick DATA_DIR=$$tmp RUN_DIR=$$runs; \
+	  rm -rf $$tmp/$$f/*/; \
 	  mkdir -p $(REF_DIR); rm -rf $(REF_DIR)/$$f; mv $$tmp/$$f $(REF_DIR)/$$f; \
 	done; rm -rf $$tmp
 

@@ -308,6 +308,22 @@ F6P_DATA := $(foreach k,grid states lines triple,$(foreach dt,$(F6_DTS),$(F6P_D)
 fig6-preview: $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png
 $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(FIG_DIR)/fig6_preview.%: $(F6P_DATA) recipes/fig6.gp recipes/style.gp
 	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1)
+# the report's numbers of the preview: keys fig6preview_dt0.02_... (fig6_values.awk)
+$(F6P_D)/values.tsv: $(F6P_DATA) $(F6_SWEEP) recipes/fig6_values.awk
+	{ $(call vm_provenance,Fig. 6 preview: numbers of the partial sweep for the report (recipes/fig6_values.awk; states lines triple only),recipes/fig6.mk) \
+	  && { awk -F'\t' -v OFS='\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$i == "run_ok") c = i; h = 1; next } \
+	         { n++ } $$c == 1 { ok++ } $$c == 0 { bad++ } \
+	         END { print "fig6preview_runs_total", n; print "fig6preview_runs_ok", ok + 0; print "fig6preview_runs_failed", bad + 0 }' $(F6_SWEEP); \
+	  for dt in $(F6_DTS); do L=$$([ $$dt = 0.01 ] && echo _dt0.01); \
+	    awk -v dt=$$dt -v P0G=3.81 -v tag=preview -f recipes/fig6_values.awk \
+	      part=states $(F6P_D)/states$$L.tsv part=lines $(F6P_D)/lines$$L.tsv part=triple $(F6P_D)/triple$$L.tsv \
+	      | grep -v '_\(cut\|lv\)_'; \
+	  done; } | LC_ALL=C sort; } > $@.tmp
+	mv $@.tmp $@
+ifeq ($(SCALE),paper)
+  PAPER_VALUES += $(F6P_D)/values.tsv
+  paper/report.md: $(FIG_DIR)/fig6_preview.png
+endif
 
 f6_files = $(foreach dt,$(F6_DTS),$(F6_D)/$(1)$(call f6_L,$(dt)).tsv)
 F6_REP_STATES := $(foreach r,$(F6_REP),$(word 1,$(subst :, ,$(r))))
