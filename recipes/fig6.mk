@@ -369,7 +369,10 @@ f6_stage = $(foreach st,$(call f6_stage_stems,$(1)),$(fig6_KEEP_DIR)/$(st).row \
     $(foreach s,$(F6_REP_STATES),$(if $(filter P0$(call f6_rep_P0,$(s))_ab$(call f6_rep_ab,$(s))_dt0.02,$(st)),$(F1_D)/snap_$(s).tsv $(F1_D)/field_$(s).tsv)))
 .PHONY: fig6-runs-1 fig6-runs-2 fig6-runs-3 fig6-runs-4 print-fig6-cost
 fig6-runs-1: $(call f6_stage,$(F6_STAGE1))
-fig6-runs-2: $(call f6_stage,$(F6_STAGE2))
+# stage 2 runs the active rows first, where the step matters (the grid
+# order of the TSV stays that of F6_STAGE2)
+F6C_AB_RUN_ORDER := $(filter $(F6C_AB),2 1.5 2.5 1.25 1.75 3 1 0.5) $(filter-out 2 1.5 2.5 1.25 1.75 3 1 0.5,$(F6C_AB))
+fig6-runs-2: $(call f6_stage,$(call f6_pts,$(F6C_P0),$(F6C_AB_RUN_ORDER),0.01))
 fig6-runs-3: $(call f6_stage,$(F6_STAGE3))
 fig6-runs-4: $(call f6_stage,$(F6_STAGE4))
 # fig6-partial (recipes/sweep.mk) also makes the per-run files of the runs
