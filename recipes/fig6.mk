@@ -175,6 +175,9 @@ fig6_DIR := $(RUN_DIR)/fig6
 fig6_KEEP_DIR := $(F6_D)/runs
 fig6_TSV := $(F6_D)/sweep.tsv
 $(call vm_sweep,fig6)
+# the per-run files of a stale kept row are stale too (they are read by
+# rules whose prerequisites are fixed as make reads them, below)
+VM_STALE_DATA += $(foreach s,$(fig6_STALE),$(fig6_KEEP_DIR)/$(s).corr.tsv $(fig6_KEEP_DIR)/$(s).corrsum.tsv)
 
 # the run at P0, ab, dt (or RUN.failed)
 f6_run = $(RUN_DIR)/fig6/P0$(1)_ab$(2)_dt$(3).h5
@@ -215,13 +218,14 @@ f6_f_AB = $(if $(filter 0.01,$(1)),$(F6C_F_AB),$(F6_F_AB))
 f6_s5_P0 = $(if $(filter 0.01,$(1)),$(F6C_S5_P0),$(F6_S5_P0))
 
 # the grid and what vmphase finds on it at dt = $(1), in directory $(2); $(3)
-# gives the prerequisites (vm_data_deps for the committed data, f6_plain_deps
+# gives the prerequisites (vm_data_deps for the committed data, f6p_deps
 # for the preview of a partial sweep), $(4) options of fig6_select.awk
 define f6_map_rules
 $(2)/grid$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/grid$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6 grid at dt = $(1): one row per (P0; ab); N = $(F6_N); window [$(F6_FROM); $(F6_TEND)],recipes/fig6.mk) \
 	  && echo '# source: $(F6_SWEEP); t2_count: T2 extrusions in the window; Cv: <C_v> over R in [2; 4], 0 when v < 5e-4' \
+	  && echo "# sweep data cksum: $$$$(grep -v '^#' $(F6_SWEEP) | cksum | cut -d' ' -f1)" \
 	  && awk -v dt=$(1) -v P0list='$(call f6_grid_P0,$(1))' -v ablist='$(call f6_grid_AB,$(1))' $(4) -f recipes/fig6_select.awk $(F6_SWEEP); } > $$@.tmp
 	mv $$@.tmp $$@
 $(2)/states$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/states$(call f6_L,$(1)).tsv,$(2)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
@@ -292,7 +296,6 @@ $(FS5_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(FS5_D)/cvab2$(call f
 	  && sh recipes/fig6_cv.sh curves P0 $(foreach p,$(call f6_s5_P0,$(1)),$(p)=$(call f6_corr,$(p),$(F6_S5_AB),$(1),corr)); } > $$@.tmp
 	mv $$@.tmp $$@
 endef
-f6_plain_deps = $(2)
 $(foreach dt,$(F6_DTS),$(eval $(call f6_map_rules,$(dt),$(F6_D),vm_data_deps)))
 $(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt))))
 
@@ -300,16 +303,24 @@ $(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt))))
 # both steps from the runs made so far (the points not made are blank, the
 # lines are vmphase's on the points made), in DATA_DIR/fig6/preview/, and
 # FIG_DIR/fig6_preview; panels (f) and (g) wait for the sweep's stage 3.
-# Its inputs are committed (sweep.tsv), so it is remade whenever they change.
 F6P_D := $(F6_D)/preview
-$(foreach dt,$(F6_DTS),$(eval $(call f6_map_rules,$(dt),$(F6P_D),f6_plain_deps,-v made_only=1)))
+# Committed like the rest, but remade when the sweep's rows change: each
+# preview grid records the checksum of the sweep's data lines, and a
+# preview file's prerequisites count when it is missing, under FORCE=1, or
+# when that checksum differs from the sweep's (so a fresh clone's make paper
+# rewrites nothing)
+f6p_cksum = $(firstword $(shell grep -v '^\#' $(1) 2>/dev/null | cksum))
+F6P_STALE := $(if $(wildcard $(F6_SWEEP)),$(filter-out $(call f6p_cksum,$(F6_SWEEP)),$(or $(firstword $(shell \
+    sed -n 's/^\# sweep data cksum: //p' $(F6P_D)/grid.tsv 2>/dev/null)),none)))
+f6p_deps = $(if $(or $(F6P_STALE),$(filter 1,$(FORCE))),vm-force $(2),$(if $(wildcard $(1)),,$(2)))
+$(foreach dt,$(F6_DTS),$(eval $(call f6_map_rules,$(dt),$(F6P_D),f6p_deps,-v made_only=1)))
 F6P_DATA := $(foreach k,grid states lines triple,$(foreach dt,$(F6_DTS),$(F6P_D)/$(k)$(call f6_L,$(dt)).tsv))
 .PHONY: fig6-preview
 fig6-preview: $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png
 $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(FIG_DIR)/fig6_preview.%: $(F6P_DATA) recipes/fig6.gp recipes/style.gp
 	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1)
 # the report's numbers of the preview: keys fig6preview_dt0.02_... (fig6_values.awk)
-$(F6P_D)/values.tsv: $(F6P_DATA) $(F6_SWEEP) recipes/fig6_values.awk
+$(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) $(F6_SWEEP) recipes/fig6_values.awk)
 	{ $(call vm_provenance,Fig. 6 preview: numbers of the partial sweep for the report (recipes/fig6_values.awk; states lines triple only),recipes/fig6.mk) \
 	  && { awk -F'\t' -v OFS='\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$i == "run_ok") c = i; h = 1; next } \
 	         { n++ } $$c == 1 { ok++ } $$c == 0 { bad++ } \
@@ -375,6 +386,8 @@ F6C_AB_RUN_ORDER := $(filter $(F6C_AB),2 1.5 2.5 1.25 1.75 3 1 0.5) $(filter-out
 fig6-runs-2: $(call f6_stage,$(call f6_pts,$(F6C_P0),$(F6C_AB_RUN_ORDER),0.01))
 fig6-runs-3: $(call f6_stage,$(F6_STAGE3))
 fig6-runs-4: $(call f6_stage,$(F6_STAGE4))
+# all of them (fig6-runs of recipes/sweep.mk makes the rows)
+fig6-runs: $(F6_CORR) $(F6_SNAPS) $(F6_FIELDS)
 # fig6-partial (recipes/sweep.mk) also makes the per-run files of the runs
 # made so far on this machine
 fig6-partial: $(foreach st,$(F6_CORR_STEMS),$(if $(wildcard $(RUN_DIR)/fig6/$(st).h5 $(RUN_DIR)/fig6/$(st).h5.failed),$(filter \

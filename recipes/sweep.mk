@@ -139,11 +139,12 @@ vm_sw_made = $(if $(and $(wildcard $(1).failed),$(filter-out 1,$(FORCE))),$(1).f
 vm_sw_row = $(if $($(1)_KEEP_DIR),$($(1)_KEEP_DIR)/$(firstword $(vm_sw_f)).row,$(call vm_sw_run,$(1),$(2)).row)
 # the '# sweep run:' record of a kept row (recipes/sweep_kept.awk builds the same string)
 vm_sw_record_tail = ; $(call vm_sweep_command,$(1)) $(strip $($(1)_SUMMARY)) ; $(strip $($(1)_COLUMNS))
-# $(call vm_sw_row_deps,NAME,LINE,DEPS): what a row needs: DEPS, and for a kept
-# row only when it is missing, stale or FORCE=1 (see "Kept rows")
+# $(call vm_sw_row_deps,NAME,LINE,DEPS): what a row needs: DEPS, for a kept
+# row only when it is missing, stale or FORCE=1 (see "Kept rows"); a stale row is remade even when its run is not (a changed column
+# list), and it and its run join VM_STALE_DATA
 vm_sw_row_deps = $(if $($(1)_KEEP_DIR),$(if $(filter 1,$(FORCE)),vm-force $(3),$(if \
     $(wildcard $(call vm_sw_row,$(1),$(2))),$(if $(filter $(firstword $(vm_sw_f)),$($(1)_STALE)),$(eval \
-    VM_STALE_DATA += $(call vm_sw_run,$(1),$(2)))$(3)),$(3))),$(3))
+    VM_STALE_DATA += $(call vm_sw_run,$(1),$(2)) $(call vm_sw_row,$(1),$(2)))vm-force $(3)),$(3))),$(3))
 
 # $(call vm_sweep_simulate,NAME,RUN): the recipe of one run
 vm_sweep_simulate = @mkdir -p $(dir $(2)); \
@@ -223,7 +224,8 @@ $(1)-partial: $(foreach l,$($(1)_LINES),$(if $(wildcard $(call vm_sw_run,$(1),$(
 	for l in $(foreach l,$($(1)_LINES),$(word 1,$(subst |, ,$(l)))@$(word 2,$(subst |, ,$(l)))@$(word 3,$(subst |, ,$(l)))); do \
 	  stem=$$$${l%%@*}; rest=$$$${l#*@}; c=$$$${rest%%@*}; v=$$$${rest#*@}; \
 	  r=$(if $($(1)_KEEP_DIR),$($(1)_KEEP_DIR)/$$$$stem.row,$($(1)_DIR)/$$$$stem.h5.row); \
-	  if [ ! -f $$$$r ]; then r=$$$$t/$$$$stem.h5.row; \
+	  case " $(call vm_sw_partial_skip,$(1)) " in *" $$$$stem "*) r=;; esac; \
+	  if [ ! -f "$$$$r" ]; then r=$$$$t/$$$$stem.h5.row; \
 	    { echo '# failed: not made yet'; echo "$$$$c:run_ok" | tr ':' '\t'; echo "$$$$v:-1" | tr ':' '\t'; } > $$$$r; fi; \
 	  rows="$$$$rows $$$$r"; done; \
 	{ $$(call vm_provenance,$$($(1)_TITLE),recipes/sweep.mk (sweep $(1); partial: make $(1)-partial)); \
@@ -235,6 +237,10 @@ $(1)-partial: $(foreach l,$($(1)_LINES),$(if $(wildcard $(call vm_sw_run,$(1),$(
 	  awk -v columns='$(strip $($(1)_COLUMNS))' -f recipes/sweep_cat.awk $$$$rows; } > $($(1)_TSV).tmp; \
 	rm -rf $$$$t; mv $($(1)_TSV).tmp $($(1)_TSV); echo '$(1): partial sweep -> $($(1)_TSV)'
 endef
+
+# the stale kept rows whose runs are not on this machine: not made, for -partial
+vm_sw_partial_skip = $(foreach l,$($(1)_LINES),$(if $(filter $(word 1,$(subst |, ,$(l))),$($(1)_STALE)),$(if $(wildcard \
+    $(call vm_sw_run,$(1),$(l)) $(call vm_sw_run,$(1),$(l)).failed),,$(word 1,$(subst |, ,$(l))))))
 
 # a committed TSV made from another declaration (its spec line differs)
 vm_sweep_stale = $(if $(wildcard $($(1)_TSV)),$(filter-out $($(1)_SPEC) x,$(or $(shell sed -n 's/^\# sweep spec: \([0-9]*\).*/\1/p' $($(1)_TSV) | head -1),x)))
@@ -250,8 +256,8 @@ $(1)_RUNS :=
 $(1)_MADE :=
 $(1)_ROWS :=
 $(1)_LINES := $(shell $(call vm_sweep_expand_cmd,$(1)) || echo VM_SWEEP_ERROR)
-$(1)_STALE := $(if $(wildcard $($(1)_KEEP_DIR)/*.row),$(shell $(call vm_sweep_expand_cmd,$(1)) | \
-    awk -v dir='$($(1)_KEEP_DIR)' -v tail='$(call vm_sw_record_tail,$(1))' -f recipes/sweep_kept.awk))
+$(1)_STALE := $(if $($(1)_KEEP_DIR),$(if $(wildcard $($(1)_KEEP_DIR)/*.row),$(shell $(call vm_sweep_expand_cmd,$(1)) | \
+    awk -v dir='$($(1)_KEEP_DIR)' -v tail='$(call vm_sw_record_tail,$(1))' -f recipes/sweep_kept.awk)))
 endef
 vm_sweep_expand_cmd = awk -v sweep='$(1)' -v axes='$(strip $($(1)_AXES))' -v grid='$(strip $($(1)_GRID))' \
     -v fixed='$(strip $($(1)_FIXED))' -v namekeys='$(strip $($(1)_NAME))' -f recipes/sweep_expand.awk \

@@ -7,6 +7,7 @@
 #   - make fig6-preview: the preview grid holds exactly the points made (the
 #     dt = 0.01 grid, with none made, all of its points and no state), and
 #     the figure is drawn;
+#   - the preview is not remade until the sweep's rows change, then it is;
 #   - the committed rows alone remake the same partial TSV after the runs
 #     are deleted (a new session on another machine).
 # Prints "PASS: name" / "FAIL: name" lines.  Environment: BIN, SAN.
@@ -33,6 +34,9 @@ check preview_grid_made_points test "$(pts "$D/preview/grid.tsv")" = "-0.5/0 1.5
 check preview_dt001_no_states test "$(grep -v '^#' "$D/preview/states_dt0.01.tsv" | tail -n +2 | wc -l)" = 16 -a \
     -z "$(awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($i == "state_name") c = i; h = 1; next } $c != "none"' "$D/preview/states_dt0.01.tsv")"
 check preview_figure test -s "$T/fig/fig6_preview.png" -a -s "$T/fig/fig6_preview.pdf"
+check preview_idle test -z "$(mk -n fig6-preview 2>&1)"
+mk $D/runs/P03_ab0_dt0.02.row fig6-partial >"$T/log" 2>&1 && mk fig6-preview >"$T/log" 2>&1 || fail preview_follows "$(tail -3 "$T/log")"
+check preview_follows_sweep test "$(pts "$D/preview/grid.tsv")" = "-0.5/0 1.5/0 3/0 -0.5/0.5 1.5/0.5 3/0.5 "
 cp "$D/sweep.tsv" "$T/partial.before"
 rm -rf "$T/runs" "$D/sweep.tsv"
 mk fig6-partial >"$T/log" 2>&1 || fail partial_again "$(tail -3 "$T/log")"

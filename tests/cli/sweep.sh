@@ -147,6 +147,17 @@ check kept_failure_row test "$(col run_ok "$KT")" = "1 1 0 1 " -a "$(grep -c '^#
 rm -rf "$K/runs"; mark
 mkk -j2 swt-runs swt-data SWT_T2=4 SWT_NAN=30 >"$T/log" 2>&1
 check kept_failure_not_retried test ! -d "$KR" -a "$(col run_ok "$KT")" = "1 1 0 1 "
+hdr() { grep -v '^#' "$KT" | head -1 | cut -f7-; }
+mark
+mkk -j2 swt-data SWT_T2=4 SWT_NAN=30 SWT_COLUMNS='q v' >"$T/log" 2>&1
+check kept_columns_change_remakes test "$(hdr)" = "$(printf 'q\tv')" -a "$(grep -c '; q v$' "$KD"/*.row | grep -c ':1$')" = 4
+mark
+mkk -j2 swt-data SWT_T2=4 SWT_NAN=30 >"$T/log" 2>&1
+check kept_columns_from_runs_here test -z "$(kchanged)" -a "$(hdr)" = "$(printf 'q\tv\tk_T1')" -a \
+    "$(col run_ok "$KT")" = "1 1 0 1 "
+rm -rf "$K/runs"
+mkk -j2 swt-partial SWT_T2=5 SWT_NAN=30 >"$T/log" 2>&1
+check kept_partial_stale_not_made test ! -d "$KR" -a "$(col run_ok "$KT")" = "1 -1 0 -1 "
 
 # ---- the three ways of declaring a grid give the same runs; bad ones fail
 X=recipes/sweep_expand.awk
