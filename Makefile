@@ -132,6 +132,8 @@ help:
 	  'make fig6-runs-1, fig6-runs-2   the phase-diagram runs in stages: 1 coarse grid at dt = 0.02, 2 the dt = 0.01 grid,' \
 	  'make fig6-runs-3, fig6-runs-4   3 the cuts and lines, 4 the rest of the dt = 0.02 grid (fig6-runs: all, in this order)' \
 	  'make print-fig6-cost    the number of phase-diagram runs and their core-hours' \
+	  'make fig6-preview       the maps of Fig. 6 from the runs made so far (a partial sweep; simulates nothing)' \
+	  'make figS6              Fig. S6, the sketches of the texture with periodic and free boundaries; figS6-data its TSVs' \
 	  'make figures            every implemented figure' \
 	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
 	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \

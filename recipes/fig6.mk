@@ -365,11 +365,11 @@ F6_CORR_STEMS := $(sort $(foreach dt,$(F6_DTS),$(foreach ab,$(call f6_f_AB,$(dt)
 F6_CORR := $(foreach k,corr corrsum,$(F6_CORR_STEMS:%=$(fig6_KEEP_DIR)/%.$(k).tsv))
 $(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(RUN_DIR)/fig6/$$(basename $$*).h5) $(VMANALYZE))
 	@mkdir -p $(@D)
-	@r=$(RUN_DIR)/fig6/$(basename $*).h5; \
-	if [ ! -f $$r ] && [ -f $$r.failed ]; then printf '# failed: %s\n' "$$(tr '\n' ' ' < $$r.failed)" > $@.tmp; \
-	else echo "$(VMANALYZE) corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@"; \
-	  $(VMANALYZE) corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@.tmp; fi
-	@mv $@.tmp $@
+	@r=$(RUN_DIR)/fig6/$(basename $*).h5; o=$@.$$$$.tmp; \
+	if [ ! -f $$r ] && [ -f $$r.failed ]; then printf '# failed: %s\n' "$$(tr '\n' ' ' < $$r.failed)" > $$o; \
+	else echo "vmanalyze corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@"; \
+	  $(VMANALYZE) corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $$o; fi; \
+	mv $$o $@
 
 # The stages of fig6-runs: each makes its runs' kept rows, and the per-run
 # files of those runs that the figures need (velocity correlations, Fig.

@@ -168,7 +168,7 @@ vm_sweep_analyse = @set -e; \
         printf '\# failed: %s\n' "$$(tr '\n' ' ' < $(2).failed)"; \
         printf '%s\t' $$c; echo run_ok; printf '%s\t' $$v; echo 0; \
     else \
-      $(VMANALYZE) $(call vm_sweep_command,$(1)) $(2) $(strip $($(1)_SUMMARY)) > $$o.tmp.s; \
+      $(VMANALYZE) $(call vm_sweep_command,$(1)) $(2) $(strip $($(1)_SUMMARY)) > $$o.$$$$.s.tmp; \
       awk -v c="$$c" -v v="$$v" -v keep='$(if $($(1)_KEEP_DIR),$(strip $($(1)_COLUMNS)))' \
           'BEGIN { gsub(/ /, "\t", c); gsub(/ /, "\t", v); nk = split(keep, k, " ") } \
           /^\#/ { print; next } \
@@ -176,9 +176,9 @@ vm_sweep_analyse = @set -e; \
                  for (i = 1; i <= NF; i++) if ($$i == k[j]) ix[j] = i; \
                  if (!ix[j]) { print "sweep: $(2): no summary column " k[j] > "/dev/stderr"; exit 1 } } } } \
           { s = ""; for (j = 1; j <= n; j++) s = s "\t" $$ix[j]; \
-            if (!h) { print c "\trun_ok" s; h = 1 } else print v "\t1" s }' $$o.tmp.s; \
-      rm -f $$o.tmp.s; \
-    fi; } > $$o.tmp; mv $$o.tmp $$o
+            if (!h) { print c "\trun_ok" s; h = 1 } else print v "\t1" s }' $$o.$$$$.s.tmp; \
+      rm -f $$o.$$$$.s.tmp; \
+    fi; } > $$o.$$$$.tmp; mv $$o.$$$$.tmp $$o
 
 # the rules of one run ($1 NAME, $2 its expanded line)
 define vm_sweep_run_rules
@@ -210,7 +210,7 @@ $($(1)_TSV): $(if $(call vm_sweep_stale,$(1)),$(eval VM_STALE_DATA += $($(1)_TSV
 	   echo '# sweep spec: $($(1)_SPEC) (cksum of the expanded grid, fixed, summary keys and columns; recipes/sweep.mk)'; \
 	   echo '# run parameters (fixed keys of every run; the grid columns vary): $(strip $($(1)_FIXED))'; \
 	   echo '# runs, in grid order: $($(1)_DIR)/<name>.h5 (vmsim arguments in <name>.h5.args)'; \
-	   echo '# analysis: $(VMANALYZE) $(call vm_sweep_command,$(1)) RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze $(call vm_sweep_command,$(1)) --help)'; \
+	   echo '# analysis: vmanalyze $(call vm_sweep_command,$(1)) RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze $(call vm_sweep_command,$(1)) --help)'; \
 	   awk -v columns='$(strip $($(1)_COLUMNS))' -f recipes/sweep_cat.awk $($(1)_ROWS); } > $$@.tmp
 	@mv $$@.tmp $$@
 endef
@@ -233,7 +233,7 @@ $(1)-partial: $(foreach l,$($(1)_LINES),$(if $(wildcard $(call vm_sw_run,$(1),$(
 	  echo '# partial: rows with run_ok = -1 are runs not made yet (make $(1)-runs, then rm this file and remake it)'; \
 	  echo '# run parameters (fixed keys of every run; the grid columns vary): $(strip $($(1)_FIXED))'; \
 	  echo '# runs, in grid order: $($(1)_DIR)/<name>.h5 (vmsim arguments in <name>.h5.args)'; \
-	  echo '# analysis: $$(VMANALYZE) $(call vm_sweep_command,$(1)) RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze $(call vm_sweep_command,$(1)) --help)'; \
+	  echo '# analysis: vmanalyze $(call vm_sweep_command,$(1)) RUN $(strip $($(1)_SUMMARY)) (columns: vmanalyze $(call vm_sweep_command,$(1)) --help)'; \
 	  awk -v columns='$(strip $($(1)_COLUMNS))' -f recipes/sweep_cat.awk $$$$rows; } > $($(1)_TSV).tmp; \
 	rm -rf $$$$t; mv $($(1)_TSV).tmp $($(1)_TSV); echo '$(1): partial sweep -> $($(1)_TSV)'
 endef
