@@ -134,6 +134,8 @@ help:
 	  'make print-fig6-cost    the number of phase-diagram runs and their core-hours' \
 	  'make fig6-preview       the maps of Fig. 6 from the runs made so far (a partial sweep; simulates nothing)' \
 	  'make figS6              Fig. S6, the sketches of the texture with periodic and free boundaries; figS6-data its TSVs' \
+	  'make figS1              Fig. S1, m = +1 and alpha, beta varied apart (recipes/figS1.mk); figS1-data its TSVs' \
+	  'make figS1-runs         its runs (make -j2 -k figS1-runs); make print-figS1-cost: their number' \
 	  'make figures            every implemented figure' \
 	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
 	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \

@@ -65,7 +65,7 @@ PAPER_SECTIONS := paper/src/intro.md
 PAPER_VALUES :=
 # the report's order of sections (recipes register theirs in any order; a
 # section not listed here comes after these)
-PAPER_ORDER := intro fig2 fig3 timestep fig4 figS2 fig5 fig6 figS6
+PAPER_ORDER := intro fig2 fig3 timestep fig4 figS2 fig5 fig6 figS1 figS6
 paper_sections_ordered = $(foreach s,$(PAPER_ORDER),$(filter paper/src/$(s).md,$(PAPER_SECTIONS))) \
     $(filter-out $(foreach s,$(PAPER_ORDER),paper/src/$(s).md),$(PAPER_SECTIONS))
 
