@@ -320,7 +320,7 @@ fig6-preview: $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png
 $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(FIG_DIR)/fig6_preview.%: $(F6P_DATA) recipes/fig6.gp recipes/style.gp
 	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1)
 # the report's numbers of the preview: keys fig6preview_dt0.02_... (fig6_values.awk)
-$(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) $(F6_SWEEP) recipes/fig6_values.awk)
+$(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) $(F6_SWEEP) recipes/fig6_values.awk recipes/fig6_dtcompare.awk)
 	{ $(call vm_provenance,Fig. 6 preview: numbers of the partial sweep for the report (recipes/fig6_values.awk; states lines triple only),recipes/fig6.mk) \
 	  && { awk -F'\t' -v OFS='\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$i == "run_ok") c = i; h = 1; next } \
 	         { n++ } $$c == 1 { ok++ } $$c == 0 { bad++ } \
@@ -329,7 +329,8 @@ $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) $(F6_SWEEP)
 	    awk -v dt=$$dt -v P0G=3.81 -v tag=preview -f recipes/fig6_values.awk \
 	      part=states $(F6P_D)/states$$L.tsv part=lines $(F6P_D)/lines$$L.tsv part=triple $(F6P_D)/triple$$L.tsv \
 	      | grep -v '_\(cut\|lv\)_'; \
-	  done; } | LC_ALL=C sort; } > $@.tmp
+	  done; awk -v tag=preview -f recipes/fig6_dtcompare.awk $(F6P_D)/states.tsv $(F6P_D)/states_dt0.01.tsv; \
+	  } | LC_ALL=C sort; } > $@.tmp
 	mv $@.tmp $@
 ifeq ($(SCALE),paper)
   PAPER_VALUES += $(F6P_D)/values.tsv

@@ -34,6 +34,10 @@ check preview_grid_made_points test "$(pts "$D/preview/grid.tsv")" = "-0.5/0 1.5
 check preview_dt001_no_states test "$(grep -v '^#' "$D/preview/states_dt0.01.tsv" | tail -n +2 | wc -l)" = 16 -a \
     -z "$(awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($i == "state_name") c = i; h = 1; next } $c != "none"' "$D/preview/states_dt0.01.tsv")"
 check preview_figure test -s "$T/fig/fig6_preview.png" -a -s "$T/fig/fig6_preview.pdf"
+mk "$D/preview/values.tsv" >"$T/log" 2>&1 || fail preview_values "$(tail -3 "$T/log")"
+val() { awk -F'\t' -v k="$1" '$1 == k { print $2 }' "$D/preview/values.tsv"; }
+check preview_values test "$(val fig6preview_runs_ok)/$(val fig6preview_runs_total)" = "4/52" -a \
+    "$(val fig6preview_dtcmp_n)" = 0 -a "$(val fig6preview_dtcmp_changes)" = none
 check preview_idle test -z "$(mk -n fig6-preview 2>&1)"
 mk $D/runs/P03_ab0_dt0.02.row fig6-partial >"$T/log" 2>&1 && mk fig6-preview >"$T/log" 2>&1 || fail preview_follows "$(tail -3 "$T/log")"
 check preview_follows_sweep test "$(pts "$D/preview/grid.tsv")" = "-0.5/0 1.5/0 3/0 -0.5/0.5 1.5/0.5 3/0.5 "
@@ -42,4 +46,10 @@ rm -rf "$T/runs" "$D/sweep.tsv"
 mk fig6-partial >"$T/log" 2>&1 || fail partial_again "$(tail -3 "$T/log")"
 check rows_stand_for_runs test ! -d "$T/runs/fig6" -a -n "$(grep -v '^#' "$D/sweep.tsv")"
 check same_partial diff <(grep -v '^#' "$T/partial.before") <(grep -v '^#' "$D/sweep.tsv")
+# fig6_dtcompare.awk on hand-made states: one point the same, one changed,
+# one not made at dt = 0.02
+printf '# x\nP0\talpha_beta\tstate_name\n1\t2\tliquid\n2\t2\tsoft_solid\n3\t2\tnone\n' >"$T/s02"
+printf 'P0\talpha_beta\tstate_name\n1\t2\tliquid\n2\t2\tplastic_solid\n3\t2\tgas\n' >"$T/s01"
+check dtcompare_known test "$(awk -v tag=x -f recipes/fig6_dtcompare.awk "$T/s02" "$T/s01" | tr '\n\t' '; ')" = \
+    "fig6x_dtcmp_n 2;fig6x_dtcmp_same 1;fig6x_dtcmp_changes 2/2:soft_solid>plastic_solid;"
 exit 0
