@@ -15,6 +15,12 @@
 #                steady-state window [2e4, 4e4], <v> with tau = 100 (as Fig. 3).
 #   SCALE=quick: N = 100, t_end = 1000, frames every 20, window [500, 1000],
 #                tau = 20; a 5 x 4 grid and short cuts (below).
+#   Velocities (both <v> and C_v, maps and curves): frame displacements
+#   (velocities=frames), |R_J(t0 + tau) - R_J(t0)| / tau with tau = 100 for
+#   <v> as the paper's Appendix D defines it and Fig. 3 measures it, and the
+#   displacement between frames for C_v: at dt = 0.02 the velocities the runs
+#   save carry a step-to-step flicker that hides the flow (Fig. 4's C_v(1):
+#   0.03-0.22 from them against 0.8-0.9 from displacements).
 #   Summary of each run: vmanalyze summary RUN from= tau= cv=1: q, s, <v>,
 #   <C_v> over R in [2, 4] (0 when <v> < 5e-4, the paper's rule), <T> over
 #   edges, <|dev sigma_el|>, <P>, k_T1, T2 count, with block standard errors.
@@ -61,7 +67,7 @@
 #   lvfitL.tsv          l_v = A (ab - 1)^p over the liquid points (vmphase powerlaw)
 #   DATA_DIR/figS5/cvab2L.tsv   Fig. S5(c): C_v(R) at ab = 2, one block per P0
 #   DATA_DIR/fig1/snap_STATE.tsv, field_STATE.tsv   Fig. 1(c): cells (q_J) and the
-#                       coarse-grained velocity (grid 25 x 25 paper, 10 x 10
+#                       coarse-grained velocity (frame displacements; grid 25 x 25 paper, 10 x 10
 #                       quick) of the last frame at the representative points, dt = 0.02
 #   values.tsv          numbers for the report (recipes/fig6_values.awk)
 #   DATA_DIR/table1/table1.tsv   Table I (recipes/table1.awk), both dt
@@ -165,7 +171,7 @@ fig6_GRID := $(F6_POINTS)
 fig6_NAME := P0 ab dt
 fig6_FIXED := N=$(F6_N) seed=1 init=relaxed_P0 m=-1 $(VM_MODEL) t_end=$(F6_TEND) \
     frame_every=$(F6_FRAME) series_every=$(F6_SERIES)
-fig6_SUMMARY := from=$(F6_FROM) tau=$(F6_TAU) cv=1
+fig6_SUMMARY := from=$(F6_FROM) tau=$(F6_TAU) cv=1 velocities=frames
 fig6_COLUMNS := q q_se s s_se v v_se Cv tension tension_se dev_sigma_el dev_sigma_el_se \
     shape_index shape_index_se N_T1 k_T1 k_T1_se N_T2 cells_end twisted from to tau N
 fig6_TITLE := Fig. 6 phase-diagram sweep over P0 and ab (alpha = beta = -sqrt(ab)); N = $(F6_N); each run from the tissue relaxed at its P0; window [$(F6_FROM), $(F6_TEND)]
@@ -355,7 +361,7 @@ $(F6_SNAPS): $(F1_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*
 $(F6_FIELDS): $(F1_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(VMANALYZE))
 	@mkdir -p $(@D)
 	{ $(call vm_provenance,Fig. 1(c): coarse-grained velocity of the last frame at the $* point (dt = 0.02),recipes/fig6.mk) \
-	  && $(VMANALYZE) field $(call f6_rep_run,$*,0.02) frame=-1 nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $@.tmp
+	  && $(VMANALYZE) field $(call f6_rep_run,$*,0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $@.tmp
 	mv $@.tmp $@
 
 # the per-run velocity correlations (f6_corr): the runs of panel (f), S5(c)
@@ -368,8 +374,8 @@ $(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,
 	@mkdir -p $(@D)
 	@r=$(RUN_DIR)/fig6/$(basename $*).h5; o=$@.$$$$.tmp; \
 	if [ ! -f $$r ] && [ -f $$r.failed ]; then printf '# failed: %s\n' "$$(tr '\n' ' ' < $$r.failed)" > $$o; \
-	else echo "vmanalyze corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@"; \
-	  $(VMANALYZE) corr $$r from=$(F6_FROM)$(if $(filter .corrsum,$(suffix $*)), summary=1) > $$o; fi; \
+	else echo "vmanalyze corr $$r from=$(F6_FROM) velocities=frames$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@"; \
+	  $(VMANALYZE) corr $$r from=$(F6_FROM) velocities=frames$(if $(filter .corrsum,$(suffix $*)), summary=1) > $$o; fi; \
 	mv $$o $@
 
 # The stages of fig6-runs: each makes its runs' kept rows, and the per-run
