@@ -8,16 +8,20 @@
 # run_ok; q, v, k_T1, ...).  Rows with run_ok != 1 are left out.
 # map: abs_alpha abs_beta a_lo a_hi b_lo b_hi alpha_beta q v k_T1, each point
 #   filling the box halfway to its neighbours (the outer ones as far out as in).
-# sp: abs_beta abs_alpha, where log <v> crosses log v_min between successive
-#   |alpha| of one beta row (linear interpolation in log v against |alpha|).
+# sp: abs_beta abs_alpha, the soft-to-plastic crossings: between successive
+#   |alpha| of one beta row, both nematic (q >= q_min), one plastic (<v> >=
+#   v_min and k_T1 >= kT1_min) and one not, where log <v> crosses log v_min
+#   (linear interpolation in log v against |alpha|).
 # summary: key value rows figS1_...:
-#   a_n, a_q_min (over ab > 0), a_q_ab0 (at ab = 0), a_soft_n (points with
-#     ab > 0, q >= q_min, <v> < v_min), a_plastic_ab_min (the smallest ab with
-#     <v> >= v_min), a_v_max;
+#   a_n, a_failed (run_ok = 0 or a NaN), a_q_min (over ab > 0), a_q_ab0 (at
+#     ab = 0), a_soft_n (ab > 0, nematic, not plastic), a_plastic_ab_min (the
+#     smallest ab of a plastic point: q >= q_min, <v> >= v_min, k_T1 >=
+#     kT1_min), a_v_max;
 #   b_n, b_IN_wrong (points on the wrong side of q = q_min: q >= q_min with
 #     alpha beta < 1, or q < q_min with alpha beta > 1), b_IN_cross_min/_max
 #     (alpha beta where q crosses q_min along each beta row);
-#   c_n, c_q_min (m = +1: over every point), c_plastic_n, b_plastic_n.
+#   c_n, c_q_min (m = +1: over every point), c_plastic_n, b_plastic_n,
+#     b_failed, c_failed.
 function die(m) { print "figS1.awk: " m > "/dev/stderr"; err = 1; exit 1 }
 function abs(x) { return x < 0 ? -x : x }
 function g(x) { return sprintf("%.4g", x) }
@@ -27,24 +31,30 @@ FNR == 1 { hdr = 0; file++ }
 !hdr { delete c; for (i = 1; i <= NF; i++) c[$i] = i; hdr = 1
        if (part != "summary" && !("alpha" in c && "beta" in c)) die(FILENAME ": no alpha and beta columns")
        next }
-$(c["run_ok"]) != 1 { next }
+# a failed run, or a row whose q, v or k_T1 is NaN (mawk compares "nan" as a
+# number), is counted and left out
+$(c["run_ok"]) != 1 || $(c["q"]) == "nan" || $(c["v"]) == "nan" || $(c["k_T1"]) == "nan" {
+    if (part == "summary") failed[pan]++
+    next
+}
 part == "map" || part == "sp" {
     a = abs($(c["alpha"])) + 0; b = abs($(c["beta"])) + 0
     if (!(a in seenA)) { seenA[a]; A[++na] = a }
     if (!(b in seenB)) { seenB[b]; B[++nb] = b }
-    Q[a, b] = $(c["q"]); V[a, b] = $(c["v"]); K[a, b] = $(c["k_T1"]); has[a, b] = 1
+    Q[a, b] = $(c["q"]) + 0; V[a, b] = $(c["v"]) + 0; K[a, b] = $(c["k_T1"]) + 0; has[a, b] = 1
     next
 }
 part == "summary" {
-    p = pan; n[p]++; q = $(c["q"]) + 0; v = $(c["v"]) + 0
+    p = pan; n[p]++; q = $(c["q"]) + 0; v = $(c["v"]) + 0; kt = $(c["k_T1"]) + 0
+    plastic = q >= q_min && v >= v_min && kt >= kT1_min
     ab = p == "a" ? $(c["ab"]) + 0 : $(c["alpha"]) * $(c["beta"])
     if (p == "a") {
         if (ab == 0) qab0 = q
-        else { if (aqmin == "" || q < aqmin) aqmin = q; if (q >= q_min && v < v_min) asoft++ }
-        if (v >= v_min && (apl == "" || ab < apl)) apl = ab
+        else { if (aqmin == "" || q < aqmin) aqmin = q; if (q >= q_min && !plastic) asoft++ }
+        if (plastic && (apl == "" || ab < apl)) apl = ab
         if (avmax == "" || v > avmax) avmax = v
     } else {
-        if (v >= v_min) npl[p]++
+        if (plastic) npl[p]++
         if (p == "b" && ((q >= q_min && ab < 1) || (q < q_min && ab > 1))) wrong++
         if (p == "c" && (cqmin == "" || q < cqmin)) cqmin = q
         if (p == "b") { a = abs($(c["alpha"])) + 0; b = abs($(c["beta"])) + 0
@@ -70,11 +80,13 @@ END {
         print "abs_beta", "abs_alpha"
         for (j = 1; j <= nb; j++) for (i = 1; i < na; i++) {
             a0 = A[i]; a1 = A[i + 1]; b = B[j]
-            if (!has[a0, b] || !has[a1, b]) continue
+            if (!has[a0, b] || !has[a1, b] || Q[a0, b] < q_min || Q[a1, b] < q_min) continue
+            if (pl(a0, b) == pl(a1, b)) continue
             y0 = lg(V[a0, b]) - lg(v_min); y1 = lg(V[a1, b]) - lg(v_min)
-            if (y0 < 0 && y1 >= 0 || y0 >= 0 && y1 < 0) print b, g(a0 + (a1 - a0) * y0 / (y0 - y1))
+            if (y0 != y1) print b, g(a0 + (a1 - a0) * y0 / (y0 - y1))
         }
     } else {
+        out("a_failed", failed["a"] + 0); out("b_failed", failed["b"] + 0); out("c_failed", failed["c"] + 0)
         out("a_n", n["a"] + 0); out("a_q_ab0", qab0 == "" ? "nan" : g(qab0)); out("a_q_min", aqmin == "" ? "nan" : g(aqmin))
         out("a_soft_n", asoft + 0); out("a_plastic_ab_min", apl == "" ? "nan" : g(apl)); out("a_v_max", avmax == "" ? "nan" : g(avmax))
         out("b_n", n["b"] + 0); out("b_IN_wrong", wrong + 0); out("b_plastic_n", npl["b"] + 0)
@@ -92,3 +104,4 @@ END {
     }
 }
 function out(k, v) { print "figS1_" k, v }
+function pl(a, b) { return V[a, b] >= v_min && K[a, b] >= kT1_min }

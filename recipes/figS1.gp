@@ -68,7 +68,7 @@ do for [k = 1:2] {
         set xtics auto font ",7"
         set ytics auto font ",7"
         set xlabel "|α|" offset 0, 0.8 font ",7"
-        if (m == 1) { set ylabel "|β|" offset 2.5, 0 font ",7"; eval panel_at(k == 1 ? "(b) m=-1" : "(c) m=+1", 0.005, y0 + 0.325) } else { unset ylabel }
+        if (m == 1) { set ylabel "|β|" offset 2.5, 0 font ",7"; eval panel_at(k == 1 ? "(b) m=-1" : "(c) m=+1", 0.005, y0 + 0.31) } else { unset ylabel }
         set title ttl(m) font ",8" offset 0, -0.6
         eval "set cbrange " . cbr(m)
         set colorbox user origin x0 + 0.255, y0 + 0.06 size 0.01, 0.2

@@ -6,7 +6,7 @@
 #       alpha = beta = -sqrt(ab): Fig. 3(b) with the intrinsic order
 #   (b) maps of q, <v> and k_T1 over |alpha| x |beta| for m = -1 (stress-
 #       induced order), with the mean-field I-N line alpha beta = -m = 1
-#   (c) the same for m = +1 (ordered at every alpha beta >= 0)
+#   (c) the same for m = +1 (ordered at every alpha beta > 0)
 #
 # Protocol (every run, as Fig. 3): P0 = -0.5, Kp = 0.1, neighbour alignment,
 #   T2 at t2_area = 1e-3 (VM_MODEL, recipes/runs.mk), seed 1, from the relaxed
@@ -23,7 +23,10 @@
 #   SCALE=quick: N = 100, t_end = 1000, frames every 20, window [500, 1000],
 #                tau = 20; (a) ab = 0 0.6 1.2 2.4; (b, c) alpha, beta in
 #                -0.5 -1 -2 (22 runs of about a second).
-#   Summary of each run: vmanalyze summary (q, s, <v>, k_T1 with errors).
+#   Summary of each run: vmanalyze summary (q, s, <v>, k_T1 with errors);
+#   <v> from the displacement over tau (velocities=frames), as Fig. 3.
+#   States, as Fig. 3 and Fig. 6: nematic if q >= 0.2; plastic if also
+#   <v> >= 5e-4 and k_T1 >= 1e-5, soft otherwise.
 #   The three sweeps keep their rows in DATA_DIR/figS1/<sweep>/ (recipes/
 #   sweep.mk, "Kept rows"), so they resume on any machine.
 #
@@ -31,13 +34,17 @@
 #   - m = -1: the I-N transition at alpha beta = 1, whatever alpha and beta
 #     are (b_IN_*: grid points on the wrong side of q = 0.2, the q = 0.2
 #     crossings along each beta row against 1/|beta|);
-#   - m = +1: nematic at every alpha beta (a_q_min, c_q_min), with a soft and
-#     a plastic solid as ab grows (a_soft_n, a_plastic_ab_min);
-#   - the soft-to-plastic transition depends more on alpha than on beta:
-#     the crossings of <v> = 5e-4 along each beta row, fitted as |alpha| =
-#     A |beta|^p (vmphase powerlaw): p = -1 would be a line of constant
-#     alpha beta, p = 0 a line of constant alpha; |p| < 1 says alpha matters
-#     more (b_SP_p, c_SP_p with GSL's errors).
+#   - m = +1: nematic at every alpha beta > 0 (a_q_min, c_q_min), with a
+#     soft and a plastic solid as ab grows (a_soft_n, a_plastic_ab_min);
+#   - alpha, more than beta, sets where plastic flow begins: the soft-to-
+#     plastic crossings (between two nematic points, log <v> through log
+#     5e-4) along each beta row, fitted as |alpha| = A |beta|^p (vmphase
+#     powerlaw): along a boundary f(alpha, beta) = const, p = -(d ln f /
+#     d ln beta) / (d ln f / d ln alpha), so p = -1 is a line of constant
+#     alpha beta, p = 0 one of constant alpha, and |p| < 1 (beyond p_se)
+#     says alpha matters more (b_SP_p, c_SP_p, their errors and counts).
+#     A boundary set mostly by beta would cross few beta rows: the count
+#     b_SP_n says how many rows the fit has.
 #
 # Outputs: DATA_DIR/figS1/a.tsv, b.tsv, c.tsv (the sweeps; grid columns ab or
 #   alpha beta, run_ok, the summary columns), map_b.tsv, map_c.tsv (each grid
@@ -70,11 +77,12 @@ else
 endif
 FS1_V_MIN := 5e-4
 FS1_Q_MIN := 0.2
+FS1_KT1_MIN := 1e-5
 
 FS1_D := $(DATA_DIR)/figS1
 fs1_fixed = N=$(FS1_N) seed=1 init=relaxed P0=-0.5 m=$(1) $(VM_MODEL) dt=0.02 \
     t_end=$(FS1_TEND) frame_every=$(FS1_FRAME) series_every=10
-FS1_SUMMARY := from=$(FS1_FROM) tau=$(FS1_TAU)
+FS1_SUMMARY := from=$(FS1_FROM) tau=$(FS1_TAU) velocities=frames
 FS1_COLUMNS := q q_se s s_se v v_se N_T1 k_T1 k_T1_se cells_end twisted from to tau N
 
 # (a) m = +1 against ab
@@ -109,11 +117,11 @@ $(FS1_MAPS): $(FS1_D)/map_%.tsv: $$(call vm_data_deps,$$@,$(FS1_D)/$$*.tsv recip
 	mv $@.tmp $@
 $(FS1_SP): $(FS1_D)/sp_%.tsv: $$(call vm_data_deps,$$@,$(FS1_D)/$$*.tsv recipes/figS1.awk)
 	{ $(call vm_provenance,Fig. S1($*): crossings of <v> = $(FS1_V_MIN) along each beta row (log-linear interpolation in |alpha|),recipes/figS1.mk) \
-	  && awk -v part=sp -v v_min=$(FS1_V_MIN) -f recipes/figS1.awk $(FS1_D)/$*.tsv; } > $@.tmp
+	  && awk -v part=sp -v q_min=$(FS1_Q_MIN) -v v_min=$(FS1_V_MIN) -v kT1_min=$(FS1_KT1_MIN) -f recipes/figS1.awk $(FS1_D)/$*.tsv; } > $@.tmp
 	mv $@.tmp $@
 $(FS1_D)/summary.tsv: $(call vm_data_deps,$(FS1_D)/summary.tsv,$(FS1_D)/a.tsv $(FS1_D)/b.tsv $(FS1_D)/c.tsv $(FS1_SP) recipes/figS1.awk $(VMPHASE))
 	{ $(call vm_provenance,Fig. S1: numbers for the report (recipes/figS1.awk; thresholds q = $(FS1_Q_MIN) and v = $(FS1_V_MIN)),recipes/figS1.mk) \
-	  && { awk -v part=summary -v q_min=$(FS1_Q_MIN) -v v_min=$(FS1_V_MIN) -f recipes/figS1.awk \
+	  && { awk -v part=summary -v q_min=$(FS1_Q_MIN) -v v_min=$(FS1_V_MIN) -v kT1_min=$(FS1_KT1_MIN) -f recipes/figS1.awk \
 	         pan=a $(FS1_D)/a.tsv pan=b $(FS1_D)/b.tsv pan=c $(FS1_D)/c.tsv; \
 	       for p in b c; do $(VMPHASE) powerlaw $(FS1_D)/sp_$$p.tsv x=abs_beta y=abs_alpha \
 	         | awk -F'\t' -v p=$$p '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$$i] = i; h = 1; next } \
