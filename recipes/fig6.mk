@@ -318,7 +318,10 @@ F6P_D := $(F6_D)/preview
 f6p_cksum = $(firstword $(shell grep -v '^\#' $(1) 2>/dev/null | cksum))
 F6P_STALE := $(if $(wildcard $(F6_SWEEP)),$(filter-out $(call f6p_cksum,$(F6_SWEEP)),$(or $(firstword $(shell \
     sed -n 's/^\# sweep data cksum: //p' $(F6P_D)/grid.tsv 2>/dev/null)),none)))
-f6p_deps = $(if $(or $(F6P_STALE),$(filter 1,$(FORCE))),vm-force $(2),$(if $(wildcard $(1)),,$(2)))
+# The sweep's TSV itself is never a prerequisite of the preview (it is read,
+# and its content compared): a partial sweep whose rows are stale would
+# otherwise make a preview, or make paper, simulate the missing runs.
+f6p_deps = $(filter-out $(F6_SWEEP),$(if $(or $(F6P_STALE),$(filter 1,$(FORCE))),vm-force $(2),$(if $(wildcard $(1)),,$(2))))
 $(foreach dt,$(F6_DTS),$(eval $(call f6_map_rules,$(dt),$(F6P_D),f6p_deps,-v made_only=1)))
 F6P_DATA := $(foreach k,grid states lines triple,$(foreach dt,$(F6_DTS),$(F6P_D)/$(k)$(call f6_L,$(dt)).tsv))
 .PHONY: fig6-preview
@@ -326,7 +329,7 @@ fig6-preview: $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png
 $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(FIG_DIR)/fig6_preview.%: $(F6P_DATA) recipes/fig6.gp recipes/style.gp
 	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1)
 # the report's numbers of the preview: keys fig6preview_dt0.02_... (fig6_values.awk)
-$(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) $(F6_SWEEP) recipes/fig6_values.awk recipes/fig6_dtcompare.awk)
+$(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) recipes/fig6_values.awk recipes/fig6_dtcompare.awk)
 	{ $(call vm_provenance,Fig. 6 preview: numbers of the partial sweep for the report (recipes/fig6_values.awk; states lines triple only),recipes/fig6.mk) \
 	  && { awk -F'\t' -v OFS='\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$i == "run_ok") c = i; h = 1; next } \
 	         { n++ } $$c == 1 { ok++ } $$c == 0 { bad++ } \

@@ -41,6 +41,15 @@ check preview_values test "$(val fig6preview_runs_ok)/$(val fig6preview_runs_tot
 check preview_idle test -z "$(mk -n fig6-preview 2>&1)"
 mk $D/runs/P03_ab0_dt0.02.row fig6-partial >"$T/log" 2>&1 && mk fig6-preview >"$T/log" 2>&1 || fail preview_follows "$(tail -3 "$T/log")"
 check preview_follows_sweep test "$(pts "$D/preview/grid.tsv")" = "-0.5/0 1.5/0 3/0 -0.5/0.5 1.5/0.5 3/0.5 "
+# a stale row (made for other arguments) whose run is gone: the preview
+# (read by make paper) must not simulate it
+sed -i 's/^# sweep run: \(.*\)$/# sweep run: \1 (other)/' "$D/runs/P03_ab0_dt0.02.row"
+mv "$T/runs/fig6/P03_ab0_dt0.02.h5" "$T/P03.h5"
+mk fig6-partial >"$T/log" 2>&1
+check stale_row_partial_not_made test "$(ok "$D/sweep.tsv")" = "-1:48 1:4 "
+check stale_row_preview_no_run test -z "$(mk -n fig6-preview "$D/preview/values.tsv" 2>&1 | grep vmsim)"
+mv "$T/P03.h5" "$T/runs/fig6/P03_ab0_dt0.02.h5"
+mk "$D/runs/P03_ab0_dt0.02.row" fig6-partial >"$T/log" 2>&1
 cp "$D/sweep.tsv" "$T/partial.before"
 rm -rf "$T/runs" "$D/sweep.tsv"
 mk fig6-partial >"$T/log" 2>&1 || fail partial_again "$(tail -3 "$T/log")"
