@@ -185,9 +185,8 @@ $(call vm_sweep,fig6)
 # rules whose prerequisites are fixed as make reads them, below)
 VM_STALE_DATA += $(foreach s,$(fig6_STALE),$(fig6_KEEP_DIR)/$(s).corr.tsv $(fig6_KEEP_DIR)/$(s).corrsum.tsv)
 
-# the run at P0, ab, dt (or RUN.failed)
+# the run at P0, ab, dt
 f6_run = $(RUN_DIR)/fig6/P0$(1)_ab$(2)_dt$(3).h5
-f6_made = $(call vm_sw_made,$(call f6_run,$(1),$(2),$(3)))
 # the velocity correlations of the run at P0, ab, dt, KIND corr (vmanalyze
 # corr RUN from=F6_FROM) or corrsum (the same with summary=1), kept beside
 # the sweep's rows and committed like them: Fig. 6(f), S5(c) and Table I
