@@ -69,6 +69,20 @@ PAPER_ORDER := intro fig2 fig3 timestep fig4 figS2 fig5 fig6 figS1 figS6
 paper_sections_ordered = $(foreach s,$(PAPER_ORDER),$(filter paper/src/$(s).md,$(PAPER_SECTIONS))) \
     $(filter-out $(foreach s,$(PAPER_ORDER),paper/src/$(s).md),$(PAPER_SECTIONS))
 
+# The cuts that classify a run (solid or flowing, isotropic or nematic, gas,
+# liquid, rearranging), read from their one definition, src/analysis/
+# thresholds.h, which the programs compile in: VM_V_MIN, VM_Q_MIN, VM_T_MIN,
+# VM_DEV_FRAC, VM_KT1_MIN.
+vm_threshold = $(shell sed -n 's/^\#define $(1) \([0-9.eE+-]*\)$$/\1/p' src/analysis/thresholds.h)
+VM_V_MIN := $(call vm_threshold,VM_V_MIN)
+VM_Q_MIN := $(call vm_threshold,VM_Q_MIN)
+VM_T_MIN := $(call vm_threshold,VM_T_MIN)
+VM_DEV_FRAC := $(call vm_threshold,VM_DEV_FRAC)
+VM_KT1_MIN := $(call vm_threshold,VM_KT1_MIN)
+ifeq ($(and $(VM_V_MIN),$(VM_Q_MIN),$(VM_T_MIN),$(VM_DEV_FRAC),$(VM_KT1_MIN)),)
+  $(error recipes/common.mk: cannot read the thresholds from src/analysis/thresholds.h)
+endif
+
 # $(VM_FORCE) is a prerequisite that is always out of date when FORCE=1.
 VM_FORCE := $(if $(filter 1,$(FORCE)),vm-force)
 .PHONY: vm-force

@@ -1,9 +1,11 @@
 # recipes/fig3.awk - the numbers of Fig. 3 the report quotes, from the
 # activity sweep (data/fig3/sweep.tsv, made by the sweep template, recipes/sweep.mk).
 #
-#   awk [-v prefix=fig3c_] -f recipes/fig3.awk sweep.tsv > summary.tsv   (keys prefixed fig3_ by default)
+#   awk -v v_thr=5e-4 -v kT1_thr=1e-5 [-v prefix=fig3c_] -f recipes/fig3.awk sweep.tsv > summary.tsv
+#   (keys prefixed fig3_ by default)
 #
-# Thresholds (used by the *_above / *_below keys):
+# Thresholds (used by the *_above / *_below keys; the recipes pass VM_V_MIN and
+# VM_KT1_MIN from src/analysis/thresholds.h):
 #   v_thr   = 5e-4   the paper's own "negligible cell motion" cut (Appendix D,
 #                    where <C_v> is set to 0 below it): over tau = 100 a cell
 #                    moves 0.05 cell diameters
@@ -41,7 +43,8 @@
 #                                    abX_* key of such a row reads "failed"
 BEGIN {
     FS = "\t"; OFS = "\t"
-    v_thr = 5e-4; kT1_thr = 1e-5
+    if (v_thr == "" || kT1_thr == "") { print "fig3.awk: give -v v_thr= and -v kT1_thr=" > "/dev/stderr"; err = 1; exit 2 }
+    v_thr += 0; kT1_thr += 0
     if (prefix == "") prefix = "fig3_"
     at = "0.6 1.2 1.6 2 2.2 2.4 2.8 3"
     nat = split(at, xs, " ")

@@ -151,7 +151,7 @@ $(FIG3_CENTS): $(FIG3_D)/centroids_ab%.tsv: $$(call vm_data_deps,$$@,$$(call fig
 
 $(FIG3_D)/summary.tsv: $(call vm_data_deps,$(FIG3_D)/summary.tsv,$(FIG3_SWEEP) recipes/fig3.awk)
 	{ $(call vm_provenance,Fig. 3: numbers quoted by the report (recipes/fig3.awk),recipes/fig3.mk) \
-	  && awk -f recipes/fig3.awk $(FIG3_SWEEP); } > $@.tmp
+	  && awk -v v_thr=$(VM_V_MIN) -v kT1_thr=$(VM_KT1_MIN) -f recipes/fig3.awk $(FIG3_SWEEP); } > $@.tmp
 	mv $@.tmp $@
 
 FIG3_PLOT_DEPS := $(FIG3_SWEEP) $(FIG3_SNAPS) $(FIG3_CENTS) recipes/fig3.gp recipes/style.gp

@@ -1,6 +1,6 @@
 # recipes/fig4.awk - the numbers of Fig. 4 the report quotes (paper/src/fig4.md).
 #
-#   awk -v from=FROM -f recipes/fig4.awk activity.tsv series_N<N1>_ab<ab>_dt<dt>.tsv ... | sort
+#   awk -v from=FROM -v v_min=VM_V_MIN -f recipes/fig4.awk activity.tsv series_N<N1>_ab<ab>_dt<dt>.tsv ... | sort
 # (one key and value a line, in no particular order: the recipe sorts them)
 #
 # Inputs: activity.tsv (recipes/fig4_row.sh, the N4 sweep, one row per ab and
@@ -49,7 +49,9 @@ function range(a, d, m,    k) {
 function out_range(key, a, d, m) {
     range(a, d, m); out(key "_min", LO == "" ? "n/a" : g(LO)); out(key "_max", HI == "" ? "n/a" : g(HI))
 }
-BEGIN { FS = "\t" }
+BEGIN { FS = "\t"
+        if (v_min == "") { print "fig4.awk: give -v v_min= (VM_V_MIN, src/analysis/thresholds.h)" > "/dev/stderr"; exit 2 }
+        v_min += 0 }
 FNR == 1 { file++; h = 0; isact = FILENAME ~ /activity/
     if (!isact) { ab = FILENAME; sub(/.*_ab/, "", ab); sub(/_dt.*/, "", ab)
                   dt = FILENAME; sub(/.*_dt/, "", dt); sub(/\.tsv$/, "", dt); dts[dt] = 1 } }
@@ -108,7 +110,7 @@ END {
         for (k = 1; k <= m; k++) {
             if (rn[d, k] + 0 < rn[d, nmin] + 0) nmin = k
             if (rn[d, k] + 0 > rn[d, nmax] + 0) nmax = k
-            if (rvd[d, k] != "nan" && rcd[d, k] != "nan") { if (rvd[d, k] + 0 < 5e-4) ncut++; else { smv += rcd[d, k]; nmv++ } }
+            if (rvd[d, k] != "nan" && rcd[d, k] != "nan") { if (rvd[d, k] + 0 < v_min) ncut++; else { smv += rcd[d, k]; nmv++ } }
         }
         out(p "n4_Ndp_pl_min", g(rn[d, nmin])); out(p "n4_Ndp_pl_min_ab", rab[d, nmin])
         out(p "n4_Ndp_pl_max", g(rn[d, nmax])); out(p "n4_Ndp_pl_max_ab", rab[d, nmax])

@@ -233,7 +233,7 @@ $(F4_D)/activity.tsv: $(call vm_data_deps,$(F4_D)/activity.tsv,$(F4_ACT_IN) reci
 $(F4_D)/summary.tsv: $(call vm_data_deps,$(F4_D)/summary.tsv,$(F4_D)/activity.tsv $(F4_SUM_IN) recipes/fig4.awk)
 	@{ $(call vm_provenance,Fig. 4: numbers quoted by the report (recipes/fig4.awk); N = $(F4_N1) and $(F4_N4); dt = $(F4_DTS) (in the keys); seed $(F4_SEED); window [$(F4_FROM); $(F4_TEND)],recipes/fig4.mk) \
 	  && printf 'key\tvalue\n' \
-	  && awk -v from=$(F4_FROM) -f recipes/fig4.awk $(F4_D)/activity.tsv $(F4_SUM_IN) | LC_ALL=C sort; } > $@.tmp
+	  && awk -v from=$(F4_FROM) -v v_min=$(VM_V_MIN) -f recipes/fig4.awk $(F4_D)/activity.tsv $(F4_SUM_IN) | LC_ALL=C sort; } > $@.tmp
 	@mv $@.tmp $@
 
 fig4_DATA := $(fig4time_TSV) $(fig4sweep_TSV) $(F4_SERIES_TSV) $(F4_CORR_TSV) $(F4_CORRD_TSV) $(F4_FIELD_TSV) \

@@ -152,7 +152,7 @@ F6_S5_AB := 2
 # representative points, STATE:P0:ab (on both grids at both scales)
 F6_REP := iso_solid:1.5:0.5 soft_solid:-0.5:1.25 plastic_solid:-0.5:2.5 liquid:3:2 gas:4.5:2
 # the state rules' thresholds (vmphase's defaults, src/analysis/phase.h), stated here
-F6_RULES := q_min=0.2 v_min=5e-4 T_min=0.01 dev_frac=0.5
+F6_RULES := q_min=$(VM_Q_MIN) v_min=$(VM_V_MIN) T_min=$(VM_T_MIN) dev_frac=$(VM_DEV_FRAC)
 
 # ---- the sweep: every point once, in the order the runs should be made
 f6_pts = $(foreach ab,$(2),$(foreach p,$(1),P0=$(p),ab=$(ab),dt=$(3)))
@@ -419,7 +419,7 @@ $(T1_TSV): $(call vm_data_deps,$(T1_TSV),$(call f6_files,states) $(T1_LV) recipe
 	@mkdir -p $(@D)
 	{ $(call vm_provenance,Table I: per state the measured <T>; <|dev sigma_el|>; l_v at its representative point; both dt,recipes/fig6.mk) \
 	  && echo '# representative points (state:P0:ab): $(F6_REP); rules: $(F6_RULES)' \
-	  && awk -v rep='$(F6_REP)' -v T_min=0.01 -v dev_frac=0.5 -v v_min=5e-4 -f recipes/table1.awk \
+	  && awk -v rep='$(F6_REP)' -v T_min=$(VM_T_MIN) -v dev_frac=$(VM_DEV_FRAC) -v v_min=$(VM_V_MIN) -f recipes/table1.awk \
 	       dt=0.02 $(F6_D)/states.tsv dt=0.01 $(F6_D)/states_dt0.01.tsv lv=1 $(T1_LV); } > $@.tmp
 	mv $@.tmp $@
 

@@ -75,9 +75,9 @@ else
   FS1_AB := 0 0.6 1.2 2.4
   FS1_AL := -0.5 -1 -2
 endif
-FS1_V_MIN := 5e-4
-FS1_Q_MIN := 0.2
-FS1_KT1_MIN := 1e-5
+FS1_V_MIN := $(VM_V_MIN)
+FS1_Q_MIN := $(VM_Q_MIN)
+FS1_KT1_MIN := $(VM_KT1_MIN)
 
 FS1_D := $(DATA_DIR)/figS1
 fs1_fixed = N=$(FS1_N) seed=1 init=relaxed P0=-0.5 m=$(1) $(VM_MODEL) dt=0.02 \

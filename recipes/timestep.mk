@@ -235,7 +235,7 @@ $(F3C_D)/overlay.tsv: $(call vm_data_deps,$(F3C_D)/overlay.tsv,$(fig3_TSV) $(F3C
 $(F3C_D)/summary.tsv: $(call vm_data_deps,$(F3C_D)/summary.tsv,$(fig3c_TSV) recipes/fig3.awk)
 	{ $(call vm_provenance,Fig. 3 at dt = 0.01: numbers quoted by the report (recipes/fig3.awk on the seed-1 rows),recipes/timestep.mk) \
 	  && awk -F'\t' '/^#/ { print; next } !h { for (i = 1; i <= NF; i++) if ($$i == "seed") c = i; h = 1; print; next } $$c == 1' $(fig3c_TSV) \
-	     | awk -v prefix=fig3c_ -f recipes/fig3.awk; } > $@.tmp
+	     | awk -v v_thr=$(VM_V_MIN) -v kT1_thr=$(VM_KT1_MIN) -v prefix=fig3c_ -f recipes/fig3.awk; } > $@.tmp
 	mv $@.tmp $@
 
 .PHONY: fig3c

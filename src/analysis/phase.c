@@ -1,14 +1,16 @@
 /* phase.c - states and lines of the phase diagram (contract in phase.h). */
 #include "phase.h"
 
+#include "thresholds.h"
+
 #include <math.h>
 
 void phase_rules_default(phase_rules_t *r)
 {
-    r->q_min = 0.2;
-    r->v_min = 5e-4;
-    r->T_min = 0.01;
-    r->dev_frac = 0.5;
+    r->q_min = VM_Q_MIN;
+    r->v_min = VM_V_MIN;
+    r->T_min = VM_T_MIN;
+    r->dev_frac = VM_DEV_FRAC;
 }
 
 phase_state_t phase_classify(const phase_point_t *p, const phase_rules_t *r)
@@ -136,6 +138,12 @@ int phase_line(const phase_grid_t *g, const phase_rules_t *r, phase_line_t l, ph
 static double overshoot(double t)
 {
     return t < 0 ? -t : t > 1 ? t - 1 : 0;
+}
+
+int phase_grid_contains(const phase_grid_t *g, phase_xy_t x)
+{
+    if (g->nP0 < 1 || g->nab < 1) return 0;
+    return x.P0 >= g->P0[0] && x.P0 <= g->P0[g->nP0 - 1] && x.ab >= g->ab[0] && x.ab <= g->ab[g->nab - 1];
 }
 
 int phase_cross(const phase_xy_t *a, int na, const phase_xy_t *b, int nb, phase_xy_t *x, int *extrapolated)

@@ -9,6 +9,7 @@
 #include "observables.h"
 #include "stats.h"
 #include "t1rate.h"
+#include "thresholds.h"
 #include "velocity.h"
 
 #include <math.h>
@@ -25,7 +26,7 @@ void summary_defaults(summary_opts_t *o)
     o->dr = 1.0;
     o->Rlo = 2.0;
     o->Rhi = 4.0;
-    o->vmin = 5e-4;
+    o->vmin = VM_V_MIN;
 }
 
 static int oom(char *err, int errlen)

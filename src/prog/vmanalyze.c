@@ -18,6 +18,7 @@
 #include "analysis.h"
 #include "mesh_simple.h"
 #include "obsdef.h"
+#include "thresholds.h"
 
 #include <errno.h>
 #include <math.h>
@@ -487,7 +488,7 @@ static const key_t_ corr_keys[] = {
     {"rmax", "half the shorter box side", "largest distance (rounded down to whole bins)"},
     {"Rlo", "2", "<C_v> averages the bins labelled R in [Rlo, Rhi]"},
     {"Rhi", "4", "upper end of that range"},
-    {"vmin", "5e-4", "<C_v> is set to 0 when <v> is below this"},
+    {"vmin", VM_STR(VM_V_MIN), "<C_v> is set to 0 when <v> is below this"},
     {"summary", "0", "1: one row (<v>, <C_v>, l_v, l_Q) instead of the table C(R)"},
     {"threads", "1", "threads for the pair sums (0: every core); output identical for any"},
     {"velocities", "auto", "auto, 2step, state or frames: which velocities (see below)"},
@@ -506,7 +507,7 @@ static int run_corr(const args_t *a, FILE *out, char *err, int errlen)
         (rc = get_double(a, "rmax", 0, &hrmax, &rmax, err, errlen)) ||
         (rc = get_double(a, "Rlo", 2.0, NULL, &Rlo, err, errlen)) ||
         (rc = get_double(a, "Rhi", 4.0, NULL, &Rhi, err, errlen)) ||
-        (rc = get_double(a, "vmin", 5e-4, NULL, &vmin, err, errlen)))
+        (rc = get_double(a, "vmin", VM_V_MIN, NULL, &vmin, err, errlen)))
         return rc;
     if ((rc = open_window(a, 0, &f, &k0, &k1, err, errlen))) return rc;
     vel_ws_t *vw = NULL;
@@ -1432,7 +1433,7 @@ static const key_t_ summary_keys[] = {
     {"dr", "1", "C_v bin width"},
     {"Rlo", "2", "C_v range, lower end"},
     {"Rhi", "4", "C_v range, upper end"},
-    {"vmin", "5e-4", "Cv is 0 when <v> is below this"},
+    {"vmin", VM_STR(VM_V_MIN), "Cv is 0 when <v> is below this"},
     {"velocities", "auto", "auto, 2step, state or frames: which velocities (see below)"},
     {NULL, NULL, NULL},
 };
@@ -1452,7 +1453,7 @@ static int run_summary(const args_t *a, FILE *out, char *err, int errlen)
         (rc = get_positive(a, "dr", 1.0, &o.dr, err, errlen)) ||
         (rc = get_double(a, "Rlo", 2.0, NULL, &o.Rlo, err, errlen)) ||
         (rc = get_double(a, "Rhi", 4.0, NULL, &o.Rhi, err, errlen)) ||
-        (rc = get_double(a, "vmin", 5e-4, NULL, &o.vmin, err, errlen)) ||
+        (rc = get_double(a, "vmin", VM_V_MIN, NULL, &o.vmin, err, errlen)) ||
         (rc = frames_parse_velocity_source(raw(a, "velocities"), &o.vsource, err, errlen)))
         return rc;
     if (o.has_tau && !(o.tau > 0)) {

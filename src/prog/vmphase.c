@@ -21,7 +21,10 @@
  *             halfway to the neighbouring grid values)
  *   lines     line P0 alpha_beta: the points of the lines IN, SP, L, G in that order
  *   triple    name P0 alpha_beta extrapolated: IN_L (isotropic solid, nematic
- *             solid, liquid) and IN_G (isotropic solid, liquid, gas)
+ *             solid, liquid) and IN_G (isotropic solid, liquid, gas); extrapolated
+ *             is 0 (the lines cross), 1 (their extended end segments cross inside
+ *             the grid), "outside" (they cross outside it: P0 and alpha_beta are
+ *             NaN, the crossing is on a '#' line) or nan (no crossing)
  *   powerlaw  n p p_se A lnA_se rms x_min x_max: y = A x^p fitted on logs by
  *             gsl_fit_linear (src/analysis/powerfit.h); FILE may be - (stdin)
  *
@@ -30,6 +33,7 @@
 #include "params.h"
 #include "phase.h"
 #include "powerfit.h"
+#include "thresholds.h"
 
 #include <errno.h>
 #include <math.h>
@@ -180,7 +184,7 @@ static double num(const char *s)
 static void usage(FILE *f)
 {
     fprintf(f,
-            "usage: vmphase states|lines|triple GRID.tsv [ref=REF.tsv] [q_min=0.2 v_min=5e-4 T_min=0.01 dev_frac=0.5]\n"
+            "usage: vmphase states|lines|triple GRID.tsv [ref=REF.tsv] [q_min=" VM_STR(VM_Q_MIN) " v_min=" VM_STR(VM_V_MIN) " T_min=" VM_STR(VM_T_MIN) " dev_frac=" VM_STR(VM_DEV_FRAC) "]\n"
             "       vmphase powerlaw FILE.tsv x=COL y=COL\n"
             "\n"
             "The states and lines of the P0 x alpha beta phase diagram from a grid of run\n"
@@ -198,7 +202,8 @@ static void usage(FILE *f)
             "lines: IN (per P0, where q rises through q_min), SP (per P0, soft to plastic, log v\n"
             "through v_min), L (per alpha_beta, nematic solid to liquid, dev_sigma/dev_ref through\n"
             "dev_frac), G (per alpha_beta, T falls through T_min); triple: IN_L and IN_G, the\n"
-            "crossings of those polylines (end segments extended if need be: extrapolated = 1).\n"
+            "crossings of those polylines (end segments extended if need be: extrapolated = 1;\n"
+            "a crossing of the extended lines outside the grid is refused: extrapolated = outside).\n"
             "\n"
             "states:   the rows of GRID, then state state_name dev_ref dev_ratio P0_lo P0_hi ab_lo ab_hi\n"
             "lines:    line P0 alpha_beta\n"
@@ -566,6 +571,13 @@ int main(int argc, char **argv)
                     int ex = 0;
                     int found = phase_cross(pts + PHASE_LINE_IN * nmax, n[PHASE_LINE_IN], pts + other[i] * nmax,
                                             n[other[i]], &x, &ex);
+                    if (found && ex && !phase_grid_contains(&G.g, x)) {
+                        /* the extended end segments meet where no run was made */
+                        printf("# %s: the extended lines cross at (%.6g, %.6g), outside the grid: not a result\n",
+                               name[i], x.P0, x.ab);
+                        printf("%s\tnan\tnan\toutside\n", name[i]);
+                        continue;
+                    }
                     printf("%s\t%.6g\t%.6g\t%s\n", name[i], x.P0, x.ab, found ? (ex ? "1" : "0") : "nan");
                 }
             }

@@ -30,6 +30,18 @@ ok lines_L "awk -F'\t' '\$1 == \"L\" { n++; if (\$2 != 0.5) bad = 1 } END { exit
 ok lines_SP "awk -F'\t' '\$1 == \"SP\" { n++; if (\$3 != 2) bad = 1 } END { exit !(n == 3 && !bad) }' '$t/lines'"
 "$P" triple "$t/grid.tsv" >"$t/triple" 2>&1
 ok triple "awk -F'\t' '\$1 == \"IN_L\" && \$2 == 0.5 && \$3 == 1.25 { a = 1 } \$1 == \"IN_G\" && \$2 == 3.76 && \$3 == 1.25 { b = 1 } END { exit !(a && b) }' '$t/triple'"
+# extended end segments: G only where ab <= 1 (T large above), so the G line
+# ends below IN (ab = 1.25) and its end segment is extended to meet it,
+# inside the grid
+awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ || $1 == "P0" { print; next } { if ($2 > 1) $6 = 1; print }' "$t/grid.tsv" > "$t/gshort.tsv"
+"$P" triple "$t/gshort.tsv" >"$t/triple2" 2>&1
+ok triple_extrapolated_inside "awk -F'\t' '\$1 == \"IN_G\" && \$2 == 3.76 && \$3 == 1.25 && \$4 == 1 { f = 1 } END { exit !f }' '$t/triple2'"
+# IN rising with P0 (q = 0.1 + 0.4 (ab - 1 - 0.5 P0): ab = 1.25 + 0.5 P0) leaves
+# the grid (ab <= 3) at P0 = 3.5, before G (3.76): the extended IN meets G at
+# ab = 3.13, above the grid, and is refused
+awk -F'\t' 'BEGIN { OFS = "\t" } /^#/ || $1 == "P0" { print; next } { $4 = 0.1 + 0.4 * ($2 - 1 - 0.5 * $1); print }' "$t/grid.tsv" > "$t/inslant.tsv"
+"$P" triple "$t/inslant.tsv" >"$t/triple3" 2>&1; rc=$?
+ok triple_outside_refused "[ $rc -eq 0 ] && awk -F'\t' '\$1 == \"IN_G\" && \$2 == \"nan\" && \$3 == \"nan\" && \$4 == \"outside\" { f = 1 } /^# IN_G: .*outside the grid/ { c = 1 } END { exit !(f && c) }' '$t/triple3'"
 "$P" states "$t/grid.tsv" >"$t/states" 2>&1
 ok states_rows "[ \$(grep -vc '^#' '$t/states') -eq 144 ]"
 ok states_names "awk -F'\t' '!/^#/ && \$1 == 2 && \$2 == 2.5 { s = \$9 } END { exit s != \"liquid\" }' '$t/states'"

@@ -53,7 +53,7 @@ static void test_classify_rules(void)
     phase_rules_t r;
     phase_point_t p = {1, 2, 0.5, 1e-3, 0.5, 0.3, 0.2, 1};
     phase_rules_default(&r);
-    CHECK(r.q_min == 0.2 && r.v_min == 5e-4 && r.T_min == 0.01 && r.dev_frac == 0.5, "defaults");
+    CHECK(r.q_min == 0.2 && r.v_min == 5e-4 && r.T_min == 0.01 && r.dev_frac == 0.5, "defaults (the paper's cuts, src/analysis/thresholds.h)");
     CHECK(phase_classify(&p, &r) == PHASE_PLASTIC_SOLID, "flowing, stressed, nematic");
     p.v = 1e-4;
     CHECK(phase_classify(&p, &r) == PHASE_SOFT_SOLID, "at rest");
@@ -149,6 +149,14 @@ static void test_cross(void)
         CHECK(phase_cross(in, nin, gg, ng, &x, &ex) == 1 && !ex, "IN meets G inside the grid");
         CHECK_CLOSE(x.P0, 3.76, 1e-9);
         CHECK_CLOSE(x.ab, 1.25, 1e-9);
+        CHECK(phase_grid_contains(&g, x), "the crossing is in the grid's box");
+        {   /* the box's corners are in, a step beyond any edge and NaN are out */
+            phase_xy_t lo = {g.P0[0], g.ab[0]}, hi = {g.P0[g.nP0 - 1], g.ab[g.nab - 1]};
+            phase_xy_t o1 = {hi.P0 + 1e-9, 1}, o2 = {1, lo.ab - 1e-9}, o3 = {NAN, 1};
+            CHECK(phase_grid_contains(&g, lo) && phase_grid_contains(&g, hi), "box corners");
+            CHECK(!phase_grid_contains(&g, o1) && !phase_grid_contains(&g, o2) && !phase_grid_contains(&g, o3),
+                  "outside the box");
+        }
     }
     CHECK(phase_cross(a, 3, d, 2, &x, &ex) == 1 && ex && fabs(x.P0 - 5) < 1e-12, "far extension (%g)", x.P0);
     CHECK_CLOSE(phase_interp(0, 0, 2, 4, 1), 0.5, 1e-15);
