@@ -136,6 +136,8 @@ help:
 	  'make figS6              Fig. S6, the sketches of the texture with periodic and free boundaries; figS6-data its TSVs' \
 	  'make figS1              Fig. S1, m = +1 and alpha, beta varied apart (recipes/figS1.mk); figS1-data its TSVs' \
 	  'make figS1-runs         its runs (make -j2 -k figS1-runs); make print-figS1-cost: their number' \
+	  'make figS3              Fig. S3, the radius of the stress average Q aligns with (recipes/figS3.mk); figS3-data its TSVs' \
+	  'make figS3-runs         its runs (make -j2 -k figS3-runs); make print-figS3-cost: their number and core-hours' \
 	  'make figures            every implemented figure' \
 	  'make paper              the reproduction report paper/report.md (SCALE=paper data)' \
 	  'make update-reference   new SCALE=quick reference data for the regression gate [FIGS="fig3"]' \

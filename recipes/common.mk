@@ -65,7 +65,7 @@ PAPER_SECTIONS := paper/src/intro.md
 PAPER_VALUES :=
 # the report's order of sections (recipes register theirs in any order; a
 # section not listed here comes after these)
-PAPER_ORDER := intro fig2 fig3 timestep fig4 figS2 fig5 fig6 figS1 figS6
+PAPER_ORDER := intro fig2 fig3 timestep fig4 figS2 fig5 fig6 figS1 figS3 figS6
 paper_sections_ordered = $(foreach s,$(PAPER_ORDER),$(filter paper/src/$(s).md,$(PAPER_SECTIONS))) \
     $(filter-out $(foreach s,$(PAPER_ORDER),paper/src/$(s).md),$(PAPER_SECTIONS))
 
@@ -114,12 +114,14 @@ vm_provenance = printf '\# %s\n' \
     "created: $$(date -u +%Y-%m-%dT%H:%M:%SZ)"
 
 # $(call vm_plot,SCRIPT,OUTPUT-WITHOUT-EXTENSION,FORMAT,DATA-DIRECTORY): run a
-# figure's gnuplot script for FORMAT (pdf or png).  cairo stamps the time into
+# figure's gnuplot script for FORMAT (pdf or png), with the classification
+# cuts set as v_min, q_min, T_min, dev_frac and kT1_min (the scripts draw them).  cairo stamps the time into
 # a PDF; it is overwritten with a fixed date of the same length, so the same
 # data always gives the same bytes (the PNG is reproducible as it is).
+VM_GP_THRESHOLDS = v_min = $(VM_V_MIN); q_min = $(VM_Q_MIN); T_min = $(VM_T_MIN); dev_frac = $(VM_DEV_FRAC); kT1_min = $(VM_KT1_MIN)
 VM_PDF_FIXDATE := LC_ALL=C sed -i 's|/CreationDate (D:[0-9]\{14\}|/CreationDate (D:19700101000000|'
 vm_plot = @echo "gnuplot $(1) -> $(2).$(3)" && mkdir -p $(dir $(2)) \
-    && TZ=UTC $(GNUPLOT) -e "fmt='$(3)'; out='$(2).$(3).tmp'; datadir='$(4)'$(if $(5),; $(5))" $(1) \
+    && TZ=UTC $(GNUPLOT) -e "fmt='$(3)'; out='$(2).$(3).tmp'; datadir='$(4)'; $(VM_GP_THRESHOLDS)$(if $(5),; $(5))" $(1) \
     $(if $(filter pdf,$(3)),&& $(VM_PDF_FIXDATE) $(2).$(3).tmp) \
     && mv $(2).$(3).tmp $(2).$(3)
 

@@ -111,8 +111,8 @@ do for [j = 1:5] {
     vmax = STATS_max
     stats field(j) using "x" nooutput
     dx = STATS_min * 2
-    # a tissue at rest (max |v| below the paper's 5e-4) gets no arrows
-    scale = vmax >= 5e-4 ? 0.9 * dx / vmax : 0
+    # a tissue at rest (max |v| below the paper's v_min) gets no arrows
+    scale = vmax >= v_min ? 0.9 * dx / vmax : 0
     set origin 0.0 + (j - 1) * 0.185, 0.0
     set size 0.185, 0.46
     set xrange [0:Lbox]

@@ -11,8 +11,8 @@ cent(k) = sprintf("%s/centroids_ab%s.tsv", datadir, word(snap_ab, k))
 name(k) = k == 1 ? "isotropic solid" : k == 2 ? "soft nematic solid" : "plastic nematic solid"
 
 # thresholds of recipes/fig3.awk, drawn as guides in (b)
-v_thr = 5e-4
-kT1_thr = 1e-5
+v_thr = v_min
+kT1_thr = kT1_min
 # floor of the logarithmic right axis: values at or below it (k_T1 = 0, a
 # tissue at rest with <v> ~ 1e-19) are drawn as open down-triangles just
 # above it, <v> a little left and k_T1 a little right of the grid point

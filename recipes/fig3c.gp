@@ -11,8 +11,8 @@ ov = datadir . '/overlay.tsv'
 sel(d) = sprintf("< awk -F'\\t' '/^#/ { next } !h { print; h = 1; next } $1 == %s' '%s'", d, ov)
 floor = 1e-8
 lf(x) = (x > floor) ? x : floor
-v_thr = 5e-4
-kT1_thr = 1e-5
+v_thr = v_min
+kT1_thr = kT1_min
 
 set multiplot layout 1, 2 margins 0.1, 0.98, 0.16, 0.9 spacing 0.13, 0
 eval panel("(a)")

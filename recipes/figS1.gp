@@ -8,7 +8,7 @@ fig_w = 16.0
 fig_h = 16.0
 load 'recipes/style.gp'
 
-v_thr = 5e-4
+v_thr = v_min
 floor = 1e-8
 lg(x) = log10(x > floor ? x : floor)
 set multiplot

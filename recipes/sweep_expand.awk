@@ -16,17 +16,19 @@
 #   init=relaxed_P0          init=@RUN_DIR@/relaxedP0<P0>_N<N>_s<seed>.h5,
 #                            the tissue relaxed at the run's own P0 (N and
 #                            P0 must be given)
+#   align_n=N                align=radius:N, the stress averaged over the disk
+#                            of radius N R0 (N a whole number >= 0; Fig. S3)
 # Output: one line per run, in grid order, fields separated by '|':
 #   stem | grid columns (':') | their values (':') | vmsim arguments...
 # stem names the run by the values of namekeys (default: the grid's keys),
-# each prefixed by its short name (ab, s for seed, else the key itself),
+# each prefixed by its short name (ab, s for seed, n for align_n, else the key itself),
 # joined by '_': ab2.4_dt0.01_s1.  The grid columns are the point's keys
 # with their values as written, and alpha after ab.  Errors (a key with an
 # empty value, points with different keys, duplicate run names, N missing
 # for init=relaxed, ab with alpha or beta, out= or quiet=) go to stderr with
 # exit status 1.
 function die(msg) { print "sweep " sweep ": " msg > "/dev/stderr"; err = 1; exit 1 }
-function short(k) { return (k == "ab" || k == "alpha_beta") ? "ab" : (k == "seed") ? "s" : k }
+function short(k) { return (k == "ab" || k == "alpha_beta") ? "ab" : (k == "seed") ? "s" : (k == "align_n") ? "n" : k }
 function isab(k) { return k == "ab" || k == "alpha_beta" }
 # add the point "k=v,k=v" as point number np
 function add_point(p,    n, kv, i, eq, k) {
@@ -94,6 +96,7 @@ END {
         }
         for (i = 1; i <= nk[r]; i++) { k = key[r, i]; ek[++ne] = k; eff[k] = val[r, k] }
         if (("out" in eff) || ("quiet" in eff)) die("out= and quiet= are the template's (the run's name and quiet=1)")
+        if (("align_n" in eff) && ("align" in eff)) die("align_n sets align: give one or the other")
         if ((("ab" in eff) + ("alpha_beta" in eff) > 1) || \
             (("ab" in eff || "alpha_beta" in eff) && ("alpha" in eff || "beta" in eff)))
             die("ab (alpha_beta) sets alpha and beta: give one or the other")
@@ -127,6 +130,9 @@ END {
             } else if (k == "init" && v == "relaxed_P0") {
                 if (!("N" in eff) || !("P0" in eff)) die("init=relaxed_P0 needs N and P0 (fixed or in the grid)")
                 args = args "|init=@RUN_DIR@/relaxedP0" eff["P0"] "_N" eff["N"] "_s" ("seed" in eff ? eff["seed"] : 1) ".h5"
+            } else if (k == "align_n") {
+                if (v !~ /^[0-9]+$/) die("align_n=" v ": not a whole number >= 0")
+                args = args "|align=radius:" v
             } else args = args "|" k "=" v
         }
         print stem "|" cols "|" vals args

@@ -10,8 +10,6 @@ t1 = datadir . '/../table1/table1.tsv'
 sname(k) = k == 1 ? "iso. solid" : k == 2 ? "soft solid" : k == 3 ? "plastic solid" : k == 4 ? "liquid" : "gas"
 # row r of the table: state (r + 1) / 2, dt 0.02 for odd r
 xpos(r) = int((r + 1) / 2) + (int(r) % 2 ? -0.18 : 0.18)
-T_min = 0.01
-dev_frac = 0.5
 floor = 1e-6
 fl(x) = x > floor ? x : floor
 set xtics ("iso. solid" 1, "soft solid" 2, "plastic solid" 3, "liquid" 4, "gas" 5) font ",7" rotate by -20
@@ -22,16 +20,16 @@ set multiplot layout 1, 3
 set logscale y
 set yrange [floor:2]
 set format y "10^{%T}"
-set title "⟨T⟩ (finite: ≥ 0.01)" font ",8"
+set title sprintf("⟨T⟩ (finite: ≥ %g)", T_min) font ",8"
 plot t1 using (xpos($0 + 1)):(fl(column("T"))):(int($0) % 2 ? 0xFFFFFF : 0x0072B2) with boxes lc rgb variable, \
      T_min with lines ls 9
-set title "⟨|dev σ_{el}|⟩ / dev_{ref} (finite: ≥ 0.5)" font ",8"
+set title sprintf("⟨|dev σ_{el}|⟩ / dev_{ref} (finite: ≥ %g)", dev_frac) font ",8"
 plot t1 using (xpos($0 + 1)):(fl(column("dev_ratio"))):(int($0) % 2 ? 0xFFFFFF : 0xD55E00) with boxes lc rgb variable, \
      dev_frac with lines ls 9
 unset logscale y
 set format y "%g"
 set yrange [0:*]
-set title "l_v where it flows (⟨v⟩ ≥ 5e-4)" font ",8"
+set title sprintf("l_v where it flows (⟨v⟩ ≥ %g)", v_min) font ",8"
 set key top right font ",6"
 plot t1 using (xpos($0 + 1)):(column("l_v")):(int($0) % 2 ? 0xFFFFFF : 0x009E73) with boxes lc rgb variable, \
      NaN with boxes lc rgb 0x009E73 title "dt = 0.02", NaN with boxes lc rgb 0xFFFFFF title "dt = 0.01"

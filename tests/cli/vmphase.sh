@@ -77,3 +77,11 @@ line=$(awk -v sweep=t -v grid='P0=2,ab=1' -v fixed='N=100 seed=3 init=relaxed_P0
 ok init_relaxed_P0 "printf '%s' '$line' | grep -q '|init=@RUN_DIR@/relaxedP02_N100_s3.h5'"
 awk -v sweep=t -v grid='ab=1' -v fixed='N=100 init=relaxed_P0' -f recipes/sweep_expand.awk </dev/null >/dev/null 2>"$t/err"; rc=$?
 ok init_relaxed_P0_needs_P0 "[ $rc -ne 0 ] && grep -q 'needs N and P0' '$t/err'"
+
+# the sweep template's align_n=N (Fig. S3): align=radius:N, named nN
+line=$(awk -v sweep=t -v axes='align_n=0,3 ab=2' -v fixed='N=100 init=relaxed' -f recipes/sweep_expand.awk </dev/null)
+ok align_n "printf '%s\n' '$line' | awk -F'|' '\$1 == \"n3_ab2\" && \$0 ~ /[|]align=radius:3([|]|\$)/ && \$0 !~ /align_n=/ { f = 1 } END { exit !f }'"
+awk -v sweep=t -v axes='align_n=1.5' -v fixed='N=100' -f recipes/sweep_expand.awk </dev/null >/dev/null 2>"$t/err"; rc=$?
+ok align_n_whole "[ $rc -ne 0 ] && grep -q 'whole number' '$t/err'"
+awk -v sweep=t -v axes='align_n=1' -v fixed='N=100 align=neighbours' -f recipes/sweep_expand.awk </dev/null >/dev/null 2>"$t/err"; rc=$?
+ok align_n_with_align "[ $rc -ne 0 ] && grep -q 'one or the other' '$t/err'"

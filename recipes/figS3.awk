@@ -1,0 +1,146 @@
+# recipes/figS3.awk - the numbers of Fig. S3 the report quotes (paper/src/figS3.md).
+#
+#   awk -v dt=0.02 -v dt2=0.01 -v q_min=0.2 -v v_min=5e-4 -v snap_ab='2 2.4' -f recipes/figS3.awk \
+#       part=sweep sweep.tsv part=shear shear_summary.tsv part=ref3 fig3/sweep.tsv \
+#       part=ref5 fig5/summary.tsv corr=n0_ab2_dt0.02 corr_n0_ab2_dt0.02.tsv ... | sort
+#
+# Inputs: the steady-state sweep (columns align_n ab dt seed run_ok q k_T1 v;
+# seed 1 rows only), the n = 0 shear numbers per ab (recipes/fig5.awk: alpha_beta
+# gamma_c rigid ...), Fig. 3's sweep (the neighbour average: ab run_ok q k_T1 v),
+# Fig. 5's summary (alpha_beta gamma_c rigid), and the C_Q files named by corr=
+# (vmanalyze corr: the last line '# v = ..; ..; l_Q = X').
+# Keys (prefix figS3_):
+#   rows, failed_runs, notmade_runs      steady states of seed 1, and those not usable
+#   nN_abX_dtD_q, _kT1, _v               each run of seed 1 (q is the mean of the
+#                                        cells' q_J: local order, not long-range)
+#   nN_abX_dtD_lQ, _CQfar                where a corr file is given: the first zero
+#                                        of C_Q (nan when C_Q stays positive out to
+#                                        half the box), and the mean of C_Q over the
+#                                        outer half of its range (R > R_max / 2):
+#                                        long-range order keeps it clearly above 0
+#   q_spread_n123_max, _ab               largest spread (max - min) of q over n = 1..3
+#                                        at one ab > 1 (dt), and where
+#   q_dev_ref_n123_max, _ab              largest |q(n) - q_ref| over n = 1..3, ab > 1,
+#                                        q_ref from Fig. 3 at the same ab
+#   kT1_ratio_n123_max, _ab              largest max/min of k_T1 over n = 1..3 at one
+#                                        ab > 1 with all three above 0 (dt)
+#   v_incr_DT_n, v_incr_DT_of            at step DT (dt, dt2): the plastic activities
+#                                        (ab >= 2, seed 1 runs with v >= v_min at every
+#                                        n = 1..3) where <v> rises strictly from n = 1 to
+#                                        2 to 3, and how many there are
+#   v_incr0_DT_n                         the same counting n = 0 too (0 < 1 < 2 < 3)
+#   shear_n0_gamma_c_min, _max, _n       gamma_c of n = 0 over the rigid activities
+#                                        1 < ab < 2 (the soft solid's range)
+#   shear_ref_gamma_c_min, _max, _n      the same from Fig. 5 (neighbour average)
+#   shear_n0_rigid_abs                   the activities where n = 0 keeps a yield stress
+function fail(msg) { print "figS3.awk: " msg > "/dev/stderr"; err = 1; exit 2 }
+function g(x) { return x == "nan" || x == "" ? "nan" : (x == 0) ? "0" : sprintf("%.3g", x) }
+function out(k, v) { print "figS3_" k "\t" v }
+function num(x) { return x != "nan" && x != "" && x == x + 0 }
+BEGIN {
+    FS = OFS = "\t"
+    if (dt == "" || q_min == "" || v_min == "" || snap_ab == "") fail("give -v dt= q_min= v_min= snap_ab=")
+    q_min += 0; v_min += 0
+}
+FNR == 1 { h = 0; ch = 0; delete c; if (corr != "") { cstem = corr; corr = "" } else cstem = "" }
+cstem != "" {
+    if ($0 ~ /^# v = .*l_Q = /) { x = $0; sub(/.*l_Q = /, "", x); lQ[cstem] = x }
+    else if (!/^#/ && !ch) { for (i = 1; i <= NF; i++) cc[$i] = i; ch = 1 }
+    else if (!/^#/) { nb[cstem]++; cR[cstem, nb[cstem]] = $cc["R"]; cQ[cstem, nb[cstem]] = $cc["C_Q"] }
+    next
+}
+/^#/ { next }
+!h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1
+     if (part == "sweep") need = "align_n ab dt seed run_ok q k_T1 v"
+     else if (part == "shear" || part == "ref5") need = "alpha_beta gamma_c rigid"
+     else if (part == "ref3") need = "ab run_ok q k_T1 v"
+     else fail("unknown part '" part "'")
+     n = split(need, nd, " ")
+     for (i = 1; i <= n; i++) if (!(nd[i] in c)) fail(FILENAME ": no column " nd[i])
+     next }
+part == "sweep" {
+    if ($c["seed"] != 1) next
+    k = $c["align_n"] SUBSEP ($c["ab"] + 0) SUBSEP ($c["dt"] + 0)
+    rows++
+    if ($c["run_ok"] == -1) { notmade = notmade " n" $c["align_n"] "_ab" $c["ab"] "_dt" $c["dt"]; next }
+    if ($c["run_ok"] != 1 || !num($c["q"])) { failed = failed " n" $c["align_n"] "_ab" $c["ab"] "_dt" $c["dt"]; next }
+    Q[k] = $c["q"]; K[k] = $c["k_T1"]; V[k] = $c["v"]
+    abs[$c["ab"] + 0] = 1; ns[$c["align_n"] + 0] = 1; dts[$c["dt"] + 0] = 1
+    next
+}
+part == "ref3" { if ($c["run_ok"] == 1) Qref[$c["ab"] + 0] = $c["q"]; next }
+part == "shear" || part == "ref5" {
+    a = $c["alpha_beta"] + 0
+    if (part == "shear" && $c["rigid"] == 1) rigid_abs = rigid_abs (rigid_abs == "" ? "" : " ") $c["alpha_beta"]
+    if ($c["rigid"] == 1 && a > 1 && a < 2 && num($c["gamma_c"])) {
+        p = part == "shear" ? "n0" : "ref"
+        x = $c["gamma_c"] + 0; gn[p]++
+        if (!(p in gmin) || x < gmin[p]) gmin[p] = x
+        if (!(p in gmax) || x > gmax[p]) gmax[p] = x
+    }
+    next
+}
+END {
+    if (err) exit 2
+    out("rows", rows + 0)
+    out("failed_runs", failed == "" ? "none" : substr(failed, 2))
+    out("notmade_runs", notmade == "" ? "none" : substr(notmade, 2))
+    for (k in Q) {
+        split(k, f, SUBSEP)
+        st = "n" f[1] "_ab" f[2] "_dt" f[3]
+        out(st "_q", g(Q[k])); out(st "_kT1", g(K[k])); out(st "_v", g(V[k]))
+        if (st in lQ) out(st "_lQ", g(lQ[st]))
+        if (st in nb) {
+            rmax = cR[st, nb[st]] + 0; sum = 0; m = 0
+            for (i = 1; i <= nb[st]; i++) if (cR[st, i] + 0 > rmax / 2 && num(cQ[st, i])) { sum += cQ[st, i]; m++ }
+            out(st "_CQfar", m ? g(sum / m) : "nan")
+        }
+    }
+    # n = 1..3 against each other and against the neighbour average
+    sp = -1; dv = -1; kr = -1
+    for (a in abs) {
+        if (a + 0 <= 1) continue
+        lo = hi = ""; klo = khi = ""; all = 1
+        for (n = 1; n <= 3; n++) {
+            k = n SUBSEP a SUBSEP (dt + 0)
+            if (!(k in Q)) { all = 0; continue }
+            q = Q[k] + 0
+            if (lo == "" || q < lo) lo = q
+            if (hi == "" || q > hi) hi = q
+            if ((a + 0) in Qref) { d = q - Qref[a + 0]; if (d < 0) d = -d; if (d > dv) { dv = d; dva = a } }
+            kk = K[k] + 0
+            if (kk <= 0) all = 0
+            if (klo == "" || kk < klo) klo = kk
+            if (khi == "" || kk > khi) khi = kk
+        }
+        if (lo != "" && hi - lo > sp) { sp = hi - lo; spa = a }
+        if (all && klo > 0 && khi / klo > kr) { kr = khi / klo; kra = a }
+    }
+    out("q_spread_n123_max", sp >= 0 ? g(sp) : "nan"); out("q_spread_n123_ab", sp >= 0 ? spa : "nan")
+    out("q_dev_ref_n123_max", dv >= 0 ? g(dv) : "nan"); out("q_dev_ref_n123_ab", dv >= 0 ? dva : "nan")
+    out("kT1_ratio_n123_max", kr >= 0 ? g(kr) : "nan"); out("kT1_ratio_n123_ab", kr >= 0 ? kra : "nan")
+    # <v> against n in the plastic solid, at each step
+    for (d in dts) {
+        ni = 0; ni0 = 0; nof = 0
+        for (a in abs) {
+            if (a + 0 < 2) continue
+            ok = 1
+            for (n = 1; n <= 3; n++) { k = n SUBSEP a SUBSEP d; if (!(k in V) || V[k] + 0 < v_min) ok = 0 }
+            if (!ok) continue
+            nof++
+            inc = V[1 SUBSEP a SUBSEP d] + 0 < V[2 SUBSEP a SUBSEP d] + 0 && V[2 SUBSEP a SUBSEP d] + 0 < V[3 SUBSEP a SUBSEP d] + 0
+            ni += inc
+            k0 = 0 SUBSEP a SUBSEP d
+            ni0 += inc && (k0 in V) && V[k0] + 0 < V[1 SUBSEP a SUBSEP d] + 0
+        }
+        tag = d == dt + 0 ? dt : d
+        out("v_incr_" tag "_n", ni); out("v_incr_" tag "_of", nof); out("v_incr0_" tag "_n", ni0)
+    }
+    for (p = 1; p <= 2; p++) {
+        pp = p == 1 ? "n0" : "ref"
+        out("shear_" pp "_gamma_c_n", gn[pp] + 0)
+        out("shear_" pp "_gamma_c_min", (pp in gmin) ? g(gmin[pp]) : "nan")
+        out("shear_" pp "_gamma_c_max", (pp in gmax) ? g(gmax[pp]) : "nan")
+    }
+    out("shear_n0_rigid_abs", rigid_abs == "" ? "none" : rigid_abs)
+}
