@@ -1,5 +1,5 @@
 # recipes/fig1.gp - Figure 1 (recipes/fig6.mk says what and why).
-#   gnuplot -e "fmt='png'; out='fig1.png'; datadir='data/fig6'" recipes/fig1.gp
+#   gnuplot -e "fmt='png'; out='fig1.png'; datadir='data/fig6'; v_min = 5e-4; q_min = 0.2; T_min = 0.01; dev_frac = 0.5; kT1_min = 1e-5" recipes/fig1.gp
 # (a) the feedback loop as a schematic; (b) the states of bin/vmphase over
 # P0 and ab at dt = 0.02 and 0.01 with the boundaries and the representative
 # points (stars, labelled); (c) the last frame at each representative point
@@ -8,6 +8,9 @@
 fig_w = 18.0
 fig_h = 14.0
 load 'recipes/style.gp'
+if (!exists("v_min") || !exists("q_min") || !exists("T_min") || !exists("dev_frac") || !exists("kT1_min")) {
+    exit error "fig1.gp: give v_min, q_min, T_min, dev_frac, kT1_min (recipes/common.mk passes those of src/analysis/thresholds.h)"
+}
 
 states = "iso_solid soft_solid plastic_solid liquid gas"
 sname(k) = k == 1 ? "isotropic solid" : k == 2 ? "soft nematic solid" : k == 3 ? "plastic nematic solid" : \

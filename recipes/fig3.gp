@@ -1,8 +1,11 @@
 # recipes/fig3.gp - Figure 3 (recipes/fig3.mk says what and why).
-#   gnuplot -e "fmt='png'; out='fig3.png'; datadir='data/fig3'" recipes/fig3.gp
+#   gnuplot -e "fmt='png'; out='fig3.png'; datadir='data/fig3'; v_min = 5e-4; q_min = 0.2; T_min = 0.01; dev_frac = 0.5; kT1_min = 1e-5" recipes/fig3.gp
 fig_w = 16.0
 fig_h = 12.0
 load 'recipes/style.gp'
+if (!exists("v_min") || !exists("q_min") || !exists("T_min") || !exists("dev_frac") || !exists("kT1_min")) {
+    exit error "fig3.gp: give v_min, q_min, T_min, dev_frac, kT1_min (recipes/common.mk passes those of src/analysis/thresholds.h)"
+}
 
 sweep = datadir . '/sweep.tsv'
 snap_ab = "0.6 1.6 2.4"

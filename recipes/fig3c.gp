@@ -1,11 +1,14 @@
 # recipes/fig3c.gp - Fig. 3(b) at dt = 0.02 and dt = 0.01 (recipes/timestep.mk).
-#   gnuplot -e "fmt='png'; out='fig3c.png'; datadir='data/fig3c'" recipes/fig3c.gp
+#   gnuplot -e "fmt='png'; out='fig3c.png'; datadir='data/fig3c'; v_min = 5e-4; q_min = 0.2; T_min = 0.01; dev_frac = 0.5; kT1_min = 1e-5" recipes/fig3c.gp
 # (a) q and s, (b) <v> and k_T1 (logarithmic) against ab: filled symbols and
 # solid lines dt = 0.01, open symbols and dashed lines dt = 0.02; where
 # several seeds ran, the mean with the seeds' range as error bars.
 fig_w = 17.0
 fig_h = 8.5
 load 'recipes/style.gp'
+if (!exists("v_min") || !exists("q_min") || !exists("T_min") || !exists("dev_frac") || !exists("kT1_min")) {
+    exit error "fig3c.gp: give v_min, q_min, T_min, dev_frac, kT1_min (recipes/common.mk passes those of src/analysis/thresholds.h)"
+}
 
 ov = datadir . '/overlay.tsv'
 sel(d) = sprintf("< awk -F'\\t' '/^#/ { next } !h { print; h = 1; next } $1 == %s' '%s'", d, ov)

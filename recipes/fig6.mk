@@ -151,7 +151,7 @@ F6_F_P0 := 2
 F6_S5_AB := 2
 # representative points, STATE:P0:ab (on both grids at both scales)
 F6_REP := iso_solid:1.5:0.5 soft_solid:-0.5:1.25 plastic_solid:-0.5:2.5 liquid:3:2 gas:4.5:2
-# the state rules' thresholds (vmphase's defaults, src/analysis/phase.h), stated here
+# the state rules' thresholds (src/analysis/thresholds.h, vmphase's defaults), stated here
 F6_RULES := q_min=$(VM_Q_MIN) v_min=$(VM_V_MIN) T_min=$(VM_T_MIN) dev_frac=$(VM_DEV_FRAC)
 
 # ---- the sweep: every point once, in the order the runs should be made
@@ -229,7 +229,7 @@ define f6_map_rules
 $(2)/grid$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/grid$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6 grid at dt = $(1): one row per (P0; ab); N = $(F6_N); window [$(F6_FROM); $(F6_TEND)],recipes/fig6.mk) \
-	  && echo '# source: $(F6_SWEEP); t2_count: T2 extrusions in the window; Cv: <C_v> over R in [2; 4], 0 when v < 5e-4' \
+	  && echo '# source: $(F6_SWEEP); t2_count: T2 extrusions in the window; Cv: <C_v> over R in [2; 4], 0 when v < $(VM_V_MIN)' \
 	  && echo "# sweep data cksum: $$$$(grep -v '^#' $(F6_SWEEP) | cksum | cut -d' ' -f1)" \
 	  && awk -v dt=$(1) -v P0list='$(call f6_grid_P0,$(1))' -v ablist='$(call f6_grid_AB,$(1))' $(4) -f recipes/fig6_select.awk $(F6_SWEEP); } > $$@.tmp
 	mv $$@.tmp $$@

@@ -11,6 +11,6 @@ set label 1 sprintf("%s: paper-scale data not made yet", what) at 0.5, 0.7 cente
 # runs, then: another figure's runs target and last step (Fig. S1)
 if (!exists("runs")) runs = "fig6-runs"
 if (!exists("then")) then = sprintf("then rm %s (if partial) and make %s-data", sweep, what)
-set label 2 sprintf("make -j2 %s   (make print-%s-cost: runs and core-hours)", runs, runs[1:strlen(runs) - 5]) at 0.5, 0.45 center
+set label 2 sprintf("make -j2 -k %s   (make print-%s-cost: runs and core-hours)", runs, runs[1:strlen(runs) - 5]) at 0.5, 0.45 center
 set label 3 then at 0.5, 0.28 center
 plot NaN notitle

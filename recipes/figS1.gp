@@ -1,5 +1,5 @@
 # recipes/figS1.gp - Figure S1 (recipes/figS1.mk says what and why).
-#   gnuplot -e "fmt='png'; out='figS1.png'; datadir='data/figS1'" recipes/figS1.gp
+#   gnuplot -e "fmt='png'; out='figS1.png'; datadir='data/figS1'; v_min = 5e-4; q_min = 0.2; T_min = 0.01; dev_frac = 0.5; kT1_min = 1e-5" recipes/figS1.gp
 # Row 1: (a) m = +1 against ab.  Rows 2 and 3: (b) m = -1, (c) m = +1, maps
 # of q, log10 <v> and log10 k_T1 over |alpha| x |beta|; white dashed: the
 # mean-field I-N line alpha beta = -m (m = -1 only); white dots: where
@@ -7,6 +7,9 @@
 fig_w = 16.0
 fig_h = 16.0
 load 'recipes/style.gp'
+if (!exists("v_min") || !exists("q_min") || !exists("T_min") || !exists("dev_frac") || !exists("kT1_min")) {
+    exit error "figS1.gp: give v_min, q_min, T_min, dev_frac, kT1_min (recipes/common.mk passes those of src/analysis/thresholds.h)"
+}
 
 v_thr = v_min
 floor = 1e-8

@@ -1,14 +1,19 @@
 # recipes/figS3.awk - the numbers of Fig. S3 the report quotes (paper/src/figS3.md).
 #
-#   awk -v dt=0.02 -v dt2=0.01 -v q_min=0.2 -v v_min=5e-4 -v snap_ab='2 2.4' -f recipes/figS3.awk \
+#   awk -v dt=0.02 -v q_min=0.2 -v v_min=5e-4 -v kT1_min=1e-5 -f recipes/figS3.awk \
 #       part=sweep sweep.tsv part=shear shear_summary.tsv part=ref3 fig3/sweep.tsv \
 #       part=ref5 fig5/summary.tsv corr=n0_ab2_dt0.02 corr_n0_ab2_dt0.02.tsv ... | sort
 #
-# Inputs: the steady-state sweep (columns align_n ab dt seed run_ok q k_T1 v;
-# seed 1 rows only), the n = 0 shear numbers per ab (recipes/fig5.awk: alpha_beta
-# gamma_c rigid ...), Fig. 3's sweep (the neighbour average: ab run_ok q k_T1 v),
-# Fig. 5's summary (alpha_beta gamma_c rigid), and the C_Q files named by corr=
-# (vmanalyze corr: the last line '# v = ..; ..; l_Q = X').
+# Inputs: the steady-state sweep (columns align_n ab dt seed run_ok q k_T1 v
+# v_se), the n = 0 shear numbers per ab (recipes/fig5.awk: alpha_beta gamma_c
+# rigid), Fig. 3's sweep (the neighbour average: ab run_ok q), Fig. 5's summary
+# (alpha_beta gamma_c rigid), and the C_Q files named by corr= (vmanalyze corr:
+# R C_v C_Q pairs, then '# v = ..; ..; l_Q = X').
+# Only seed 1 enters the steady-state keys: n >= 1 is run for seed 1 alone
+# (seeds 2 and 3 of n = 0 are there for the shear average), so every
+# comparison across n is one run against one run.
+# States, as Fig. 3 and S1: nematic if q >= q_min; plastic if also <v> >= v_min
+# and k_T1 >= kT1_min.
 # Keys (prefix figS3_):
 #   rows, failed_runs, notmade_runs      steady states of seed 1, and those not usable
 #   nN_abX_dtD_q, _kT1, _v               each run of seed 1 (q is the mean of the
@@ -18,17 +23,23 @@
 #                                        half the box), and the mean of C_Q over the
 #                                        outer half of its range (R > R_max / 2):
 #                                        long-range order keeps it clearly above 0
+#   CQfar_nge1_min_abX_dtD               the smallest _CQfar over n = 1..3 (is the
+#                                        order system-wide for every n >= 1)
+#   lQ_rises_abX_dtD                     1 if l_Q does not fall from n = 1 to 2 to 3
+#                                        (nan counts as longer than any finite l_Q),
+#                                        0 if it does, nan without all three
 #   q_spread_n123_max, _ab               largest spread (max - min) of q over n = 1..3
 #                                        at one ab > 1 (dt), and where
 #   q_dev_ref_n123_max, _ab              largest |q(n) - q_ref| over n = 1..3, ab > 1,
 #                                        q_ref from Fig. 3 at the same ab
 #   kT1_ratio_n123_max, _ab              largest max/min of k_T1 over n = 1..3 at one
 #                                        ab > 1 with all three above 0 (dt)
-#   v_incr_DT_n, v_incr_DT_of            at step DT (dt, dt2): the plastic activities
-#                                        (ab >= 2, seed 1 runs with v >= v_min at every
-#                                        n = 1..3) where <v> rises strictly from n = 1 to
-#                                        2 to 3, and how many there are
-#   v_incr0_DT_n                         the same counting n = 0 too (0 < 1 < 2 < 3)
+#   v_incr_D_of                          at step D: the activities where the runs of
+#                                        n = 1..3 are all plastic
+#   v_incr_D_n, v_incr_D_sig             of those, where <v> rises strictly from n = 1
+#                                        to 2 to 3, and where each rise exceeds the
+#                                        two standard errors combined (sqrt(se1^2 + se2^2))
+#   v_incr0_D_n                          where it also rises from n = 0 (plastic too)
 #   shear_n0_gamma_c_min, _max, _n       gamma_c of n = 0 over the rigid activities
 #                                        1 < ab < 2 (the soft solid's range)
 #   shear_ref_gamma_c_min, _max, _n      the same from Fig. 5 (neighbour average)
@@ -37,11 +48,16 @@ function fail(msg) { print "figS3.awk: " msg > "/dev/stderr"; err = 1; exit 2 }
 function g(x) { return x == "nan" || x == "" ? "nan" : (x == 0) ? "0" : sprintf("%.3g", x) }
 function out(k, v) { print "figS3_" k "\t" v }
 function num(x) { return x != "nan" && x != "" && x == x + 0 }
+function plastic(k) { return (k in Q) && Q[k] + 0 >= q_min && V[k] + 0 >= v_min && K[k] + 0 >= kT1_min }
+# l_Q with "never crosses 0 within half the box" as the longest
+function lq(st) { return !(st in lQ) ? "" : num(lQ[st]) ? lQ[st] + 0 : 1e300 }
+function rises(k1, k2) { return V[k2] - V[k1] > sqrt(VS[k1] ^ 2 + VS[k2] ^ 2) }
 BEGIN {
     FS = OFS = "\t"
-    if (dt == "" || q_min == "" || v_min == "" || snap_ab == "") fail("give -v dt= q_min= v_min= snap_ab=")
-    q_min += 0; v_min += 0
+    if (dt == "" || q_min == "" || v_min == "" || kT1_min == "") fail("give -v dt= q_min= v_min= kT1_min=")
+    q_min += 0; v_min += 0; kT1_min += 0
 }
+# corr= names the next file; the assignment is read before that file's first line
 FNR == 1 { h = 0; ch = 0; delete c; if (corr != "") { cstem = corr; corr = "" } else cstem = "" }
 cstem != "" {
     if ($0 ~ /^# v = .*l_Q = /) { x = $0; sub(/.*l_Q = /, "", x); lQ[cstem] = x }
@@ -51,9 +67,9 @@ cstem != "" {
 }
 /^#/ { next }
 !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1
-     if (part == "sweep") need = "align_n ab dt seed run_ok q k_T1 v"
+     if (part == "sweep") need = "align_n ab dt seed run_ok q k_T1 v v_se"
      else if (part == "shear" || part == "ref5") need = "alpha_beta gamma_c rigid"
-     else if (part == "ref3") need = "ab run_ok q k_T1 v"
+     else if (part == "ref3") need = "ab run_ok q"
      else fail("unknown part '" part "'")
      n = split(need, nd, " ")
      for (i = 1; i <= n; i++) if (!(nd[i] in c)) fail(FILENAME ": no column " nd[i])
@@ -64,14 +80,15 @@ part == "sweep" {
     rows++
     if ($c["run_ok"] == -1) { notmade = notmade " n" $c["align_n"] "_ab" $c["ab"] "_dt" $c["dt"]; next }
     if ($c["run_ok"] != 1 || !num($c["q"])) { failed = failed " n" $c["align_n"] "_ab" $c["ab"] "_dt" $c["dt"]; next }
-    Q[k] = $c["q"]; K[k] = $c["k_T1"]; V[k] = $c["v"]
-    abs[$c["ab"] + 0] = 1; ns[$c["align_n"] + 0] = 1; dts[$c["dt"] + 0] = 1
+    Q[k] = $c["q"]; K[k] = $c["k_T1"]; V[k] = $c["v"] + 0; VS[k] = num($c["v_se"]) ? $c["v_se"] + 0 : 0
+    abs[$c["ab"] + 0] = 1; dts[$c["dt"] + 0] = 1
     next
 }
 part == "ref3" { if ($c["run_ok"] == 1) Qref[$c["ab"] + 0] = $c["q"]; next }
 part == "shear" || part == "ref5" {
     a = $c["alpha_beta"] + 0
     if (part == "shear" && $c["rigid"] == 1) rigid_abs = rigid_abs (rigid_abs == "" ? "" : " ") $c["alpha_beta"]
+    # the soft solid of Fig. 3/5 lies between the I-N point (1) and the onset of flow (~2)
     if ($c["rigid"] == 1 && a > 1 && a < 2 && num($c["gamma_c"])) {
         p = part == "shear" ? "n0" : "ref"
         x = $c["gamma_c"] + 0; gn[p]++
@@ -93,10 +110,26 @@ END {
         if (st in nb) {
             rmax = cR[st, nb[st]] + 0; sum = 0; m = 0
             for (i = 1; i <= nb[st]; i++) if (cR[st, i] + 0 > rmax / 2 && num(cQ[st, i])) { sum += cQ[st, i]; m++ }
-            out(st "_CQfar", m ? g(sum / m) : "nan")
+            CF[st] = m ? sum / m : "nan"
+            out(st "_CQfar", g(CF[st]))
         }
     }
-    # n = 1..3 against each other and against the neighbour average
+    # the correlation of Q across n at each activity and step that has corr files
+    for (k in Q) {
+        split(k, f, SUBSEP)
+        if (f[1] != 1) continue
+        tail = "_ab" f[2] "_dt" f[3]
+        if (!(("n1" tail) in CF)) continue
+        mn = ""; all = 1
+        for (n = 1; n <= 3; n++) { st = "n" n tail
+            if (!(st in CF) || !num(CF[st])) { all = 0; continue }
+            if (mn == "" || CF[st] + 0 < mn) mn = CF[st] + 0 }
+        out("CQfar_nge1_min" tail, all ? g(mn) : "nan")
+        l1 = lq("n1" tail); l2 = lq("n2" tail); l3 = lq("n3" tail)
+        out("lQ_rises" tail, (l1 == "" || l2 == "" || l3 == "") ? "nan" : (l1 <= l2 && l2 <= l3) ? 1 : 0)
+    }
+    # n = 1..3 against each other and against the neighbour average, above the
+    # I-N point (alpha beta = 1): below it q is near zero at every n
     sp = -1; dv = -1; kr = -1
     for (a in abs) {
         if (a + 0 <= 1) continue
@@ -119,22 +152,19 @@ END {
     out("q_spread_n123_max", sp >= 0 ? g(sp) : "nan"); out("q_spread_n123_ab", sp >= 0 ? spa : "nan")
     out("q_dev_ref_n123_max", dv >= 0 ? g(dv) : "nan"); out("q_dev_ref_n123_ab", dv >= 0 ? dva : "nan")
     out("kT1_ratio_n123_max", kr >= 0 ? g(kr) : "nan"); out("kT1_ratio_n123_ab", kr >= 0 ? kra : "nan")
-    # <v> against n in the plastic solid, at each step
+    # <v> against n where the tissue is a plastic solid at every n >= 1
     for (d in dts) {
-        ni = 0; ni0 = 0; nof = 0
+        ni = 0; nsig = 0; ni0 = 0; nof = 0
         for (a in abs) {
-            if (a + 0 < 2) continue
-            ok = 1
-            for (n = 1; n <= 3; n++) { k = n SUBSEP a SUBSEP d; if (!(k in V) || V[k] + 0 < v_min) ok = 0 }
-            if (!ok) continue
+            k1 = 1 SUBSEP a SUBSEP d; k2 = 2 SUBSEP a SUBSEP d; k3 = 3 SUBSEP a SUBSEP d; k0 = 0 SUBSEP a SUBSEP d
+            if (!plastic(k1) || !plastic(k2) || !plastic(k3)) continue
             nof++
-            inc = V[1 SUBSEP a SUBSEP d] + 0 < V[2 SUBSEP a SUBSEP d] + 0 && V[2 SUBSEP a SUBSEP d] + 0 < V[3 SUBSEP a SUBSEP d] + 0
+            inc = V[k1] < V[k2] && V[k2] < V[k3]
             ni += inc
-            k0 = 0 SUBSEP a SUBSEP d
-            ni0 += inc && (k0 in V) && V[k0] + 0 < V[1 SUBSEP a SUBSEP d] + 0
+            nsig += rises(k1, k2) && rises(k2, k3)
+            ni0 += inc && plastic(k0) && V[k0] < V[k1]
         }
-        tag = d == dt + 0 ? dt : d
-        out("v_incr_" tag "_n", ni); out("v_incr_" tag "_of", nof); out("v_incr0_" tag "_n", ni0)
+        out("v_incr_" d "_n", ni); out("v_incr_" d "_sig", nsig); out("v_incr_" d "_of", nof); out("v_incr0_" d "_n", ni0)
     }
     for (p = 1; p <= 2; p++) {
         pp = p == 1 ? "n0" : "ref"

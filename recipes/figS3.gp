@@ -1,12 +1,17 @@
 # recipes/figS3.gp - Figure S3 (recipes/figS3.mk says what and why).
 #   gnuplot -e "fmt='png'; out='figS3.png'; datadir='data/figS3'; refdir='data'; \
-#               snap_ab='2 2.4'; dt2_ab='2 2.4'; v_min = 5e-4" recipes/figS3.gp
+#               snap_ab='2 2.4'; dt2_ab='2 2.4'; v_min = 5e-4; q_min = 0.2; T_min = 0.01; \
+#               dev_frac = 0.5; kT1_min = 1e-5" recipes/figS3.gp
+# (the usage lines quote the cuts of src/analysis/thresholds.h; make passes them)
 # Rows: (a) the last frames, n = 0..3 across, one row per snapshot activity;
 # (b-d) q, k_T1, <v> against ab per n, Fig. 3 (neighbour average) in black;
 # (e) the n = 0 shear numbers, Fig. 5's dashed; (f, g) C_Q(R) per n.
 fig_w = 17.0
 fig_h = 21.0
 load 'recipes/style.gp'
+if (!exists("v_min") || !exists("q_min") || !exists("T_min") || !exists("dev_frac") || !exists("kT1_min")) {
+    exit error "figS3.gp: give v_min, q_min, T_min, dev_frac, kT1_min (recipes/common.mk passes those of src/analysis/thresholds.h)"
+}
 
 sweep = datadir . '/sweep.tsv'
 ref3 = refdir . '/fig3/sweep.tsv'
@@ -18,9 +23,13 @@ cent(n, k) = sprintf("%s/centroids_n%d_ab%s.tsv", datadir, n, word(snap_ab, k))
 corr(n, k, dt) = sprintf("%s/corr_n%d_ab%s_dt%s.tsv", datadir, n, word(snap_ab, k), dt)
 has_dt2(k) = strstrt(" " . dt2_ab . " ", " " . word(snap_ab, k) . " ") > 0
 ncol(n) = n == 0 ? c_red : n == 1 ? c_orange : n == 2 ? c_blue : c_purple
+# floor of the logarithmic axes, below the k_T1 of one T1 in the window (as
+# Fig. 3): a tissue at rest (k_T1 = 0, <v> ~ 1e-19) is drawn just above it
 floor = 1e-8
 fl(x) = x > floor ? x : 1.8 * floor
-# a row of the sweep: seed 1 at step dt and alignment radius n
+# a row of the sweep: seed 1 at step dt and radius n (only n = 0 has other
+# seeds, and they serve the shear; the grid's rows for one n and step are
+# contiguous, so the NaN of the other rows only breaks the line between them)
 pick(n, dt, y) = (column("align_n") == n && abs(column("dt") - dt) < 1e-9 && column("seed") == 1 \
     && column("run_ok") == 1) ? y : NaN
 ok3(y) = column("run_ok") == 1 ? y : NaN

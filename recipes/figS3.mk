@@ -28,29 +28,35 @@
 #   the seeds, recipes/fig5.awk), dt = 0.02.
 #   C_Q(R) (f, g): vmanalyze corr over the window, bins of width 1 to half
 #   the box; l_Q its first zero (vmanalyze corr --help).
-#   SCALE=paper: N = 1000, t_end = 4e4, frames every 100; ab = 0, 0.4, ...,
-#                2.8 (8) for n = 0..3; shear at ab = 0, 0.4, ..., 2.4.
-#                68 runs (32 + 8 at dt = 0.01 + 14 steady states of seeds
-#                2, 3 + 21 shear runs), about 4 core-hours (make
-#                print-figS3-cost).  The paper gives no grid.
+#   SCALE=paper: N = 1000, t_end = 4e4, frames every 100; ab = 0, 0.4, 0.8,
+#                then 1.2 to 2 in steps of 0.2 (the soft solid, where
+#                gamma_c is judged, and the onset of flow), 2.4 and 2.8, for
+#                n = 0..3; shear at the same ab up to 2.4.  93 runs (40 +
+#                8 at dt = 0.01 + 18 steady states of seeds 2, 3 + 27 shear
+#                runs), about 5 core-hours (make print-figS3-cost).  The
+#                paper gives no grid.
 #   SCALE=quick: N = 100, t_end = 1000, frames every 20, window [500, 1000],
 #                tau = 20; ab = 0.6, 1.6, 2.4 for n = 0..3, snapshots at
 #                1.6 and 2.4, dt = 0.01 at 2.4; shear at 0.6 and 1.6,
-#                seed 1 (the Fig. 5 quick protocol).  21 runs, seconds.
+#                seed 1 (the Fig. 5 quick protocol).  18 runs, a minute.
 #   Rows are kept (recipes/sweep.mk, "Kept rows") in DATA_DIR/figS3/runs
 #   and runs_shear, so the sweeps resume on any machine; the snapshots and
 #   C_Q files are made with the rows (figS3-runs) and committed beside them.
 #
 # The paper's claims checked (recipes/figS3.awk, DATA_DIR/figS3/summary.tsv;
 # paper/src/figS3.md):
-#   - n = 0: no long-range nematic order (q and l_Q against n >= 1 at ab = 2
-#     and 2.4);
+#   - n = 0: no long-range nematic order (the first zero l_Q of C_Q and its
+#     far tail against n >= 1 at ab = 2 and 2.4; q, the mean of the cells'
+#     q_J, is local order and is reported beside them);
+#   - n >= 1 at ab = 2: correlations across the system whatever n (the far
+#     tail of C_Q for every n >= 1); at ab = 2.4, l_Q growing with n;
 #   - n = 0: gamma_c << 1 and independent of ab in the soft solid (the n = 0
 #     gamma_c over the rigid soft-solid activities against Fig. 5's);
 #   - n = 1-3 change q and k_T1 little (their largest spread over n = 1..3
 #     at each ab above 1, against the neighbour average of Fig. 3);
-#   - <v> grows with n in the plastic solid (ab >= 2: is <v> increasing in n
-#     at each such ab).
+#   - <v> grows with n in the plastic solid (at each ab where the runs of
+#     n = 1..3 are all plastic: does <v> rise from n to n + 1, and by more
+#     than the standard errors).
 #
 # Outputs: DATA_DIR/figS3/sweep.tsv (the steady states: align_n ab dt seed
 #   alpha run_ok, the summary columns), shear.tsv (the n = 0 shear runs,
@@ -77,10 +83,10 @@ ifeq ($(SCALE),paper)
   FS3_FRAME := 100
   FS3_FROM := 20000
   FS3_TAU := 100
-  FS3_AB := 0 0.4 0.8 1.2 1.6 2 2.4 2.8
+  FS3_AB := 0 0.4 0.8 1.2 1.4 1.6 1.8 2 2.4 2.8
   FS3_SNAP_AB := 2 2.4
   FS3_DT2_AB := 2 2.4
-  FS3_SHEAR_AB := 0 0.4 0.8 1.2 1.6 2 2.4
+  FS3_SHEAR_AB := 0 0.4 0.8 1.2 1.4 1.6 1.8 2 2.4
 else
   FS3_N := 100
   FS3_TEND := 1000
@@ -100,6 +106,17 @@ FS3_V_MIN := $(VM_V_MIN)
 FS3_Q_MIN := $(VM_Q_MIN)
 FS3_KT1_MIN := $(VM_KT1_MIN)
 FS3_D := $(DATA_DIR)/figS3
+# the shear starts where the steady state ends, and from a seed-1 run of the
+# grid; the snapshot and dt = 0.01 activities are grid points
+ifneq ($(FS3_TEND),$(FIG5_T0))
+  $(error recipes/figS3.mk: the steady state ends at $(FS3_TEND) but Fig. 5's shear starts at $(FIG5_T0))
+endif
+ifneq ($(filter-out $(FS3_AB),$(FS3_SHEAR_AB) $(FS3_SNAP_AB)),)
+  $(error recipes/figS3.mk: FS3_SHEAR_AB and FS3_SNAP_AB must be in FS3_AB)
+endif
+ifneq ($(filter-out $(FS3_SNAP_AB),$(FS3_DT2_AB)),)
+  $(error recipes/figS3.mk: FS3_DT2_AB must be in FS3_SNAP_AB (panels f, g draw both steps))
+endif
 
 # ---- the steady states: n x ab at dt = 0.02, n x FS3_DT2_AB at dt = 0.01
 # (seed 1), and the n = 0 steady states of the other seeds for the shear
@@ -134,7 +151,9 @@ figS3sh_TSV := $(FS3_D)/shear.tsv
 figS3sh_KEEP_DIR := $(FS3_D)/runs_shear
 $(call vm_sweep,figS3sh)
 
-# ---- per-run files of the snapshot activities, kept beside the rows
+# ---- per-run files of the snapshot activities, committed beside the rows:
+# the figure needs frames and pair correlations that a summary row cannot
+# hold, and the runs themselves do not outlive a session
 fs3_snap_stems := $(foreach n,$(FS3_NS),$(foreach ab,$(FS3_SNAP_AB),n$(n)_ab$(ab)))
 FS3_SNAPS := $(fs3_snap_stems:%=$(FS3_D)/snapshot_%.tsv)
 FS3_CENTS := $(fs3_snap_stems:%=$(FS3_D)/centroids_%.tsv)
@@ -180,8 +199,8 @@ $(FS3_D)/shear_summary.tsv: $(call vm_data_deps,$(FS3_D)/shear_summary.tsv,$(fig
 	mv $@.tmp $@
 FS3_REF := $(DATA_DIR)/fig3/sweep.tsv $(DATA_DIR)/fig5/summary.tsv
 $(FS3_D)/summary.tsv: $(call vm_data_deps,$(FS3_D)/summary.tsv,$(figS3_TSV) $(FS3_D)/shear_summary.tsv $(FS3_CORR) $(FS3_REF) recipes/figS3.awk)
-	{ $(call vm_provenance,Fig. S3: numbers for the report (recipes/figS3.awk; q = $(FS3_Q_MIN); v = $(FS3_V_MIN)),recipes/figS3.mk) \
-	  && awk -v dt=$(FS3_DT) -v dt2=$(FS3_DT2) -v q_min=$(FS3_Q_MIN) -v v_min=$(FS3_V_MIN) -v snap_ab='$(FS3_SNAP_AB)' \
+	{ $(call vm_provenance,Fig. S3: numbers for the report (recipes/figS3.awk; plastic: q >= $(FS3_Q_MIN); v >= $(FS3_V_MIN); k_T1 >= $(FS3_KT1_MIN)),recipes/figS3.mk) \
+	  && awk -v dt=$(FS3_DT) -v q_min=$(FS3_Q_MIN) -v v_min=$(FS3_V_MIN) -v kT1_min=$(FS3_KT1_MIN) \
 	       -f recipes/figS3.awk part=sweep $(figS3_TSV) part=shear $(FS3_D)/shear_summary.tsv \
 	       part=ref3 $(DATA_DIR)/fig3/sweep.tsv part=ref5 $(DATA_DIR)/fig5/summary.tsv \
 	       $(foreach c,$(fs3_corr_stems),corr=$(c) $(FS3_D)/corr_$(c).tsv) | LC_ALL=C sort; } > $@.tmp

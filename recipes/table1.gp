@@ -2,10 +2,13 @@
 # representative point, <T>, <|dev sigma_el|> / dev_ref and l_v, at dt = 0.02
 # (filled) and 0.01 (open), with the thresholds that make "finite" and
 # "vanishing" (dotted).  The table itself: data/table1/table1.tsv and the report.
-#   gnuplot -e "fmt='png'; out='table1.png'; datadir='data/fig6'" recipes/table1.gp
+#   gnuplot -e "fmt='png'; out='table1.png'; datadir='data/fig6'; v_min = 5e-4; q_min = 0.2; T_min = 0.01; dev_frac = 0.5; kT1_min = 1e-5" recipes/table1.gp
 fig_w = 17.0
 fig_h = 6.0
 load 'recipes/style.gp'
+if (!exists("v_min") || !exists("q_min") || !exists("T_min") || !exists("dev_frac") || !exists("kT1_min")) {
+    exit error "table1.gp: give v_min, q_min, T_min, dev_frac, kT1_min (recipes/common.mk passes those of src/analysis/thresholds.h)"
+}
 t1 = datadir . '/../table1/table1.tsv'
 sname(k) = k == 1 ? "iso. solid" : k == 2 ? "soft solid" : k == 3 ? "plastic solid" : k == 4 ? "liquid" : "gas"
 # row r of the table: state (r + 1) / 2, dt 0.02 for odd r

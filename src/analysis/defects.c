@@ -1,6 +1,7 @@
 #include "defects.h"
 
 #include "geom.h"
+#include "thresholds.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -22,7 +23,7 @@ void defects_params_default(defects_params_t *p)
     p->method = DEFECTS_PAPER;
     p->kernel.lw = 0.8;
     p->kernel.rcut = 3.0 * 0.8;
-    p->qth = 0.2;
+    p->qth = VM_Q_MIN;   /* the paper's q_th: a nearly isotropic cell */
     p->ktol = 0.05;
     p->dmin = 1.5;
 }

@@ -142,8 +142,18 @@ static double overshoot(double t)
 
 int phase_grid_contains(const phase_grid_t *g, phase_xy_t x)
 {
-    if (g->nP0 < 1 || g->nab < 1) return 0;
-    return x.P0 >= g->P0[0] && x.P0 <= g->P0[g->nP0 - 1] && x.ab >= g->ab[0] && x.ab <= g->ab[g->nab - 1];
+    int ip, ia, any = 0;
+    double p0 = HUGE_VAL, p1 = -HUGE_VAL, a0 = HUGE_VAL, a1 = -HUGE_VAL;
+    for (ia = 0; ia < g->nab; ia++)
+        for (ip = 0; ip < g->nP0; ip++) {
+            if (!g->pt[ia * g->nP0 + ip].ok) continue;
+            any = 1;
+            if (g->P0[ip] < p0) p0 = g->P0[ip];
+            if (g->P0[ip] > p1) p1 = g->P0[ip];
+            if (g->ab[ia] < a0) a0 = g->ab[ia];
+            if (g->ab[ia] > a1) a1 = g->ab[ia];
+        }
+    return any && x.P0 >= p0 && x.P0 <= p1 && x.ab >= a0 && x.ab <= a1;
 }
 
 int phase_cross(const phase_xy_t *a, int na, const phase_xy_t *b, int nb, phase_xy_t *x, int *extrapolated)

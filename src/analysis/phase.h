@@ -43,8 +43,8 @@
  * IN line (isotropic solid, liquid and gas), each line taken as the polyline
  * through its points; when they do not cross, their end segments are
  * extended and the crossing is flagged as extrapolated.  An extrapolated
- * crossing outside the grid (beyond its P0 or alpha beta range) is refused:
- * the runs say nothing about the lines there.
+ * crossing outside the grid (beyond the P0 or alpha beta range of the
+ * points with data) is refused: the runs say nothing about the lines there.
  *
  * Grids are rectangular: nP0 values of P0 and nab of alpha beta, both
  * increasing; a point without a run (or with NaN values) has ok = 0 and
@@ -108,8 +108,9 @@ int phase_line(const phase_grid_t *g, const phase_rules_t *r, phase_line_t l, ph
  * no crossing (x is NaN). */
 int phase_cross(const phase_xy_t *a, int na, const phase_xy_t *b, int nb, phase_xy_t *x, int *extrapolated);
 
-/* 1 when x lies in the grid's box [P0 first, last] x [ab first, last]
- * (edges included), 0 otherwise (NaN is outside). */
+/* 1 when x lies in the box spanned by the grid's points with data (ok = 1;
+ * edges included), 0 otherwise (NaN is outside, and so is everything on a
+ * grid without data): a row of runs not made yet widens nothing. */
 int phase_grid_contains(const phase_grid_t *g, phase_xy_t x);
 
 /* Linear interpolation: the x where the segment (x0, y0)-(x1, y1) reaches y. */

@@ -16,7 +16,8 @@
  *   VM_DEV_FRAC 0.5    a nematic tissue whose <|dev sigma_el|> is below
  *                      this fraction of the deep solid's is a liquid
  *   VM_KT1_MIN  1e-5   k_T1 below this is no rearrangement: one T1 per cell
- *                      every 1e5 time units, under one per run
+ *                      every 1e5 time units, 200 T1s over the 2e4 window of a
+ *                      1000-cell tissue, far below sustained flow
  */
 #ifndef VM_THRESHOLDS_H
 #define VM_THRESHOLDS_H

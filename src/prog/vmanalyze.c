@@ -643,7 +643,7 @@ static const key_t_ defects_keys[] = {
     {"ny", "25", "grid points along y"},
     {"lw", "0.8", "Gaussian kernel width"},
     {"rcut", "3 lw", "kernel cutoff radius"},
-    {"qth", "0.2", "cells with q_J below this mark candidate grid elements"},
+    {"qth", VM_STR(VM_Q_MIN), "cells with q_J below this mark candidate grid elements"},
     {"ktol", "0.05", "|k -+ 1/2| below this is a +-1/2 defect"},
     {"dmin", "1.5", "same-sign defects closer than this many grid spacings are one"},
     {"list", "0", "1: every defect (time, x, y, charge) instead of counts per frame"},
@@ -696,7 +696,7 @@ static int run_defects(const args_t *a, FILE *out, char *err, int errlen)
     int list, k0, k1, rc;
     frames_t *f = NULL;
     if ((rc = grid_keys(a, &p, err, errlen)) ||
-        (rc = get_double(a, "qth", 0.2, NULL, &p.qth, err, errlen)) ||
+        (rc = get_double(a, "qth", VM_Q_MIN, NULL, &p.qth, err, errlen)) ||
         (rc = get_positive(a, "ktol", 0.05, &p.ktol, err, errlen)) ||
         (rc = get_double(a, "dmin", 1.5, NULL, &p.dmin, err, errlen)) ||
         (rc = get_int(a, "list", 0, 0, 1, &list, err, errlen)))

@@ -118,7 +118,7 @@ static void test_cross(void)
 {
     phase_xy_t a[3] = {{0, 0}, {1, 1}, {2, 2}}, b[2] = {{0, 2}, {2, 0}}, x;
     phase_xy_t c[2] = {{3, 0}, {3, 1}}, d[2] = {{5, 5}, {6, 5}};
-    int ex;
+    int ex, i;
     CHECK(phase_cross(a, 3, b, 2, &x, &ex) == 1 && !ex, "interior crossing");
     CHECK_CLOSE(x.P0, 1, 1e-12);
     CHECK_CLOSE(x.ab, 1, 1e-12);
@@ -156,6 +156,11 @@ static void test_cross(void)
             CHECK(phase_grid_contains(&g, lo) && phase_grid_contains(&g, hi), "box corners");
             CHECK(!phase_grid_contains(&g, o1) && !phase_grid_contains(&g, o2) && !phase_grid_contains(&g, o3),
                   "outside the box");
+            /* the box is that of the points with data: without the top row
+             * of activities (runs not made), its corner is outside */
+            for (i = 0; i < g.nP0; i++) g.pt[(g.nab - 1) * g.nP0 + i].ok = 0;
+            CHECK(!phase_grid_contains(&g, hi), "a row without data widens nothing");
+            for (i = 0; i < g.nP0; i++) g.pt[(g.nab - 1) * g.nP0 + i].ok = 1;
         }
     }
     CHECK(phase_cross(a, 3, d, 2, &x, &ex) == 1 && ex && fabs(x.P0 - 5) < 1e-12, "far extension (%g)", x.P0);
