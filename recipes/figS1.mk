@@ -141,9 +141,7 @@ figS1: $(FIG_DIR)/figS1.pdf $(FIG_DIR)/figS1.png
 FS1_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(FS1_D)/summary.tsv),,1))
 ifeq ($(FS1_PENDING),1)
 $(FIG_DIR)/figS1.pdf $(FIG_DIR)/figS1.png: $(FIG_DIR)/figS1.%: recipes/fig6_pending.gp
-	@echo "figS1: the paper-scale data is not made yet: make -j2 -k figS1-runs (make print-figS1-cost), then make figS1-data; drawing a page that says so" >&2
-	@mkdir -p $(@D) && TZ=UTC $(GNUPLOT) -e "fmt='$*'; out='$@.tmp'; what='figS1'; runs='figS1-runs'; then='then make figS1-data'" recipes/fig6_pending.gp \
-	  && $(if $(filter pdf,$*),$(VM_PDF_FIXDATE) $@.tmp &&) mv $@.tmp $@
+	$(call vm_pending_page,figS1)
 else
 PAPER_VALUES += $(FS1_D)/summary.tsv
 $(FIG_DIR)/figS1.pdf $(FIG_DIR)/figS1.png: $(FIG_DIR)/figS1.%: $(figS1_DATA) recipes/figS1.gp recipes/style.gp

@@ -218,9 +218,7 @@ figS3: $(FIG_DIR)/figS3.pdf $(FIG_DIR)/figS3.png
 FS3_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(FS3_D)/summary.tsv),,1))
 ifeq ($(FS3_PENDING),1)
 $(FIG_DIR)/figS3.pdf $(FIG_DIR)/figS3.png: $(FIG_DIR)/figS3.%: recipes/fig6_pending.gp
-	@echo "figS3: the paper-scale data is not made yet: make -j2 -k figS3-runs (make print-figS3-cost), then make figS3-data; drawing a page that says so" >&2
-	@mkdir -p $(@D) && TZ=UTC $(GNUPLOT) -e "fmt='$*'; out='$@.tmp'; what='figS3'; runs='figS3-runs'; then='then make figS3-data'" recipes/fig6_pending.gp \
-	  && $(if $(filter pdf,$*),$(VM_PDF_FIXDATE) $@.tmp &&) mv $@.tmp $@
+	$(call vm_pending_page,figS3)
 else
 PAPER_VALUES += $(FS3_D)/summary.tsv
 $(FIG_DIR)/figS3.pdf $(FIG_DIR)/figS3.png: $(FIG_DIR)/figS3.%: $(figS3_DATA) $(FS3_REF) recipes/figS3.gp recipes/style.gp
