@@ -384,9 +384,16 @@ $(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,
 # files of those runs that the figures need (velocity correlations, Fig.
 # 1(c)), so that a stage's products can be committed and its runs dropped.
 f6_stage_stems = $(foreach p,$(1),$(call f6_pt_stem,$(p)))
-f6_stage = $(foreach st,$(call f6_stage_stems,$(1)),$(fig6_KEEP_DIR)/$(st).row \
-    $(filter $(F6_CORR),$(fig6_KEEP_DIR)/$(st).corr.tsv $(fig6_KEEP_DIR)/$(st).corrsum.tsv) \
-    $(foreach s,$(F6_REP_STATES),$(if $(filter P0$(call f6_rep_P0,$(s))_ab$(call f6_rep_ab,$(s))_dt0.02,$(st)),$(F1_D)/snap_$(s).tsv $(F1_D)/field_$(s).tsv)))
+# the per-run files of the run STEM other than its row (may be none)
+f6_run_files = $(filter $(F6_CORR),$(fig6_KEEP_DIR)/$(1).corr.tsv $(fig6_KEEP_DIR)/$(1).corrsum.tsv) \
+    $(foreach s,$(F6_REP_STATES),$(if $(filter P0$(call f6_rep_P0,$(s))_ab$(call f6_rep_ab,$(s))_dt0.02,$(1)),$(F1_D)/snap_$(s).tsv $(F1_D)/field_$(s).tsv))
+f6_stage = $(foreach st,$(call f6_stage_stems,$(1)),$(fig6_KEEP_DIR)/$(st).row $(call f6_run_files,$(st)))
+# ... made as soon as the run ends, as its row is (sweep.mk, "Kept rows are
+# written by the run's own recipe"), by a make of those files alone that
+# takes the run and vmanalyze as they are (-o); the stage's own make then
+# writes them once more, the same numbers (they take about a second)
+fig6_AFTER_RUN = $(if $(strip $(call f6_run_files,$(2))),$(MAKE) --no-print-directory -o $(1) -o $(1).failed \
+    -o $(VMANALYZE) $(call f6_run_files,$(2)))
 .PHONY: fig6-runs-1 fig6-runs-2 fig6-runs-3 fig6-runs-4 print-fig6-cost
 fig6-runs-1: $(call f6_stage,$(F6_STAGE1))
 # stage 2 runs the active rows first, where the step matters (the grid

@@ -56,10 +56,23 @@ $(RUN_DIR)/relaxed_N%.h5: $(VM_FORCE) | $(VMSIM)
 # t = 1e5): relax_tmax is 1e5 here; a tissue that relaxes before 2e4 (every
 # P0 < 3.8 tried) is the same as with the default.
 VM_RELAX_TMAX_P0 := 100000
+# Tissues that do not reach the default relax_ftol (1e-6) by t = 1e5 are
+# relaxed to VM_RELAX_FTOL_LOOSE instead, a list kept by hand (P0, N, seed),
+# each found by a failed relaxation, so that every other tissue keeps the
+# command it was made with.  P0 = 3.875, N = 1000, seed 1 (Fig. 6's cut):
+# the Euler relaxation is at max force 3.3e-4 at t = 1e5, still falling
+# slowly (the tissue is just above the rigidity transition, nearly floppy),
+# and FIRE had not reached 1e-6 after 15 minutes; Euler passes 1e-3 within
+# 3 s of computing (a few hundred time units).  1e-3 is far below the
+# forces of the runs that start from it (active stress alpha = -1.37 at
+# ab = 1.875), whose steady-state window begins at t = 2e4.
+VM_RELAX_FTOL_LOOSE := 1e-3
+VM_RELAX_LOOSE := P03.875_N1000_s1
 $(RUN_DIR)/relaxedP0%.h5: $(VM_FORCE) | $(VMSIM)
 	@mkdir -p $(@D)
 	$(VMSIM) P0=$(word 1,$(subst _N, ,$*)) N=$(word 1,$(subst _s, ,$(word 2,$(subst _N, ,$*)))) \
-	    seed=$(word 2,$(subst _s, ,$(word 2,$(subst _N, ,$*)))) relax_tmax=$(VM_RELAX_TMAX_P0) t_end=0 out=$@ quiet=1
+	    seed=$(word 2,$(subst _s, ,$(word 2,$(subst _N, ,$*)))) relax_tmax=$(VM_RELAX_TMAX_P0) \
+	    $(if $(filter P0$*,$(VM_RELAX_LOOSE)),relax_ftol=$(VM_RELAX_FTOL_LOOSE) )t_end=0 out=$@ quiet=1
 
 .PRECIOUS: $(RUN_DIR)/relaxed_N%.h5 $(RUN_DIR)/relaxedP0%.h5
 

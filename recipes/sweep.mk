@@ -161,7 +161,8 @@ vm_sweep_command = $(or $(strip $($(1)_ANALYSIS)),summary)
 
 # $(call vm_sweep_analyse,NAME,RUN,COLS,VALS,ROW,LINE): the recipe of one row;
 # a kept row (NAME_KEEP_DIR) gets its record line and only NAME_COLUMNS
-vm_sweep_analyse = @set -e; \
+vm_sweep_analyse = @$(vm_sweep_analyse_sh)
+vm_sweep_analyse_sh = set -e; \
     c='$(subst :, ,$(3))'; v='$(subst :, ,$(4))'; o='$(5)'; mkdir -p $(dir $(5)); \
     { $(if $($(1)_KEEP_DIR),printf '\043 sweep run: %s\n' '$(6)$(call vm_sw_record_tail,$(1))';) \
     if [ -f $(2).failed ]; then \
@@ -180,6 +181,19 @@ vm_sweep_analyse = @set -e; \
       rm -f $$o.$$$$.s.tmp; \
     fi; } > $$o.$$$$.tmp; mv $$o.$$$$.tmp $$o
 
+# Kept rows are written by the run's own recipe, as soon as the run ends:
+# under make -j, make comes back to a row only on its next pass over the
+# goal's prerequisites, after it has started the last run of the goal, so
+# a sweep stopped before that (a session's end) would lose the rows of
+# every run it finished.  The row's own rule then finds the row newer than
+# its prerequisites and does nothing (vm_up_to_date); it still makes the
+# rows of runs made earlier.  NAME_AFTER_RUN, when the declaration defines
+# it, is called as $(call NAME_AFTER_RUN,RUN,STEM) for a recipe line run
+# after the row (a figure's other per-run files; may be empty).
+# $(vm_up_to_date): a shell test, true when the target exists and is newer
+# than every prerequisite (a phony one, such as vm-force, is never older)
+vm_up_to_date = [ -f $@ ] && ( for p in $^; do [ -e "$$p" ] && [ $@ -nt "$$p" ] || exit 1; done )
+
 # the rules of one run ($1 NAME, $2 its expanded line)
 define vm_sweep_run_rules
 $(1)_RUNS += $(call vm_sw_run,$(1),$(2))
@@ -187,12 +201,14 @@ $(1)_ROWS += $(call vm_sw_row,$(1),$(2))
 $(call vm_sw_run,$(1),$(2)).args: vm-sweep-check
 	$$(call vm_sweep_args,$(call vm_sw_run,$(1),$(2)),$(call vm_sw_args,$(1),$(2)))
 $(call vm_sw_run,$(1),$(2)) $(call vm_sw_run,$(1),$(2)).failed: $(call vm_sw_run,$(1),$(2)).args \
-    $$(VM_FORCE) | $$(VMSIM) $(call vm_sw_init,$(1),$(2))
+    $$(VM_FORCE) | $$(VMSIM) $(call vm_sw_init,$(1),$(2))$(if $($(1)_KEEP_DIR), $($(1)_DIR)/summary.args $$(VMANALYZE))
 	$$(call vm_sweep_simulate,$(1),$(call vm_sw_run,$(1),$(2)))
+$(if $($(1)_KEEP_DIR),	$$(call vm_sweep_analyse,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)),$(call vm_sw_row,$(1),$(2)),$(2))
+	$$(if $$(value $(1)_AFTER_RUN),$$(call $(1)_AFTER_RUN,$(call vm_sw_run,$(1),$(2)),$(firstword $(vm_sw_f)))))
 $(1)_MADE += $(call vm_sw_made,$(call vm_sw_run,$(1),$(2)))
 $(call vm_sw_row,$(1),$(2)): $(call vm_sw_row_deps,$(1),$(2),$(call vm_sw_made,$(call vm_sw_run,$(1),$(2))) \
     $($(1)_DIR)/summary.args $$(VMANALYZE))
-	$$(call vm_sweep_analyse,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)),$(call vm_sw_row,$(1),$(2)),$(2))
+	@$(if $($(1)_KEEP_DIR),if $$(vm_up_to_date); then :; else )$$(call vm_sweep_analyse_sh,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)),$(call vm_sw_row,$(1),$(2)),$(2))$(if $($(1)_KEEP_DIR),; fi)
 endef
 
 # the sweep's own rules ($1 NAME)

@@ -159,6 +159,21 @@ rm -rf "$K/runs"
 mkk -j2 swt-partial SWT_T2=5 SWT_NAN=30 >"$T/log" 2>&1
 check kept_partial_stale_not_made test ! -d "$KR" -a "$(col run_ok "$KT")" = "1 -1 0 -1 "
 
+# ---- a kept row is written when its run ends, not on make's next pass: a
+# make stopped by a later run (here a bad key, vmsim exit 2; in a session,
+# its end) keeps the rows of the runs it finished.  Under -j2 make comes
+# back to a goal's rows only after it has started the goal's last run, so
+# without this the four rows below would be lost.
+K2=$T/keep2
+mk -j2 swt-runs DATA_DIR="$K2/data" RUN_DIR="$K2/runs" SWT_KEEP="$K2/rows" SWT_COLUMNS='q v' \
+    SWT_EXTRA=ab=3,seed=1,t_end=6,inject_nan_step=bad >"$T/log" 2>&1
+st=$?
+check kept_row_when_run_ends test $st -ne 0 -a "$(ls "$K2/rows"/*.row 2>/dev/null | wc -l)" = 4 -a \
+    "$(grep -c "not an integer" "$T/log")" = 1
+# ... and the rows are those of the separate rule (the kept sweep above)
+check kept_row_same_numbers test "$(cat "$K2"/rows/ab*_s*.row | grep -v '^#' | grep -v '^ab' | cut -f5- | md5sum)" = \
+    "$(mkk -j2 swt-rows SWT_T2=6 SWT_NAN=-1 SWT_COLUMNS='q v' >/dev/null 2>&1; cat "$KD"/ab*_s*.row | grep -v '^#' | grep -v '^ab' | cut -f5- | md5sum)"
+
 # ---- the three ways of declaring a grid give the same runs; bad ones fail
 X=recipes/sweep_expand.awk
 printf '# a grid\nab\tseed\n0.5\t1\n0.5\t2\n2\t1\n2\t2\n' >"$T/grid.tsv"
