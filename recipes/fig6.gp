@@ -6,8 +6,10 @@
 # points IN-L (square) and IN-G (triangle).  Row 3: (f) C_v(R) at P0 = 2,
 # l_v against ab - 1 with the power-law fit; (g) the cut at ab = 1.875.
 #   preview=1: a partial sweep (make fig6-preview): rows 1 and 2 from the
-#   points made, row 3 a note
+#   points made, row 3 a note, or with row3=1 (the sweep's stage 3 made)
+#   panels (f) and (g) from the points made
 if (!exists("preview")) preview = 0
+if (!exists("row3")) row3 = 0
 fig_w = 18.0
 fig_h = 17.0
 load 'recipes/style.gp'
@@ -73,7 +75,7 @@ unset title
 unset lmargin; unset rmargin; unset bmargin; unset tmargin
 set format y "%g"
 
-if (preview) {
+if (preview && !row3) {
     # how many points of each grid are made (stats obeys the ranges: reset them)
     set xrange [*:*]; set yrange [*:*]
     stats st(1) using (strcol("state_name") eq "none" ? 0 : 1) nooutput

@@ -250,36 +250,37 @@ $(2)/triple$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/triple$(call f6_L,$(1)).tsv,
 	mv $$@.tmp $$@
 endef
 define f6_dt_rules
-# the cut and the P0 = 2 line at dt = $(1)
-$(F6_D)/cut$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
+# the cut and the P0 = 2 line at dt = $(1), in directory $(2); $(3) and $(4)
+# as for f6_map_rules
+$(2)/cut$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/cut$(call f6_L,$(1)).tsv,$(F6_SWEEP) recipes/fig6_select.awk)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(g) at dt = $(1): the cut at ab = $(F6_CUT_AB) against P0; N = $(F6_N),recipes/fig6.mk) \
-	  && awk -v dt=$(1) -v P0list='$(call f6_cut_P0,$(1))' -v ablist='$(F6_CUT_AB)' -f recipes/fig6_select.awk $(F6_SWEEP); } > $$@.tmp
+	  && awk -v dt=$(1) -v P0list='$(call f6_cut_P0,$(1))' -v ablist='$(F6_CUT_AB)' $(4) -f recipes/fig6_select.awk $(F6_SWEEP); } > $$@.tmp
 	mv $$@.tmp $$@
-$(F6_D)/lineP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lineP02$(call f6_L,$(1)).tsv,$(F6_SWEEP) $(F6_D)/grid$(call f6_L,$(1)).tsv recipes/fig6_select.awk $$(VMPHASE))
+$(2)/lineP02$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/lineP02$(call f6_L,$(1)).tsv,$(F6_SWEEP) $(2)/grid$(call f6_L,$(1)).tsv recipes/fig6_select.awk $$(VMPHASE))
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(f) at dt = $(1): P0 = $(F6_F_P0) against ab; states by vmphase $(F6_RULES); N = $(F6_N),recipes/fig6.mk) \
-	  && awk -v dt=$(1) -v P0list='$(F6_F_P0)' -v ablist='$(call f6_f_AB,$(1))' -f recipes/fig6_select.awk $(F6_SWEEP) \
-	     | $$(VMPHASE) states - ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	  && awk -v dt=$(1) -v P0list='$(F6_F_P0)' -v ablist='$(call f6_f_AB,$(1))' $(4) -f recipes/fig6_select.awk $(F6_SWEEP) \
+	     | $$(VMPHASE) states - ref=$(2)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
 	mv $$@.tmp $$@
 # the cut's states and lines (dev_ref from the grid of the same dt)
-$(F6_D)/cut_states$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut_states$(call f6_L,$(1)).tsv,$(F6_D)/cut$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+$(2)/cut_states$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/cut_states$(call f6_L,$(1)).tsv,$(2)/cut$(call f6_L,$(1)).tsv $(2)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(g) states at dt = $(1) (bin/vmphase states),recipes/fig6.mk) \
-	  && $$(VMPHASE) states $(F6_D)/cut$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	  && $$(VMPHASE) states $(2)/cut$(call f6_L,$(1)).tsv ref=$(2)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
 	mv $$@.tmp $$@
-$(F6_D)/cut_lines$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cut_lines$(call f6_L,$(1)).tsv,$(F6_D)/cut$(call f6_L,$(1)).tsv $(F6_D)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
+$(2)/cut_lines$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/cut_lines$(call f6_L,$(1)).tsv,$(2)/cut$(call f6_L,$(1)).tsv $(2)/grid$(call f6_L,$(1)).tsv $$(VMPHASE))
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(g) P0^L and P0^G on the cut at dt = $(1) (bin/vmphase lines),recipes/fig6.mk) \
-	  && $$(VMPHASE) lines $(F6_D)/cut$(call f6_L,$(1)).tsv ref=$(F6_D)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
+	  && $$(VMPHASE) lines $(2)/cut$(call f6_L,$(1)).tsv ref=$(2)/grid$(call f6_L,$(1)).tsv $(F6_RULES); } > $$@.tmp
 	mv $$@.tmp $$@
-# C_v(R) and l_v at P0 = 2 (panel f), C_v(R) at ab = 2 (S5 c)
-$(F6_D)/cvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/cvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_corr,$(F6_F_P0),$(ab),$(1),corr)) recipes/fig6_cv.sh)
+# C_v(R) and l_v at P0 = 2 (panel f)
+$(2)/cvP02$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/cvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_corr,$(F6_F_P0),$(ab),$(1),corr)) recipes/fig6_cv.sh)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(f) at dt = $(1): C_v(R) at P0 = $(F6_F_P0) (vmanalyze corr from=$(F6_FROM)); N = $(F6_N),recipes/fig6.mk) \
 	  && sh recipes/fig6_cv.sh curves ab $(foreach ab,$(call f6_f_AB,$(1)),$(ab)=$(call f6_corr,$(F6_F_P0),$(ab),$(1),corr)); } > $$@.tmp
 	mv $$@.tmp $$@
-$(F6_D)/lvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_corr,$(F6_F_P0),$(ab),$(1),corrsum)) $(F6_D)/lineP02$(call f6_L,$(1)).tsv recipes/fig6_cv.sh)
+$(2)/lvP02$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/lvP02$(call f6_L,$(1)).tsv,$(foreach ab,$(call f6_f_AB,$(1)),$(call f6_corr,$(F6_F_P0),$(ab),$(1),corrsum)) $(2)/lineP02$(call f6_L,$(1)).tsv recipes/fig6_cv.sh)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(f) inset at dt = $(1): l_v = first zero of C_v at P0 = $(F6_F_P0); state from lineP02$(call f6_L,$(1)).tsv; N = $(F6_N),recipes/fig6.mk) \
 	  && sh recipes/fig6_cv.sh lengths ab $(foreach ab,$(call f6_f_AB,$(1)),$(ab)=$(call f6_corr,$(F6_F_P0),$(ab),$(1),corrsum)) \
@@ -287,14 +288,17 @@ $(F6_D)/lvP02$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvP02$(call f6_
 	         st[$$$$c["alpha_beta"] + 0] = $$$$c["state_name"]; next } \
 	         /^#/ { print; next } !g { print $$$$1, "ab_minus_1", $$$$2, $$$$3, $$$$4, $$$$5, $$$$6, "state_name"; g = 1; next } \
 	         { print $$$$1, $$$$1 - 1, $$$$2, $$$$3, $$$$4, $$$$5, $$$$6, ($$$$1 + 0 in st) ? st[$$$$1 + 0] : "none" }' \
-	         $(F6_D)/lineP02$(call f6_L,$(1)).tsv -; } > $$@.tmp
+	         $(2)/lineP02$(call f6_L,$(1)).tsv -; } > $$@.tmp
 	mv $$@.tmp $$@
-$(F6_D)/lvfit$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(F6_D)/lvfit$(call f6_L,$(1)).tsv,$(F6_D)/lvP02$(call f6_L,$(1)).tsv $$(VMPHASE))
+$(2)/lvfit$(call f6_L,$(1)).tsv: $$(call $(3),$(2)/lvfit$(call f6_L,$(1)).tsv,$(2)/lvP02$(call f6_L,$(1)).tsv $$(VMPHASE))
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. 6(f) inset at dt = $(1): l_v = A (ab - 1)^p fitted over the liquid points at P0 = $(F6_F_P0),recipes/fig6.mk) \
 	  && awk -F'\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$$$i == "state_name") c = i; h = 1; print; next } $$$$c == "liquid"' \
-	       $(F6_D)/lvP02$(call f6_L,$(1)).tsv | $$(VMPHASE) powerlaw - x=ab_minus_1 y=l_v; } > $$@.tmp
+	       $(2)/lvP02$(call f6_L,$(1)).tsv | $$(VMPHASE) powerlaw - x=ab_minus_1 y=l_v; } > $$@.tmp
 	mv $$@.tmp $$@
+endef
+# C_v(R) at ab = 2 (S5 c) at dt = $(1)
+define f6_s5_rules
 $(FS5_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(FS5_D)/cvab2$(call f6_L,$(1)).tsv,$(foreach p,$(call f6_s5_P0,$(1)),$(call f6_corr,$(p),$(F6_S5_AB),$(1),corr)) recipes/fig6_cv.sh)
 	@mkdir -p $$(@D)
 	{ $$(call vm_provenance,Fig. S5(c) at dt = $(1): C_v(R) at ab = $(F6_S5_AB) for several P0 (vmanalyze corr from=$(F6_FROM)); N = $(F6_N),recipes/fig6.mk) \
@@ -302,12 +306,16 @@ $(FS5_D)/cvab2$(call f6_L,$(1)).tsv: $$(call vm_data_deps,$(FS5_D)/cvab2$(call f
 	mv $$@.tmp $$@
 endef
 $(foreach dt,$(F6_DTS),$(eval $(call f6_map_rules,$(dt),$(F6_D),vm_data_deps)))
-$(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt))))
+$(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt),$(F6_D),vm_data_deps)))
+$(foreach dt,$(F6_DTS),$(eval $(call f6_s5_rules,$(dt))))
 
 # ---- the preview of a partial sweep (make fig6-preview): the maps (a-e) at
 # both steps from the runs made so far (the points not made are blank, the
 # lines are vmphase's on the points made), in DATA_DIR/fig6/preview/, and
-# FIG_DIR/fig6_preview; panels (f) and (g) wait for the sweep's stage 3.
+# FIG_DIR/fig6_preview; panels (f) and (g) too once the sweep's stage 3 (the
+# cut and the lines, with their velocity correlations) has all its rows
+# here (F6P_ROW3), their states judged against the preview grid's deep
+# solid.
 F6P_D := $(F6_D)/preview
 # Committed like the rest, but remade when the sweep's rows change: each
 # preview grid records the checksum of the sweep's data lines, and a
@@ -326,17 +334,18 @@ F6P_DATA := $(foreach k,grid states lines triple,$(foreach dt,$(F6_DTS),$(F6P_D)
 .PHONY: fig6-preview
 fig6-preview: $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png
 $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(FIG_DIR)/fig6_preview.%: $(F6P_DATA) recipes/fig6.gp recipes/style.gp
-	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1)
+	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1; row3=$(if $(F6P_ROW3),1,0))
 # the report's numbers of the preview: keys fig6preview_dt0.02_... (fig6_values.awk)
 $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) recipes/fig6_values.awk recipes/fig6_dtcompare.awk)
-	{ $(call vm_provenance,Fig. 6 preview: numbers of the partial sweep for the report (recipes/fig6_values.awk; states lines triple only),recipes/fig6.mk) \
+	{ $(call vm_provenance,Fig. 6 preview: numbers of the partial sweep for the report (recipes/fig6_values.awk; states lines triple$(if $(F6P_ROW3), and the cut and l_v fit of stage 3, only)),recipes/fig6.mk) \
 	  && { awk -F'\t' -v OFS='\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$i == "run_ok") c = i; h = 1; next } \
 	         { n++ } $$c == 1 { ok++ } $$c == 0 { bad++ } \
 	         END { print "fig6preview_runs_total", n; print "fig6preview_runs_ok", ok + 0; print "fig6preview_runs_failed", bad + 0 }' $(F6_SWEEP); \
 	  for dt in $(F6_DTS); do L=$$([ $$dt = 0.01 ] && echo _dt0.01); \
 	    awk -v dt=$$dt -v P0G=3.81 -v tag=preview -f recipes/fig6_values.awk \
 	      part=states $(F6P_D)/states$$L.tsv part=lines $(F6P_D)/lines$$L.tsv part=triple $(F6P_D)/triple$$L.tsv \
-	      | grep -v '_\(cut\|lv\)_'; \
+	      $(if $(F6P_ROW3),part=cut $(F6P_D)/cut_states$$L.tsv part=cutlines $(F6P_D)/cut_lines$$L.tsv part=fit $(F6P_D)/lvfit$$L.tsv, \
+	      | grep -v '_\(cut\|lv\)_'); \
 	  done; awk -v tag=preview -f recipes/fig6_dtcompare.awk $(F6P_D)/states.tsv $(F6P_D)/states_dt0.01.tsv; \
 	  } | LC_ALL=C sort; } > $@.tmp
 	mv $@.tmp $@
@@ -408,6 +417,17 @@ fig6-runs: $(F6_CORR) $(F6_SNAPS) $(F6_FIELDS)
 # made so far on this machine
 fig6-partial: $(foreach st,$(F6_CORR_STEMS),$(if $(wildcard $(RUN_DIR)/fig6/$(st).h5 $(RUN_DIR)/fig6/$(st).h5.failed),$(filter \
     $(fig6_KEEP_DIR)/$(st).%,$(F6_CORR)))) $(foreach s,$(F6_REP_STATES),$(if $(wildcard $(call f6_rep_run,$(s),0.02)),$(F1_D)/snap_$(s).tsv $(F1_D)/field_$(s).tsv))
+
+# the preview's panels (f) and (g) (see "the preview of a partial sweep"),
+# here because they need the per-run files of the stages, defined above
+F6P_ROW3 := $(if $(strip $(foreach st,$(call f6_stage_stems,$(F6_STAGE3)),$(if $(wildcard \
+    $(fig6_KEEP_DIR)/$(st).row),,x)$(foreach f,$(call f6_run_files,$(st)),$(if $(wildcard $(f)),,x)))),,1)
+ifeq ($(F6P_ROW3),1)
+  $(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt),$(F6P_D),f6p_deps,-v made_only=1)))
+  F6P_ROW3_DATA := $(foreach k,cut_states cut_lines cvP02 lvP02 lvfit,$(foreach dt,$(F6_DTS),$(F6P_D)/$(k)$(call f6_L,$(dt)).tsv))
+  $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(F6P_ROW3_DATA)
+  $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_ROW3_DATA))
+endif
 
 # Table I: the representative points at both steps
 T1_D := $(DATA_DIR)/table1

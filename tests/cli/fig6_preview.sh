@@ -9,7 +9,9 @@
 #     the figure is drawn;
 #   - the preview is not remade until the sweep's rows change, then it is;
 #   - the committed rows alone remake the same partial TSV after the runs
-#     are deleted (a new session on another machine).
+#     are deleted (a new session on another machine);
+#   - with the sweep's stage 3 made, the preview adds panels (f) and (g)
+#     and the numbers of the cut and the l_v fit.
 # Prints "PASS: name" / "FAIL: name" lines.  Environment: BIN, SAN.
 set -u
 cd "$(dirname "$0")/../.."
@@ -55,6 +57,17 @@ rm -rf "$T/runs" "$D/sweep.tsv"
 mk fig6-partial >"$T/log" 2>&1 || fail partial_again "$(tail -3 "$T/log")"
 check rows_stand_for_runs test ! -d "$T/runs/fig6" -a -n "$(grep -v '^#' "$D/sweep.tsv")"
 check same_partial diff <(grep -v '^#' "$T/partial.before") <(grep -v '^#' "$D/sweep.tsv")
+# stage 3 made (the cut, the P0 = 2 line, S5(c)): the preview adds panels
+# (f) and (g), and the report's numbers of the cut and the l_v fit
+check no_row3_before test -z "$(grep '_\(cut\|lv\)_' "$D/preview/values.tsv")"
+mk -j2 fig6-runs-3 >"$T/log" 2>&1 || fail stage3 "$(tail -3 "$T/log")"
+mk fig6-partial >"$T/log" 2>&1 && mk fig6-preview "$D/preview/values.tsv" >"$T/log" 2>&1 || fail preview_row3 "$(grep -v warning "$T/log" | tail -3)"
+keys() { for dt in 0.02 0.01; do for k in cut_P_liquid cut_P_solid cut_P0L lv_n lv_p; do
+             [ -n "$(val fig6preview_dt${dt}_$k)" ] || echo "dt$dt:$k"; done; done; }
+check preview_row3_values test -z "$(keys)" -a "$(val fig6preview_dt0.02_lv_n)" -ge 2
+check preview_row3_files test -s "$D/preview/cut_states_dt0.01.tsv" -a -s "$D/preview/lvfit.tsv" -a -s "$T/fig/fig6_preview.png"
+check preview_row3_idle test -z "$(mk -n fig6-preview "$D/preview/values.tsv" 2>&1)"
+
 # fig6_dtcompare.awk on hand-made states: one point the same, one changed,
 # one not made at dt = 0.02
 printf '# x\nP0\talpha_beta\tstate_name\n1\t2\tliquid\n2\t2\tsoft_solid\n3\t2\tnone\n' >"$T/s02"
