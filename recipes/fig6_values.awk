@@ -7,7 +7,8 @@
 #
 # Output: key value rows, keys fig6_<dt>_... (dt0.02, dt0.01), or
 # fig6<tag>_<dt>_... with -v tag=TAG (the preview of a partial sweep: tag
-# preview, and only the parts states, lines, triple):
+# preview, the parts states, lines, triple, and cut, cutlines, fit once the
+# sweep's stage 3 is made):
 #   n_STATE           grid points in each state (none: no data; iso_flowing:
 #                     isotropic and flowing, not one of the paper's five)
 #   IN_min/max/mean   alpha beta of the I-N line over the P0 < P0G columns, IN_n
