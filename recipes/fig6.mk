@@ -410,7 +410,10 @@ fig6-runs-1: $(call f6_stage,$(F6_STAGE1))
 F6C_AB_RUN_ORDER := $(filter $(F6C_AB),2 1.5 2.5 1.25 1.75 3 1 0.5) $(filter-out 2 1.5 2.5 1.25 1.75 3 1 0.5,$(F6C_AB))
 fig6-runs-2: $(call f6_stage,$(call f6_pts,$(F6C_P0),$(F6C_AB_RUN_ORDER),0.01))
 fig6-runs-3: $(call f6_stage,$(F6_STAGE3))
-fig6-runs-4: $(call f6_stage,$(F6_STAGE4))
+# stage 4 runs first the rows of new ab near the isotropic-nematic line and
+# the paper's triple point (1.7, 1.0), then the rest (the same runs)
+F6_AB_RUN_ORDER4 := $(filter $(F6_AB),1.25 0.75 1.75 2.25 0.25 2.75) $(filter-out 1.25 0.75 1.75 2.25 0.25 2.75,$(F6_AB))
+fig6-runs-4: $(call f6_stage,$(call f6_pts,$(F6_P0),$(F6_AB_RUN_ORDER4),0.02))
 # all of them (fig6-runs of recipes/sweep.mk makes the rows)
 fig6-runs: $(F6_CORR) $(F6_SNAPS) $(F6_FIELDS)
 # fig6-partial (recipes/sweep.mk) also makes the per-run files of the runs
