@@ -401,7 +401,7 @@ f6_stage = $(foreach st,$(call f6_stage_stems,$(1)),$(fig6_KEEP_DIR)/$(st).row $
 # written by the run's own recipe"), by a make of those files alone that
 # takes the run and vmanalyze as they are (-o); the stage's own make then
 # writes them once more, the same numbers (they take about a second)
-fig6_AFTER_RUN = $(if $(strip $(call f6_run_files,$(2))),$(MAKE) --no-print-directory -o $(1) -o $(1).failed \
+fig6_AFTER_RUN = $(if $(strip $(call f6_run_files,$(2))),rm -f $(call f6_run_files,$(2)) && $(MAKE) --no-print-directory -o $(1) -o $(1).failed \
     -o $(VMANALYZE) $(call f6_run_files,$(2)))
 .PHONY: fig6-runs-1 fig6-runs-2 fig6-runs-3 fig6-runs-4 print-fig6-cost
 fig6-runs-1: $(call f6_stage,$(F6_STAGE1))
@@ -429,7 +429,8 @@ ifeq ($(F6P_ROW3),1)
   $(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt),$(F6P_D),f6p_deps,-v made_only=1)))
   F6P_ROW3_DATA := $(foreach k,cut_states cut_lines cvP02 lvP02 lvfit,$(foreach dt,$(F6_DTS),$(F6P_D)/$(k)$(call f6_L,$(dt)).tsv))
   $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(F6P_ROW3_DATA)
-  $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_ROW3_DATA))
+  $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_ROW3_DATA)) \
+      $(if $(wildcard $(F6P_D)/values.tsv),$(if $(shell grep -s '_cut_' $(F6P_D)/values.tsv),,vm-force $(F6P_ROW3_DATA)))
 endif
 
 # Table I: the representative points at both steps

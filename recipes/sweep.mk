@@ -17,6 +17,9 @@
 #   NAME_DIR, NAME_TSV   default $(RUN_DIR)/NAME/ and $(DATA_DIR)/NAME/sweep.tsv
 #   NAME_KEEP_DIR := $(DATA_DIR)/NAME/runs    keep the rows there, committed
 #                                              (below; default: none)
+#   NAME_AFTER_RUN = ...                       with kept rows: a recipe line
+#                                              $(call NAME_AFTER_RUN,RUN,STEM)
+#                                              run after a run's row (below)
 #   $(call vm_sweep,NAME)
 #
 # Every point sets the same keys, in the same order; $(call vm_join,0 0.6 1.2)
@@ -107,8 +110,8 @@ vm-sweep-check: ;
 
 # $(call vm_write_if_changed,FILE,WORDS): FILE gets WORDS one per line, and a
 # new timestamp only when its content changes.
-vm_write_if_changed = @mkdir -p $(dir $(1)); printf '%s\n' $(2) > $(1).tmp; \
-    if cmp -s $(1).tmp $(1); then rm -f $(1).tmp; else mv $(1).tmp $(1); fi
+vm_write_if_changed = @mkdir -p $(dir $(1)); printf '%s\n' $(2) > $(1).$$$$.tmp; \
+    if cmp -s $(1).$$$$.tmp $(1); then rm -f $(1).$$$$.tmp; else mv $(1).$$$$.tmp $(1); fi
 
 # $(call vm_sweep_args,RUN,ARGS): RUN.args, rewritten only when ARGS change.
 # A run that exists without one (made before the template, or .args deleted)
@@ -186,10 +189,14 @@ vm_sweep_analyse_sh = set -e; \
 # goal's prerequisites, after it has started the last run of the goal, so
 # a sweep stopped before that (a session's end) would lose the rows of
 # every run it finished.  The row's own rule then finds the row newer than
-# its prerequisites and does nothing (vm_up_to_date); it still makes the
-# rows of runs made earlier.  NAME_AFTER_RUN, when the declaration defines
-# it, is called as $(call NAME_AFTER_RUN,RUN,STEM) for a recipe line run
-# after the row (a figure's other per-run files; may be empty).
+# its prerequisites and does nothing (vm_up_to_date; under FORCE=1 or for a
+# stale row it analyses the run a second time, the same row); it still
+# makes the rows of runs made earlier.  NAME_AFTER_RUN, when the
+# declaration defines it, is called as $(call NAME_AFTER_RUN,RUN,STEM) for a
+# recipe line run after the row (a figure's other per-run files; may be
+# empty).  A failure of the analysis fails the run's target but keeps the
+# run, as do make's signals: these runs are .PRECIOUS (vmsim writes
+# OUT.tmp and renames it, so a run is never left half-written).
 # $(vm_up_to_date): a shell test, true when the target exists and is newer
 # than every prerequisite (a phony one, such as vm-force, is never older)
 vm_up_to_date = [ -f $@ ] && ( for p in $^; do [ -e "$$p" ] && [ $@ -nt "$$p" ] || exit 1; done )
@@ -206,6 +213,7 @@ $(call vm_sw_run,$(1),$(2)) $(call vm_sw_run,$(1),$(2)).failed: $(call vm_sw_run
 $(if $($(1)_KEEP_DIR),	$$(call vm_sweep_analyse,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)),$(call vm_sw_row,$(1),$(2)),$(2))
 	$$(if $$(value $(1)_AFTER_RUN),$$(call $(1)_AFTER_RUN,$(call vm_sw_run,$(1),$(2)),$(firstword $(vm_sw_f)))))
 $(1)_MADE += $(call vm_sw_made,$(call vm_sw_run,$(1),$(2)))
+$(if $($(1)_KEEP_DIR),.PRECIOUS: $(call vm_sw_run,$(1),$(2)) $(call vm_sw_run,$(1),$(2)).failed)
 $(call vm_sw_row,$(1),$(2)): $(call vm_sw_row_deps,$(1),$(2),$(call vm_sw_made,$(call vm_sw_run,$(1),$(2))) \
     $($(1)_DIR)/summary.args $$(VMANALYZE))
 	@$(if $($(1)_KEEP_DIR),if $$(vm_up_to_date); then :; else )$$(call vm_sweep_analyse_sh,$(1),$(call vm_sw_run,$(1),$(2)),$(word 2,$(vm_sw_f)),$(word 3,$(vm_sw_f)),$(call vm_sw_row,$(1),$(2)),$(2))$(if $($(1)_KEEP_DIR),; fi)

@@ -163,8 +163,12 @@ check kept_partial_stale_not_made test ! -d "$KR" -a "$(col run_ok "$KT")" = "1 
 # make stopped by a later run (here a bad key, vmsim exit 2; in a session,
 # its end) keeps the rows of the runs it finished.  Under -j2 make comes
 # back to a goal's rows only after it has started the goal's last run, so
-# without this the four rows below would be lost.
+# without this most of the four rows below are lost (1-2 are made).
 K2=$T/keep2
+# everything but the runs first (tissues, .args), so that -j2 starts the
+# runs in grid order and the bad one last
+mk -k swt-runs DATA_DIR="$K2/data" RUN_DIR="$K2/runs" SWT_KEEP="$K2/rows" SWT_COLUMNS='q v' \
+    SWT_EXTRA=ab=3,seed=1,t_end=6,inject_nan_step=bad RUNNER=list VM_RUN_LIST="$T/list" >/dev/null 2>&1
 mk -j2 swt-runs DATA_DIR="$K2/data" RUN_DIR="$K2/runs" SWT_KEEP="$K2/rows" SWT_COLUMNS='q v' \
     SWT_EXTRA=ab=3,seed=1,t_end=6,inject_nan_step=bad >"$T/log" 2>&1
 st=$?
