@@ -108,7 +108,7 @@ VM_GIT_COMMIT = $(eval VM_GIT_COMMIT := $(shell git rev-parse --short=12 HEAD 2>
 # date and commit here never make a regression check fail.
 vm_provenance = printf '\# %s\n' \
     "$(1)" \
-    "made by: $(2), target $@" \
+    "made by: $(2), target $(or $(3),$@)" \
     "git commit: $(VM_GIT_COMMIT)" \
     "scale: SCALE=$(SCALE)" \
     "created: $$(date -u +%Y-%m-%dT%H:%M:%SZ)"

@@ -360,20 +360,39 @@ f6_rep_P0 = $(word 2,$(subst :, ,$(filter $(1):%,$(F6_REP))))
 f6_rep_ab = $(word 3,$(subst :, ,$(filter $(1):%,$(F6_REP))))
 f6_rep_run = $(call f6_run,$(call f6_rep_P0,$(1)),$(call f6_rep_ab,$(1)),$(2))
 
-# Fig. 1(c): the last frame at each representative point (dt = 0.02)
+# The recipes of the per-run files, shared by their rules and by the run's
+# own recipe (fig6_AFTER_RUN): $(call f6_snap_sh,STATE,OUT),
+# $(call f6_field_sh,STATE,OUT), $(call f6_corr_sh,RUN,OUT,corr|corrsum);
+# shell text for a shell under set -e
+f6_snap_sh = echo "vmanalyze snapshot $(call f6_rep_run,$(1),0.02) frame=-1 > $(2)"; \
+    { $(call vm_provenance,Fig. 1(c): cells of the last frame at the $(1) point (P0 = $(call f6_rep_P0,$(1)); ab = $(call f6_rep_ab,$(1)); dt = 0.02),recipes/fig6.mk,$(2)); \
+      $(VMANALYZE) snapshot $(call f6_rep_run,$(1),0.02) frame=-1; } > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2)
+f6_field_sh = echo "vmanalyze field $(call f6_rep_run,$(1),0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN) > $(2)"; \
+    { $(call vm_provenance,Fig. 1(c): coarse-grained velocity of the last frame at the $(1) point (dt = 0.02),recipes/fig6.mk,$(2)); \
+      $(VMANALYZE) field $(call f6_rep_run,$(1),0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $(2).$$$$.tmp; \
+    mv $(2).$$$$.tmp $(2)
+f6_corr_sh = r=$(1); o=$(2).$$$$.tmp; \
+    if [ ! -f $$r ] && [ -f $$r.failed ]; then printf '\# failed: %s\n' "$$(tr '\n' ' ' < $$r.failed)" > $$o; \
+    else echo "vmanalyze corr $$r from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $(2)"; \
+      $(VMANALYZE) corr $$r from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $$o; fi; \
+    mv $$o $(2)
+# $(call f6_file_sh,FILE,RUN): the recipe of one of f6_run_files
+f6_file_sh = $(if $(filter %.corr.tsv,$(1)),$(call f6_corr_sh,$(2),$(1),corr),$(if $(filter %.corrsum.tsv,$(1)),$(call \
+    f6_corr_sh,$(2),$(1),corrsum),$(if $(filter $(F1_D)/snap_%,$(1)),$(call f6_snap_sh,$(patsubst \
+    $(F1_D)/snap_%.tsv,%,$(1)),$(1)),$(call f6_field_sh,$(patsubst $(F1_D)/field_%.tsv,%,$(1)),$(1)))))
+
+# Fig. 1(c): the last frame at each representative point (dt = 0.02).  The
+# rules do nothing when the run's own recipe has made the file (newer than
+# its prerequisites: vm_up_to_date)
 F1_D := $(DATA_DIR)/fig1
 F6_SNAPS := $(foreach s,$(F6_REP_STATES),$(F1_D)/snap_$(s).tsv)
 F6_FIELDS := $(foreach s,$(F6_REP_STATES),$(F1_D)/field_$(s).tsv)
 $(F6_SNAPS): $(F1_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(VMANALYZE))
 	@mkdir -p $(@D)
-	{ $(call vm_provenance,Fig. 1(c): cells of the last frame at the $* point (P0 = $(call f6_rep_P0,$*); ab = $(call f6_rep_ab,$*); dt = 0.02),recipes/fig6.mk) \
-	  && $(VMANALYZE) snapshot $(call f6_rep_run,$*,0.02) frame=-1; } > $@.tmp
-	mv $@.tmp $@
+	@if $(vm_up_to_date); then :; else set -e; $(call f6_snap_sh,$*,$@); fi
 $(F6_FIELDS): $(F1_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(VMANALYZE))
 	@mkdir -p $(@D)
-	{ $(call vm_provenance,Fig. 1(c): coarse-grained velocity of the last frame at the $* point (dt = 0.02),recipes/fig6.mk) \
-	  && $(VMANALYZE) field $(call f6_rep_run,$*,0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $@.tmp
-	mv $@.tmp $@
+	@if $(vm_up_to_date); then :; else set -e; $(call f6_field_sh,$*,$@); fi
 
 # the per-run velocity correlations (f6_corr): the runs of panel (f), S5(c)
 # and the representative points, both steps
@@ -383,11 +402,7 @@ F6_CORR_STEMS := $(sort $(foreach dt,$(F6_DTS),$(foreach ab,$(call f6_f_AB,$(dt)
 F6_CORR := $(foreach k,corr corrsum,$(F6_CORR_STEMS:%=$(fig6_KEEP_DIR)/%.$(k).tsv))
 $(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(RUN_DIR)/fig6/$$(basename $$*).h5) $(VMANALYZE))
 	@mkdir -p $(@D)
-	@r=$(RUN_DIR)/fig6/$(basename $*).h5; o=$@.$$$$.tmp; \
-	if [ ! -f $$r ] && [ -f $$r.failed ]; then printf '# failed: %s\n' "$$(tr '\n' ' ' < $$r.failed)" > $$o; \
-	else echo "vmanalyze corr $$r from=$(F6_FROM) velocities=frames$(if $(filter .corrsum,$(suffix $*)), summary=1) > $@"; \
-	  $(VMANALYZE) corr $$r from=$(F6_FROM) velocities=frames$(if $(filter .corrsum,$(suffix $*)), summary=1) > $$o; fi; \
-	mv $$o $@
+	@if $(vm_up_to_date); then :; else set -e; $(call f6_corr_sh,$(RUN_DIR)/fig6/$(basename $*).h5,$@,$(patsubst .%,%,$(suffix $*))); fi
 
 # The stages of fig6-runs: each makes its runs' kept rows, and the per-run
 # files of those runs that the figures need (velocity correlations, Fig.
@@ -397,12 +412,11 @@ f6_stage_stems = $(foreach p,$(1),$(call f6_pt_stem,$(p)))
 f6_run_files = $(filter $(F6_CORR),$(fig6_KEEP_DIR)/$(1).corr.tsv $(fig6_KEEP_DIR)/$(1).corrsum.tsv) \
     $(foreach s,$(F6_REP_STATES),$(if $(filter P0$(call f6_rep_P0,$(s))_ab$(call f6_rep_ab,$(s))_dt0.02,$(1)),$(F1_D)/snap_$(s).tsv $(F1_D)/field_$(s).tsv))
 f6_stage = $(foreach st,$(call f6_stage_stems,$(1)),$(fig6_KEEP_DIR)/$(st).row $(call f6_run_files,$(st)))
-# ... made as soon as the run ends, as its row is (sweep.mk, "Kept rows are
-# written by the run's own recipe"), by a make of those files alone that
-# takes the run and vmanalyze as they are (-o); the stage's own make then
-# writes them once more, the same numbers (they take about a second)
-fig6_AFTER_RUN = $(if $(strip $(call f6_run_files,$(2))),rm -f $(call f6_run_files,$(2)) && $(MAKE) --no-print-directory -o $(1) -o $(1).failed \
-    -o $(VMANALYZE) $(call f6_run_files,$(2)))
+# ... written by the run's own recipe as soon as the run ends, as its row is
+# (sweep.mk, "Kept rows are written by the run's own recipe"); their rules
+# then find them up to date
+fig6_AFTER_RUN = $(if $(strip $(call f6_run_files,$(2))),@set -e; mkdir -p $(fig6_KEEP_DIR) $(F1_D); \
+    $(foreach f,$(call f6_run_files,$(2)),$(call f6_file_sh,$(f),$(1));))
 .PHONY: fig6-runs-1 fig6-runs-2 fig6-runs-3 fig6-runs-4 print-fig6-cost
 fig6-runs-1: $(call f6_stage,$(F6_STAGE1))
 # stage 2 runs the active rows first, where the step matters (the grid
