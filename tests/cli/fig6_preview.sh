@@ -61,6 +61,10 @@ check same_partial diff <(grep -v '^#' "$T/partial.before") <(grep -v '^#' "$D/s
 # (f) and (g), and the report's numbers of the cut and the l_v fit
 check no_row3_before test -z "$(grep '_\(cut\|lv\)_' "$D/preview/values.tsv")"
 mk -j2 fig6-runs-3 >"$T/log" 2>&1 || fail stage3 "$(tail -3 "$T/log")"
+# a run's velocity correlations are written once, by the run's own recipe
+# (then its rule finds them up to date), not again by make's later pass
+check per_run_files_once test "$(grep -c 'vmanalyze corr .*/P02_ab1.5_dt0.02.h5 .*summary=1' "$T/log")" = 1 -a \
+    -s "$D/runs/P02_ab1.5_dt0.02.corrsum.tsv" -a -z "$(grep -i 'jobserver' "$T/log")"
 mk fig6-partial >"$T/log" 2>&1 && mk fig6-preview "$D/preview/values.tsv" >"$T/log" 2>&1 || fail preview_row3 "$(grep -v warning "$T/log" | tail -3)"
 keys() { for dt in 0.02 0.01; do for k in cut_P_liquid cut_P_solid cut_P0L lv_n lv_p; do
              [ -n "$(val fig6preview_dt${dt}_$k)" ] || echo "dt$dt:$k"; done; done; }
