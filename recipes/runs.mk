@@ -63,11 +63,14 @@ VM_RELAX_TMAX_P0 := 100000
 # the Euler relaxation is at max force 3.3e-4 at t = 1e5, still falling
 # slowly (the tissue is just above the rigidity transition, nearly floppy),
 # and FIRE had not reached 1e-6 after 15 minutes; Euler passes 1e-3 within
-# 3 s of computing (a few hundred time units).  1e-3 is far below the
-# forces of the runs that start from it (active stress alpha = -1.37 at
-# ab = 1.875), whose steady-state window begins at t = 2e4.
+# 3 s of computing (a few hundred time units).  P0 = 3.9, N = 1000, seed 1
+# (Fig. 6's grid): max force 1.6e-4 at t = 1e5.  (P0 = 3.7, 3.75, 3.81, 4
+# and above reach 1e-6.)  1e-3 is far below the forces of the active runs
+# that start from these tissues (alpha = -0.5 at ab = 0.25, -1.37 at
+# ab = 1.875), whose steady-state window begins at t = 2e4; the passive
+# run (ab = 0) keeps relaxing in its own run.
 VM_RELAX_FTOL_LOOSE := 1e-3
-VM_RELAX_LOOSE := P03.875_N1000_s1
+VM_RELAX_LOOSE := P03.875_N1000_s1 P03.9_N1000_s1
 $(RUN_DIR)/relaxedP0%.h5: $(VM_FORCE) | $(VMSIM)
 	@mkdir -p $(@D)
 	$(VMSIM) P0=$(word 1,$(subst _N, ,$*)) N=$(word 1,$(subst _s, ,$(word 2,$(subst _N, ,$*)))) \
