@@ -16,7 +16,7 @@ states = "iso_solid soft_solid plastic_solid liquid gas"
 sname(k) = k == 1 ? "isotropic solid" : k == 2 ? "soft nematic solid" : k == 3 ? "plastic nematic solid" : \
            k == 4 ? "nematic liquid" : "gas"
 sshort(k) = k == 1 ? "iso. solid" : k == 2 ? "soft solid" : k == 3 ? "plastic solid" : k == 4 ? "liquid" : \
-            k == 5 ? "gas" : "isotropic, flowing (not in paper)"
+            k == 5 ? "gas" : "iso., flowing (not in paper)"
 # state colours (0: no data, white)
 scol(s) = s == 1 ? 0x999999 : s == 2 ? 0x56B4E9 : s == 3 ? 0x0072B2 : s == 4 ? 0xE69F00 : s == 5 ? 0xF0E442 : \
           s == 6 ? 0xCC79A7 : 0xFFFFFF
@@ -34,7 +34,9 @@ set multiplot
 # ---------------------------------------------------------------- (a)
 eval panel_at("(a)", 0.01, 0.98)
 set origin 0.0, 0.55
-set size 0.33, 0.43
+set size 0.33, 0.41
+# no margins: the schematic fills its panel, so the boxes hold their text
+set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
 unset border; unset xtics; unset ytics; unset key
 set xrange [0:10]
 set yrange [0:10]
@@ -58,6 +60,7 @@ plot NaN
 unset object 1; unset object 2; unset object 3
 do for [i = 1:10] { unset label i }
 unset arrow 1; unset arrow 2; unset arrow 3
+unset lmargin; unset rmargin; unset tmargin; unset bmargin
 set border 15 lw 0.8
 
 # ---------------------------------------------------------------- (b)
@@ -95,7 +98,7 @@ do for [k = 1:2] {
 unset title
 # the state legend under (b): coloured squares and names, as screen objects
 do for [j = 1:6] {
-    xj = 0.36 + ((j - 1) % 3) * 0.19
+    xj = 0.36 + ((j - 1) % 3) * 0.18
     yj = j <= 3 ? 0.53 : 0.505
     eval sprintf("set object %d rect from screen %g, %g to screen %g, %g fc rgb %d fs solid border lc rgb '#000000' lw 0.5", 20 + j, xj, yj - 0.008, xj + 0.015, yj + 0.008, scol(j))
     eval sprintf("set label %d \"%d %s\" at screen %g, %g left font ',6'", 20 + j, j, sshort(j), xj + 0.02, yj)
@@ -116,13 +119,13 @@ do for [j = 1:5] {
     dx = STATS_min * 2
     # a tissue at rest (max |v| below the paper's v_min) gets no arrows
     scale = vmax >= v_min ? 0.9 * dx / vmax : 0
-    set origin 0.0 + (j - 1) * 0.185, 0.0
-    set size 0.185, 0.46
+    set origin 0.0 + (j - 1) * 0.185, 0.06
+    set size 0.185, 0.38
     set xrange [0:Lbox]
     set yrange [0:Lbox]
     unset xtics; unset ytics
     set title sprintf("%d %s\nP_0 = %g, αβ = %g\nmax |v| = %.2g%s", j, sname(j), repP0(j), repab(j), vmax, scale > 0 ? "" : "\n(at rest: no arrows)") font ",6" offset 0, -0.8
-    if (j == 5) { set colorbox user origin 0.935, 0.08 size 0.01, 0.25; set cbtics 0.5 font ",6"; set cblabel "q_J" font ",6" offset -0.8, 0 } else { unset colorbox }
+    if (j == 5) { set colorbox user origin 0.935, 0.12 size 0.01, 0.25; set cbtics 0.5 font ",6"; set cblabel "q_J" font ",6" offset -0.8, 0 } else { unset colorbox }
     plot for [a = -1:1] for [b = -1:1] snap(j) using ($2 + a*Lbox):($3 + b*Lbox):4 with filledcurves closed fillcolor palette, \
          field(j) using "x":"y":(scale > 0 ? scale * column("vx") : NaN):(scale * column("vy")) with vectors head filled size 0.15, 25 lw 0.6 lc rgb c_yellow
 }

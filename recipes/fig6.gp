@@ -105,13 +105,14 @@ set xlabel "R" offset 0, 0.5
 set ylabel "C_v(R), P_0 = 2" offset 1.5, 0
 set cbrange [*:*]
 set colorbox user origin 0.315, 0.08 size 0.008, 0.22
-set cblabel "αβ" font ",7" offset -0.5, 0
+# the colour bar's name above it (at its side it would run into the next panel)
+set label 95 "αβ" at screen 0.319, 0.315 center font ",7"
 set key top right font ",6"
 plot datadir . '/cvP02.tsv' using "R":"C_v":"ab" with lines lc palette lw 1.0 title "dt = 0.02", \
      datadir . '/cvP02_dt0.01.tsv' using "R":"C_v":"ab" with lines lc palette lw 1.0 dt 2 title "dt = 0.01", \
      0 with lines ls 9
 unset colorbox
-unset cblabel
+unset label 95
 
 set origin 0.37, 0.0
 set size 0.28, 0.36
@@ -121,7 +122,7 @@ set xrange [*:*]
 set yrange [*:*]
 set xlabel "αβ - 1" offset 0, 0.5
 set ylabel "l_v (first zero of C_v)" offset 1.5, 0
-set key bottom left font ",6"
+set key at graph 0.33, graph 0.97 left top Left reverse samplen 1 spacing 0.8 font ",5"
 fit(x, k) = 0
 # the fitted laws, read from lvfit*.tsv (n p p_se A ...)
 getfit(k, c) = real(system(sprintf("awk -F'\\t' '/^#/ { next } !h { h = 1; next } { print $%d }' '%s/lvfit%s.tsv'", c, datadir, L(k))))
@@ -130,9 +131,9 @@ s1 = getfit(1, 3); s2 = getfit(2, 3)
 law(x, A, p) = (A == A && p == p) ? A * x**p : NaN
 liquid(y) = strcol("state_name") eq "liquid" ? y : NaN
 other(y) = strcol("state_name") eq "liquid" ? NaN : y
-plot datadir . '/lvP02.tsv' using "ab_minus_1":(liquid(column("l_v"))) with points ls 3 title "liquid, dt = 0.02", \
-     datadir . '/lvP02.tsv' using "ab_minus_1":(other(column("l_v"))) with points ls 3 pt 6 title "other state", \
-     datadir . '/lvP02_dt0.01.tsv' using "ab_minus_1":(liquid(column("l_v"))) with points ls 5 title "liquid, dt = 0.01", \
+plot datadir . '/lvP02.tsv' using "ab_minus_1":(liquid(column("l_v"))) with points ls 3 title "liquid, dt 0.02", \
+     datadir . '/lvP02.tsv' using "ab_minus_1":(other(column("l_v"))) with points ls 3 pt 6 title "other", \
+     datadir . '/lvP02_dt0.01.tsv' using "ab_minus_1":(liquid(column("l_v"))) with points ls 5 title "liquid, dt 0.01", \
      datadir . '/lvP02_dt0.01.tsv' using "ab_minus_1":(other(column("l_v"))) with points ls 5 pt 8 notitle, \
      law(x, A1, p1) with lines ls 3 dt 2 title sprintf("p = %.2f ± %.2f", p1, s1), \
      law(x, A2, p2) with lines ls 5 dt 2 title sprintf("p = %.2f ± %.2f", p2, s2)
@@ -141,8 +142,8 @@ unset logscale
 # ---------------------------------------------------------------- (g)
 cut(k) = datadir . '/cut_states' . L(k) . '.tsv'
 set origin 0.64, 0.0
-set size 0.36, 0.32
-eval panel_at("(g)", 0.66, 0.37)
+set size 0.36, 0.30
+eval panel_at("(g)", 0.64, 0.335)
 set xrange [*:*]
 set yrange [0:*]
 set xlabel "P_0  (αβ = 1.875)" offset 0, 0.5
@@ -152,7 +153,7 @@ set logscale y2
 set y2tics font ",6"
 set format y2 "10^{%T}"
 set y2label "⟨v⟩" offset -1.5, 0
-set key at graph 0.5, graph 1.28 center top horizontal maxcols 3 font ",6" samplen 1 spacing 0.9
+set key at screen 0.995, screen 0.335 right top horizontal maxrows 2 width -2 font ",6" samplen 1 spacing 0.9
 plot cut(1) using "P0":"q" with linespoints ls 1 title "q", \
      cut(1) using "P0":"T" with linespoints ls 7 pt 4 title "⟨T⟩", \
      cut(1) using "P0":"dev_sigma" with linespoints ls 5 title "⟨|dev σ|⟩", \

@@ -22,15 +22,21 @@ set multiplot
 set style fill solid 1.0 noborder
 do for [m = 1:2] {
     do for [k = 1:2] {
-        set origin (m - 1) * 0.33, 1.0 - k * 0.5
-        set size 0.31, 0.48
+        # explicit margins: automatic ones leave the maps a fraction of their panel
+        x0 = (m - 1) * 0.33
+        y0 = 1.0 - k * 0.5
+        set lmargin at screen x0 + 0.085
+        set rmargin at screen x0 + 0.245
+        set bmargin at screen y0 + 0.11
+        set tmargin at screen y0 + 0.43
+        set colorbox user origin x0 + 0.255, y0 + 0.11 size 0.01, 0.32
         if (k == 1) { eval panel_at(m == 1 ? "(a)" : "(b)", (m - 1) * 0.33 + 0.01, 0.99) } else { unset label 99 }
         set xrange [xlo:xhi]
         set yrange [ylo:yhi]
         set xtics 1 font ",7"
         set ytics 0.5 font ",7"
         set xlabel "P_0" offset 0, 0.6
-        set ylabel sprintf("αβ  (dt = %s)", DT(k)) offset 1.5, 0
+        if (m == 1) { set ylabel sprintf("αβ  (dt = %s)", DT(k)) offset 1.5, 0 } else { unset ylabel }
         set title (m == 1 ? "s" : "⟨P⟩") font ",8" offset 0, -0.6
         set cbrange [*:*]
         set cbtics font ",6"
@@ -43,13 +49,17 @@ do for [m = 1:2] {
     }
 }
 unset title
-set origin 0.67, 0.1
-set size 0.33, 0.8
+set lmargin at screen 0.775
+set rmargin at screen 0.9
+set bmargin at screen 0.12
+set tmargin at screen 0.92
+set colorbox user origin 0.915, 0.12 size 0.01, 0.8
 eval panel_at("(c)", 0.67, 0.99)
 set xrange [0:*]
 set yrange [*:1]
-set xtics auto
-set ytics auto
+set xtics 4 font ",7"
+set mxtics 2
+set ytics auto font ",7"
 set xlabel "R" offset 0, 0.5
 set ylabel "C_v(R), αβ = 2" offset 1.5, 0
 set cbrange [*:*]
