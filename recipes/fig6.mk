@@ -364,18 +364,22 @@ f6_rep_run = $(call f6_run,$(call f6_rep_P0,$(1)),$(call f6_rep_ab,$(1)),$(2))
 # own recipe (fig6_AFTER_RUN): $(call f6_snap_sh,STATE,OUT),
 # $(call f6_field_sh,STATE,OUT), $(call f6_corr_sh,RUN,OUT,corr|corrsum);
 # shell text for a shell under set -e
-f6_snap_sh = echo "vmanalyze snapshot $(call f6_rep_run,$(1),0.02) frame=-1 > $(2)"; \
+f6_snap_sh = $(call f6_if_failed,$(call f6_rep_run,$(1),0.02),$(2),echo "vmanalyze snapshot $(call f6_rep_run,$(1),0.02) frame=-1 > $(2)"; \
     { $(call vm_provenance,Fig. 1(c): cells of the last frame at the $(1) point (P0 = $(call f6_rep_P0,$(1)); ab = $(call f6_rep_ab,$(1)); dt = 0.02),recipes/fig6.mk,$(2)); \
-      $(VMANALYZE) snapshot $(call f6_rep_run,$(1),0.02) frame=-1; } > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2)
-f6_field_sh = echo "vmanalyze field $(call f6_rep_run,$(1),0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN) > $(2)"; \
+      $(VMANALYZE) snapshot $(call f6_rep_run,$(1),0.02) frame=-1; } > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2))
+f6_field_sh = $(call f6_if_failed,$(call f6_rep_run,$(1),0.02),$(2),echo "vmanalyze field $(call f6_rep_run,$(1),0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN) > $(2)"; \
     { $(call vm_provenance,Fig. 1(c): coarse-grained velocity of the last frame at the $(1) point (dt = 0.02),recipes/fig6.mk,$(2)); \
       $(VMANALYZE) field $(call f6_rep_run,$(1),0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $(2).$$$$.tmp; \
-    mv $(2).$$$$.tmp $(2)
-f6_corr_sh = r=$(1); o=$(2).$$$$.tmp; \
-    if [ ! -f $$r ] && [ -f $$r.failed ]; then printf '\# failed: %s\n' "$$(tr '\n' ' ' < $$r.failed)" > $$o; \
-    else echo "vmanalyze corr $$r from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $(2)"; \
-      $(VMANALYZE) corr $$r from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $$o; fi; \
-    mv $$o $(2)
+    mv $(2).$$$$.tmp $(2))
+f6_corr_sh = $(call f6_if_failed,$(1),$(2),echo "vmanalyze corr $(1) from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $(2)"; \
+      $(VMANALYZE) corr $(1) from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $(2).$$$$.tmp; \
+    mv $(2).$$$$.tmp $(2))
+# $(call f6_if_failed,RUN,OUT,COMMANDS): OUT says '# failed: ...' (vmsim's
+# message) when RUN failed numerically (RUN.failed), else COMMANDS make it;
+# decided when the shell runs, after the run's own recipe has made RUN
+f6_if_failed = if [ ! -f $(1) ] && [ -f $(1).failed ]; then \
+      printf '\# failed: %s\n' "$$(tr '\n' ' ' < $(1).failed)" > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2); \
+    else $(3); fi
 # $(call f6_file_sh,FILE,RUN): the recipe of one of f6_run_files
 f6_file_sh = $(if $(filter %.corr.tsv,$(1)),$(call f6_corr_sh,$(2),$(1),corr),$(if $(filter %.corrsum.tsv,$(1)),$(call \
     f6_corr_sh,$(2),$(1),corrsum),$(if $(filter $(F1_D)/snap_%,$(1)),$(call f6_snap_sh,$(patsubst \
@@ -387,10 +391,14 @@ f6_file_sh = $(if $(filter %.corr.tsv,$(1)),$(call f6_corr_sh,$(2),$(1),corr),$(
 F1_D := $(DATA_DIR)/fig1
 F6_SNAPS := $(foreach s,$(F6_REP_STATES),$(F1_D)/snap_$(s).tsv)
 F6_FIELDS := $(foreach s,$(F6_REP_STATES),$(F1_D)/field_$(s).tsv)
-$(F6_SNAPS): $(F1_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(VMANALYZE))
+# a file of a stale kept row (fig6_STALE: made for other arguments) is remade with it
+f6_stale_force = $(if $(filter $(1),$(fig6_STALE)),vm-force)
+$(F6_SNAPS): $(F1_D)/snap_%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$$(call f6_rep_run,$$*,0.02)) $(VMANALYZE)) \
+    $$(call f6_stale_force,$$(basename $$(notdir $$(call f6_rep_run,$$*,0.02))))
 	@mkdir -p $(@D)
 	@if $(vm_up_to_date); then :; else set -e; $(call f6_snap_sh,$*,$@); fi
-$(F6_FIELDS): $(F1_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call f6_rep_run,$$*,0.02) $(VMANALYZE))
+$(F6_FIELDS): $(F1_D)/field_%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$$(call f6_rep_run,$$*,0.02)) $(VMANALYZE)) \
+    $$(call f6_stale_force,$$(basename $$(notdir $$(call f6_rep_run,$$*,0.02))))
 	@mkdir -p $(@D)
 	@if $(vm_up_to_date); then :; else set -e; $(call f6_field_sh,$*,$@); fi
 
@@ -400,7 +408,8 @@ F6_CORR_STEMS := $(sort $(foreach dt,$(F6_DTS),$(foreach ab,$(call f6_f_AB,$(dt)
     $(foreach p,$(call f6_s5_P0,$(dt)),P0$(p)_ab$(F6_S5_AB)_dt$(dt)) \
     $(foreach s,$(F6_REP_STATES),P0$(call f6_rep_P0,$(s))_ab$(call f6_rep_ab,$(s))_dt$(dt))))
 F6_CORR := $(foreach k,corr corrsum,$(F6_CORR_STEMS:%=$(fig6_KEEP_DIR)/%.$(k).tsv))
-$(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(RUN_DIR)/fig6/$$(basename $$*).h5) $(VMANALYZE))
+$(F6_CORR): $(fig6_KEEP_DIR)/%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(RUN_DIR)/fig6/$$(basename $$*).h5) $(VMANALYZE)) \
+    $$(call f6_stale_force,$$(basename $$*))
 	@mkdir -p $(@D)
 	@if $(vm_up_to_date); then :; else set -e; $(call f6_corr_sh,$(RUN_DIR)/fig6/$(basename $*).h5,$@,$(patsubst .%,%,$(suffix $*))); fi
 
@@ -414,7 +423,8 @@ f6_run_files = $(filter $(F6_CORR),$(fig6_KEEP_DIR)/$(1).corr.tsv $(fig6_KEEP_DI
 f6_stage = $(foreach st,$(call f6_stage_stems,$(1)),$(fig6_KEEP_DIR)/$(st).row $(call f6_run_files,$(st)))
 # ... written by the run's own recipe as soon as the run ends, as its row is
 # (sweep.mk, "Kept rows are written by the run's own recipe"); their rules
-# then find them up to date
+# then find them up to date (except under FORCE=1 or for a stale row, when
+# they write them a second time, the same numbers)
 fig6_AFTER_RUN = $(if $(strip $(call f6_run_files,$(2))),@set -e; mkdir -p $(fig6_KEEP_DIR) $(F1_D); \
     $(foreach f,$(call f6_run_files,$(2)),$(call f6_file_sh,$(f),$(1));))
 .PHONY: fig6-runs-1 fig6-runs-2 fig6-runs-3 fig6-runs-4 print-fig6-cost
