@@ -364,22 +364,16 @@ f6_rep_run = $(call f6_run,$(call f6_rep_P0,$(1)),$(call f6_rep_ab,$(1)),$(2))
 # own recipe (fig6_AFTER_RUN): $(call f6_snap_sh,STATE,OUT),
 # $(call f6_field_sh,STATE,OUT), $(call f6_corr_sh,RUN,OUT,corr|corrsum);
 # shell text for a shell under set -e
-f6_snap_sh = $(call f6_if_failed,$(call f6_rep_run,$(1),0.02),$(2),echo "vmanalyze snapshot $(call f6_rep_run,$(1),0.02) frame=-1 > $(2)"; \
+f6_snap_sh = $(call vm_if_failed,$(call f6_rep_run,$(1),0.02),$(2),echo "vmanalyze snapshot $(call f6_rep_run,$(1),0.02) frame=-1 > $(2)"; \
     { $(call vm_provenance,Fig. 1(c): cells of the last frame at the $(1) point (P0 = $(call f6_rep_P0,$(1)); ab = $(call f6_rep_ab,$(1)); dt = 0.02),recipes/fig6.mk,$(2)); \
       $(VMANALYZE) snapshot $(call f6_rep_run,$(1),0.02) frame=-1; } > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2))
-f6_field_sh = $(call f6_if_failed,$(call f6_rep_run,$(1),0.02),$(2),echo "vmanalyze field $(call f6_rep_run,$(1),0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN) > $(2)"; \
+f6_field_sh = $(call vm_if_failed,$(call f6_rep_run,$(1),0.02),$(2),echo "vmanalyze field $(call f6_rep_run,$(1),0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN) > $(2)"; \
     { $(call vm_provenance,Fig. 1(c): coarse-grained velocity of the last frame at the $(1) point (dt = 0.02),recipes/fig6.mk,$(2)); \
       $(VMANALYZE) field $(call f6_rep_run,$(1),0.02) frame=-1 velocities=frames nx=$(F6_GRIDN) ny=$(F6_GRIDN); } > $(2).$$$$.tmp; \
     mv $(2).$$$$.tmp $(2))
-f6_corr_sh = $(call f6_if_failed,$(1),$(2),echo "vmanalyze corr $(1) from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $(2)"; \
+f6_corr_sh = $(call vm_if_failed,$(1),$(2),echo "vmanalyze corr $(1) from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $(2)"; \
       $(VMANALYZE) corr $(1) from=$(F6_FROM) velocities=frames$(if $(filter corrsum,$(3)), summary=1) > $(2).$$$$.tmp; \
     mv $(2).$$$$.tmp $(2))
-# $(call f6_if_failed,RUN,OUT,COMMANDS): OUT says '# failed: ...' (vmsim's
-# message) when RUN failed numerically (RUN.failed), else COMMANDS make it;
-# decided when the shell runs, after the run's own recipe has made RUN
-f6_if_failed = if [ ! -f $(1) ] && [ -f $(1).failed ]; then \
-      printf '\# failed: %s\n' "$$(tr '\n' ' ' < $(1).failed)" > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2); \
-    else $(3); fi
 # $(call f6_file_sh,FILE,RUN): the recipe of one of f6_run_files
 f6_file_sh = $(if $(filter %.corr.tsv,$(1)),$(call f6_corr_sh,$(2),$(1),corr),$(if $(filter %.corrsum.tsv,$(1)),$(call \
     f6_corr_sh,$(2),$(1),corrsum),$(if $(filter $(F1_D)/snap_%,$(1)),$(call f6_snap_sh,$(patsubst \

@@ -160,23 +160,42 @@ FS3_CENTS := $(fs3_snap_stems:%=$(FS3_D)/centroids_%.tsv)
 fs3_corr_stems := $(foreach n,$(FS3_NS),$(foreach ab,$(FS3_SNAP_AB),n$(n)_ab$(ab)_dt$(FS3_DT))) \
     $(foreach n,$(FS3_NS),$(foreach ab,$(FS3_DT2_AB),n$(n)_ab$(ab)_dt$(FS3_DT2)))
 FS3_CORR := $(fs3_corr_stems:%=$(FS3_D)/corr_%.tsv)
-# snapshot_nN_abX.tsv: the last frame of seed 1 at dt = 0.02
-$(FS3_SNAPS): $(FS3_D)/snapshot_%.tsv: $$(call vm_data_deps,$$@,$(figS3_DIR)/$$*_dt$(FS3_DT)_s1.h5 $(VMANALYZE))
+# Their recipes, shared by their rules and by the run's own recipe
+# (figS3_AFTER_RUN: written as soon as the run ends, as its row is;
+# recipes/sweep.mk), as shell text for a shell under set -e:
+# $(call fs3_snap_sh,nN_abX,OUT,KEYS) (KEYS: centroids=1 for the
+# centroids), $(call fs3_corr_sh,nN_abX_dtD,OUT)
+fs3_snap_run = $(figS3_DIR)/$(1)_dt$(FS3_DT)_s1.h5
+fs3_snap_sh = $(call vm_if_failed,$(call fs3_snap_run,$(1)),$(2),echo "vmanalyze snapshot $(call fs3_snap_run,$(1)) frame=-1$(if $(3), $(3)) > $(2)"; \
+    { $(call vm_provenance,Fig. S3(a): $(if $(3),centroids and directors,cells) of the last frame of $(1) (align_n and ab); seed 1; dt = $(FS3_DT),recipes/figS3.mk,$(2)); \
+      $(VMANALYZE) snapshot $(call fs3_snap_run,$(1)) frame=-1$(if $(3), $(3)); } > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2))
+fs3_corr_sh = $(call vm_if_failed,$(figS3_DIR)/$(1)_s1.h5,$(2),echo "vmanalyze corr $(figS3_DIR)/$(1)_s1.h5 from=$(FS3_FROM) velocities=frames > $(2)"; \
+    { $(call vm_provenance,Fig. S3(f; g): velocity and nematic correlations of $(1) (align_n; ab; dt) over the window from t = $(FS3_FROM); seed 1,recipes/figS3.mk,$(2)); \
+      $(VMANALYZE) corr $(figS3_DIR)/$(1)_s1.h5 from=$(FS3_FROM) velocities=frames; } > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2))
+# the per-run files of the sweep's run STEM (nN_abX_dtD_sS), and their recipes
+fs3_run_files = $(if $(filter $(1),$(fs3_snap_stems:%=%_dt$(FS3_DT)_s1)),$(FS3_D)/snapshot_$(patsubst %_dt$(FS3_DT)_s1,%,$(1)).tsv \
+    $(FS3_D)/centroids_$(patsubst %_dt$(FS3_DT)_s1,%,$(1)).tsv) $(if $(filter $(1),$(fs3_corr_stems:%=%_s1)),$(FS3_D)/corr_$(patsubst %_s1,%,$(1)).tsv)
+fs3_file_sh = $(if $(filter $(FS3_D)/snapshot_%,$(1)),$(call fs3_snap_sh,$(patsubst $(FS3_D)/snapshot_%.tsv,%,$(1)),$(1)),$(if \
+    $(filter $(FS3_D)/centroids_%,$(1)),$(call fs3_snap_sh,$(patsubst $(FS3_D)/centroids_%.tsv,%,$(1)),$(1),centroids=1),$(call \
+    fs3_corr_sh,$(patsubst $(FS3_D)/corr_%.tsv,%,$(1)),$(1))))
+figS3_AFTER_RUN = $(if $(strip $(call fs3_run_files,$(2))),@set -e; mkdir -p $(FS3_D); \
+    $(foreach f,$(call fs3_run_files,$(2)),$(call fs3_file_sh,$(f),$(1));))
+# a stale kept row's files are remade with it
+fs3_stale_force = $(if $(filter $(1),$(figS3_STALE)),vm-force)
+# snapshot_nN_abX.tsv, centroids_nN_abX.tsv: the last frame of seed 1 at dt = 0.02
+$(FS3_SNAPS): $(FS3_D)/snapshot_%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$$(call fs3_snap_run,$$*)) $(VMANALYZE)) \
+    $$(call fs3_stale_force,$$*_dt$(FS3_DT)_s1)
 	@mkdir -p $(@D)
-	{ $(call vm_provenance,Fig. S3(a): cells of the last frame of $* (align_n and ab); seed 1; dt = $(FS3_DT),recipes/figS3.mk) \
-	  && $(VMANALYZE) snapshot $(figS3_DIR)/$*_dt$(FS3_DT)_s1.h5 frame=-1; } > $@.tmp
-	mv $@.tmp $@
-$(FS3_CENTS): $(FS3_D)/centroids_%.tsv: $$(call vm_data_deps,$$@,$(figS3_DIR)/$$*_dt$(FS3_DT)_s1.h5 $(VMANALYZE))
+	@if $(vm_up_to_date); then :; else set -e; $(call fs3_snap_sh,$*,$@); fi
+$(FS3_CENTS): $(FS3_D)/centroids_%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$$(call fs3_snap_run,$$*)) $(VMANALYZE)) \
+    $$(call fs3_stale_force,$$*_dt$(FS3_DT)_s1)
 	@mkdir -p $(@D)
-	{ $(call vm_provenance,Fig. S3(a): centroids and directors of the last frame of $*; seed 1; dt = $(FS3_DT),recipes/figS3.mk) \
-	  && $(VMANALYZE) snapshot $(figS3_DIR)/$*_dt$(FS3_DT)_s1.h5 frame=-1 centroids=1; } > $@.tmp
-	mv $@.tmp $@
+	@if $(vm_up_to_date); then :; else set -e; $(call fs3_snap_sh,$*,$@,centroids=1); fi
 # corr_nN_abX_dtD.tsv: C_v and C_Q over the window (f, g), seed 1
-$(FS3_CORR): $(FS3_D)/corr_%.tsv: $$(call vm_data_deps,$$@,$(figS3_DIR)/$$*_s1.h5 $(VMANALYZE))
+$(FS3_CORR): $(FS3_D)/corr_%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(figS3_DIR)/$$*_s1.h5) $(VMANALYZE)) \
+    $$(call fs3_stale_force,$$*_s1)
 	@mkdir -p $(@D)
-	{ $(call vm_provenance,Fig. S3(f; g): velocity and nematic correlations of $* (align_n; ab; dt) over the window from t = $(FS3_FROM); seed 1,recipes/figS3.mk) \
-	  && $(VMANALYZE) corr $(figS3_DIR)/$*_s1.h5 from=$(FS3_FROM) velocities=frames; } > $@.tmp
-	mv $@.tmp $@
+	@if $(vm_up_to_date); then :; else set -e; $(call fs3_corr_sh,$*,$@); fi
 
 .PHONY: print-figS3-cost
 # figS3-runs (recipes/sweep.mk: the steady states' rows) also makes their

@@ -197,6 +197,13 @@ vm_sweep_analyse_sh = set -e; \
 # empty).  A failure of the analysis fails the run's target but keeps the
 # run, as do make's signals: these runs are .PRECIOUS (vmsim writes
 # OUT.tmp and renames it, so a run is never left half-written).
+# $(call vm_if_failed,RUN,OUT,COMMANDS): shell text for a per-run file OUT
+# of RUN: '# failed: ...' (vmsim's message) when RUN failed numerically
+# (RUN.failed), else COMMANDS make it; decided when the shell runs (after
+# the run's own recipe has made RUN)
+vm_if_failed = if [ ! -f $(1) ] && [ -f $(1).failed ]; then \
+      printf '\# failed: %s\n' "$$(tr '\n' ' ' < $(1).failed)" > $(2).$$$$.tmp; mv $(2).$$$$.tmp $(2); \
+    else $(3); fi
 # $(vm_up_to_date): a shell test, true when the target exists and is newer
 # than every prerequisite (a phony one, such as vm-force, is never older)
 vm_up_to_date = [ -f $@ ] && ( for p in $^; do [ -e "$$p" ] && [ $@ -nt "$$p" ] || exit 1; done )
