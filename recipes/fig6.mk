@@ -347,6 +347,8 @@ $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) recipes/fig
 	      $(if $(F6P_ROW3),part=cut $(F6P_D)/cut_states$$L.tsv part=cutlines $(F6P_D)/cut_lines$$L.tsv part=fit $(F6P_D)/lvfit$$L.tsv, \
 	      | grep -v '_\(cut\|lv\)_'); \
 	  done; awk -v tag=preview -f recipes/fig6_dtcompare.awk $(F6P_D)/states.tsv $(F6P_D)/states_dt0.01.tsv; \
+	  $(if $(F6P_ROW3),awk -v tag=preview_cut -f recipes/fig6_dtcompare.awk $(F6P_D)/cut_states.tsv $(F6P_D)/cut_states_dt0.01.tsv; \
+	  awk -v tag=preview_lineP02 -f recipes/fig6_dtcompare.awk $(F6P_D)/lineP02.tsv $(F6P_D)/lineP02_dt0.01.tsv;) \
 	  } | LC_ALL=C sort; } > $@.tmp
 	mv $@.tmp $@
 ifeq ($(SCALE),paper)
@@ -445,7 +447,7 @@ F6P_ROW3 := $(if $(strip $(foreach st,$(call f6_stage_stems,$(F6_STAGE3)),$(if $
     $(fig6_KEEP_DIR)/$(st).row),,x)$(foreach f,$(call f6_run_files,$(st)),$(if $(wildcard $(f)),,x)))),,1)
 ifeq ($(F6P_ROW3),1)
   $(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt),$(F6P_D),f6p_deps,-v made_only=1)))
-  F6P_ROW3_DATA := $(foreach k,cut_states cut_lines cvP02 lvP02 lvfit,$(foreach dt,$(F6_DTS),$(F6P_D)/$(k)$(call f6_L,$(dt)).tsv))
+  F6P_ROW3_DATA := $(foreach k,cut_states cut_lines lineP02 cvP02 lvP02 lvfit,$(foreach dt,$(F6_DTS),$(F6P_D)/$(k)$(call f6_L,$(dt)).tsv))
   $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(F6P_ROW3_DATA)
   $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_ROW3_DATA)) \
       $(if $(wildcard $(F6P_D)/values.tsv),$(if $(shell grep -s '_cut_' $(F6P_D)/values.tsv),,vm-force $(F6P_ROW3_DATA)))

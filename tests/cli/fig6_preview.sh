@@ -67,7 +67,8 @@ check per_run_files_once test "$(grep -c 'vmanalyze corr .*/P02_ab1.5_dt0.02.h5 
     -s "$D/runs/P02_ab1.5_dt0.02.corrsum.tsv" -a -z "$(grep -i 'jobserver' "$T/log")"
 mk fig6-partial >"$T/log" 2>&1 && mk fig6-preview "$D/preview/values.tsv" >"$T/log" 2>&1 || fail preview_row3 "$(grep -v warning "$T/log" | tail -3)"
 keys() { for dt in 0.02 0.01; do for k in cut_P_liquid cut_P_solid cut_P0L lv_n lv_p; do
-             [ -n "$(val fig6preview_dt${dt}_$k)" ] || echo "dt$dt:$k"; done; done; }
+             [ -n "$(val fig6preview_dt${dt}_$k)" ] || echo "dt$dt:$k"; done; done
+         for k in cut lineP02; do [ -n "$(val fig6preview_${k}_dtcmp_n)" ] || echo "$k:dtcmp"; done; }
 check preview_row3_values test -z "$(keys)" -a "$(val fig6preview_dt0.02_lv_n)" -ge 2
 check preview_row3_files test -s "$D/preview/cut_states_dt0.01.tsv" -a -s "$D/preview/lvfit.tsv" -a -s "$T/fig/fig6_preview.png"
 check preview_row3_idle test -z "$(mk -n fig6-preview "$D/preview/values.tsv" 2>&1)"
