@@ -78,5 +78,5 @@ check preview_row3_idle test -z "$(mk -n fig6-preview "$D/preview/values.tsv" 2>
 printf '# x\nP0\talpha_beta\tstate_name\n1\t2\tliquid\n2\t2\tsoft_solid\n3\t2\tnone\n' >"$T/s02"
 printf 'P0\talpha_beta\tstate_name\n1\t2\tliquid\n2\t2\tplastic_solid\n3\t2\tgas\n' >"$T/s01"
 check dtcompare_known test "$(awk -v tag=x -f recipes/fig6_dtcompare.awk "$T/s02" "$T/s01" | tr '\n\t' '; ')" = \
-    "fig6x_dtcmp_n 2;fig6x_dtcmp_same 1;fig6x_dtcmp_changes 2/2:soft_solid>plastic_solid;"
+    "fig6x_dtcmp_n 2;fig6x_dtcmp_same 1;fig6x_dtcmp_changes 2/2:soft_solid>plastic_solid;fig6x_dtcmp_changed 1;fig6x_dtcmp_to_plastic 1;"
 exit 0
