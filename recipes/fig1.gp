@@ -24,10 +24,16 @@ L(k) = k == 1 ? "" : "_dt0.01"
 DT(k) = k == 1 ? "0.02" : "0.01"
 snap(j) = sprintf("%s/../fig1/snap_%s.tsv", datadir, word(states, j))
 field(j) = sprintf("%s/../fig1/field_%s.tsv", datadir, word(states, j))
+# a representative run that failed numerically leaves '# failed: ...' files
+# (recipes/fig6.mk): no point in (b), a note in (c)
+failed(j) = int(system(sprintf("grep -c '^# failed' '%s' || true", snap(j))))
 # the representative point of state j, from its snapshot's first line "(P0 = X; ab = Y; dt = ..)"
 repP0(j) = real(system(sprintf("sed -n '1s/.*P0 = \\([-0-9.eE+]*\\);.*/\\1/p' '%s'", snap(j))))
 repab(j) = real(system(sprintf("sed -n '1s/.*; ab = \\([-0-9.eE+]*\\);.*/\\1/p' '%s'", snap(j))))
 isline(s) = strcol("line") eq s
+# the states whose representative run did not fail
+okj = ""
+do for [j = 1:5] { if (!failed(j)) { okj = okj . sprintf(" %d", j) } }
 
 set multiplot
 
@@ -92,8 +98,8 @@ do for [k = 1:2] {
          '' using (isline("SP") ? $2 : NaN):3 with lines lc rgb c_black lw 1.0 dt 2, \
          '' using (isline("L") ? $2 : NaN):3 with lines lc rgb c_black lw 1.0, \
          '' using (isline("G") ? $2 : NaN):3 with lines lc rgb c_black lw 1.0 dt 4, \
-         for [j = 1:5] '+' using (repP0(j)):(repab(j)) every ::0::0 with points pt 3 ps 1.2 lc rgb c_black, \
-         for [j = 1:5] '+' using (repP0(j)):(repab(j)):(sprintf(" %d", j)) every ::0::0 with labels left font ",7" offset 0.3, 0.3
+         for [w in okj] '+' using (repP0(int(w))):(repab(int(w))) every ::0::0 with points pt 3 ps 1.2 lc rgb c_black, \
+         for [w in okj] '+' using (repP0(int(w))):(repab(int(w))):(" " . w) every ::0::0 with labels left font ",7" offset 0.3, 0.3
 }
 unset title
 # the state legend under (b): coloured squares and names, as screen objects
@@ -112,6 +118,15 @@ set size ratio -1
 set cbrange [0:1]
 set palette maxcolors 0
 do for [j = 1:5] {
+    if (failed(j)) {
+        set origin 0.0 + (j - 1) * 0.185, 0.06
+        set size 0.185, 0.38
+        unset border; unset xtics; unset ytics; unset colorbox
+        set xrange [0:1]; set yrange [0:1]
+        set title sprintf("%d %s\n(its run failed numerically)", j, sname(j)) font ",6" offset 0, -0.8
+        plot NaN
+        set border 15 lw 0.6
+    } else {
     Lbox = real(system(sprintf("sed -n 's/^#.* box \\([0-9.eE+-]*\\) x .*/\\1/p' '%s' | head -n 1", snap(j))))
     stats field(j) using (sqrt(column("vx")**2 + column("vy")**2)) nooutput
     vmax = STATS_max
@@ -128,5 +143,6 @@ do for [j = 1:5] {
     if (j == 5) { set colorbox user origin 0.935, 0.12 size 0.01, 0.25; set cbtics 0.5 font ",6"; set cblabel "q_J" font ",6" offset -0.8, 0 } else { unset colorbox }
     plot for [a = -1:1] for [b = -1:1] snap(j) using ($2 + a*Lbox):($3 + b*Lbox):4 with filledcurves closed fillcolor palette, \
          field(j) using "x":"y":(scale > 0 ? scale * column("vx") : NaN):(scale * column("vy")) with vectors head filled size 0.15, 25 lw 0.6 lc rgb c_yellow
+    }
 }
 unset multiplot
