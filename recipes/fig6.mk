@@ -474,6 +474,15 @@ $(T1_TSV): $(call vm_data_deps,$(T1_TSV),$(call f6_files,states) $(T1_LV) recipe
 	       dt=0.02 $(F6_D)/states.tsv dt=0.01 $(F6_D)/states_dt0.01.tsv lv=1 $(T1_LV); } > $@.tmp
 	mv $@.tmp $@
 
+# Table I's numbers for the report: key table1_<state>_dt<dt>_<column>
+T1_VALUES := $(T1_D)/values.tsv
+$(T1_VALUES): $(call vm_data_deps,$(T1_VALUES),$(T1_TSV))
+	@mkdir -p $(@D)
+	{ $(call vm_provenance,Table I: its numbers for the report (keys table1_STATE_dtDT_COLUMN),recipes/fig6.mk) \
+	  && awk -F'\t' -v OFS='\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[i] = $$i; n = NF; h = 1; next } \
+	       { for (i = 3; i <= n; i++) print "table1_" $$1 "_dt" $$2 "_" c[i], $$i }' $(T1_TSV) | LC_ALL=C sort; } > $@.tmp
+	mv $@.tmp $@
+
 $(F6_D)/values.tsv: $(call vm_data_deps,$(F6_D)/values.tsv,$(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple) \
     $(call f6_files,cut_states) $(call f6_files,cut_lines) $(call f6_files,lvfit) recipes/fig6_values.awk)
 	@mkdir -p $(@D)
@@ -490,7 +499,7 @@ F6_CUTS := $(call f6_files,cut) $(call f6_files,cut_states) $(call f6_files,cut_
 F6_FPAN := $(call f6_files,lineP02) $(call f6_files,cvP02) $(call f6_files,lvP02) $(call f6_files,lvfit)
 fig6_DATA := $(F6_SWEEP) $(F6_GRIDS) $(F6_CUTS) $(F6_FPAN) $(F6_D)/values.tsv
 fig1_DATA := $(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple) $(F6_SNAPS) $(F6_FIELDS)
-table1_DATA := $(T1_LV) $(T1_TSV)
+table1_DATA := $(T1_LV) $(T1_TSV) $(T1_VALUES)
 figS5_DATA := $(call f6_files,states) $(call f6_files,lines) $(foreach dt,$(F6_DTS),$(FS5_D)/cvab2$(call f6_L,$(dt)).tsv)
 fig6_TOL :=
 fig1_TOL :=
@@ -501,6 +510,13 @@ figS5_TOL :=
 # `make fig6-partial` (its '# partial:' line, recipes/sweep.mk) is not, and
 # the figures' other TSVs would need the runs still missing (see the plots below)
 F6_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(F6_SWEEP)),$(shell grep -q '^# partial:' $(F6_SWEEP) && echo 1),1))
+# the report quotes the final numbers once the sweep is complete (until
+# then, the preview's: PAPER_VALUES above)
+ifeq ($(SCALE),paper)
+  ifneq ($(F6_PENDING),1)
+    PAPER_VALUES += $(F6_D)/values.tsv $(T1_VALUES)
+  endif
+endif
 .PHONY: fig6 fig1 table1 figS5 fig6-data fig1-data table1-data figS5-data
 fig6-data: $(fig6_DATA)
 fig1-data: $(fig1_DATA)
