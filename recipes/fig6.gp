@@ -3,7 +3,9 @@
 # Rows 1 and 2: maps (a-e) at dt = 0.02 and dt = 0.01, each grid point a
 # cell reaching halfway to its neighbours, with the boundaries of
 # bin/vmphase: IN dotted, SP dashed, P0^L solid, P0^G dash-dotted, triple
-# points IN-L (square) and IN-G (triangle).  Row 3: (f) C_v(R) at P0 = 2,
+# points IN-L (square) and IN-G (triangle); on the dt = 0.02 maps also the
+# melting line of the second reading (dev_ref from the dt = 0.01 grid; thin,
+# orange, dashed; not in the preview).  Row 3: (f) C_v(R) at P0 = 2,
 # l_v against ab - 1 with the power-law fit; (g) the cut at ab = 1.875.
 #   preview=1: a partial sweep (make fig6-preview): rows 1 and 2 from the
 #   points made, row 3 a note, or with row3=1 (the sweep's stage 3 made)
@@ -19,6 +21,10 @@ DT(k) = k == 1 ? "0.02" : "0.01"
 st(k) = datadir . '/states' . L(k) . '.tsv'
 ln(k) = datadir . '/lines' . L(k) . '.tsv'
 tp(k) = datadir . '/triple' . L(k) . '.tsv'
+# the second reading of P0^L at dt = 0.02 (recipes/fig6.mk, F6_REF2)
+ref2 = !preview
+ln2(k) = (k == 1 && ref2) ? datadir . '/lines_ref0.01.tsv' : ln(k)
+isline2(k, s) = k == 1 && ref2 && strcol("line") eq s
 # <v> on a log scale, with a floor for tissues at rest
 vfloor = 1e-7
 lv10(v) = log10(v > vfloor ? v : vfloor)
@@ -66,6 +72,7 @@ do for [k = 1:2] {
              ln(k) using (isline("SP") ? $2 : NaN):3 with lines lc rgb "white" lw 1.2 dt 2, \
              ln(k) using (isline("L") ? $2 : NaN):3 with lines lc rgb "white" lw 1.0, \
              ln(k) using (isline("G") ? $2 : NaN):3 with lines lc rgb "white" lw 1.2 dt 4, \
+             ln2(k) using (isline2(k, "L") ? $2 : NaN):3 with lines lc rgb c_orange lw 0.9 dt 2, \
              tp(k) using (strcol("name") eq "IN_L" ? $2 : NaN):3 with points pt 5 ps 0.8 lc rgb c_orange, \
              tp(k) using (strcol("name") eq "IN_G" ? $2 : NaN):3 with points pt 9 ps 0.9 lc rgb c_purple
     }

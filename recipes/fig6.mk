@@ -309,6 +309,25 @@ $(foreach dt,$(F6_DTS),$(eval $(call f6_map_rules,$(dt),$(F6_D),vm_data_deps)))
 $(foreach dt,$(F6_DTS),$(eval $(call f6_dt_rules,$(dt),$(F6_D),vm_data_deps)))
 $(foreach dt,$(F6_DTS),$(eval $(call f6_s5_rules,$(dt))))
 
+# A second reading of the dt = 0.02 diagram, labelled as such and never in
+# place of the rule fixed before the runs: the liquid rule's reference, the
+# deep solid's <|dev sigma_el|>, taken from the dt = 0.01 grid (converged,
+# section "Time step") instead of the dt = 0.02 one, whose deep solid is a
+# spuriously over-stressed soft solid at that step.  dev_ref is interpolated
+# in alpha beta between the dt = 0.01 rows, and unknown (state none) below
+# their smallest alpha beta.  Files *_ref0.01.tsv; keys fig6_ref0.01_dt0.02_*.
+F6_REF2 := $(F6_D)/grid_dt0.01.tsv
+define f6_ref2_rule
+$(F6_D)/$(1)_ref0.01.tsv: $$(call vm_data_deps,$(F6_D)/$(1)_ref0.01.tsv,$(F6_D)/$(2).tsv $(F6_REF2) $$(VMPHASE))
+	@mkdir -p $$(@D)
+	{ $$(call vm_provenance,Fig. 6 second reading at dt = 0.02: vmphase $(3) of $(2).tsv with dev_ref from the dt = 0.01 grid,recipes/fig6.mk) \
+	  && $$(VMPHASE) $(3) $(F6_D)/$(2).tsv ref=$(F6_REF2) $(F6_RULES); } > $$@.tmp
+	mv $$@.tmp $$@
+endef
+F6_REF2_FILES := states:grid:states lines:grid:lines triple:grid:triple cut_states:cut:states cut_lines:cut:lines
+$(foreach f,$(F6_REF2_FILES),$(eval $(call f6_ref2_rule,$(word 1,$(subst :, ,$(f))),$(word 2,$(subst :, ,$(f))),$(word 3,$(subst :, ,$(f))))))
+F6_REF2_DATA := $(foreach f,$(F6_REF2_FILES),$(F6_D)/$(word 1,$(subst :, ,$(f)))_ref0.01.tsv)
+
 # ---- the preview of a partial sweep (make fig6-preview): the maps (a-e) at
 # both steps from the runs made so far (the points not made are blank, the
 # lines are vmphase's on the points made), in DATA_DIR/fig6/preview/, and
@@ -335,12 +354,14 @@ F6P_DATA := $(foreach k,grid states lines triple,$(foreach dt,$(F6_DTS),$(F6P_D)
 fig6-preview: $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png
 $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(FIG_DIR)/fig6_preview.%: $(F6P_DATA) recipes/fig6.gp recipes/style.gp
 	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1; row3=$(if $(F6P_ROW3),1,0))
+# the sweep's runs, made and failed: keys fig6<tag>_runs_total/_ok/_failed (1: the sweep's TSV, 2: tag)
+f6_runs_count = awk -F'\t' -v OFS='\t' '/^\#/ { next } !h { for (i = 1; i <= NF; i++) if ($$i == "run_ok") c = i; h = 1; next } \
+    { n++ } $$c == 1 { ok++ } $$c == 0 { bad++ } \
+    END { print "fig6$(2)_runs_total", n + 0; print "fig6$(2)_runs_ok", ok + 0; print "fig6$(2)_runs_failed", bad + 0 }' $(1)
 # the report's numbers of the preview: keys fig6preview_dt0.02_... (fig6_values.awk)
 $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) recipes/fig6_values.awk recipes/fig6_dtcompare.awk)
 	{ $(call vm_provenance,Fig. 6 preview: numbers of the partial sweep for the report (recipes/fig6_values.awk; states lines triple$(if $(F6P_ROW3), and the cut and l_v fit of stage 3, only)),recipes/fig6.mk) \
-	  && { awk -F'\t' -v OFS='\t' '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($$i == "run_ok") c = i; h = 1; next } \
-	         { n++ } $$c == 1 { ok++ } $$c == 0 { bad++ } \
-	         END { print "fig6preview_runs_total", n; print "fig6preview_runs_ok", ok + 0; print "fig6preview_runs_failed", bad + 0 }' $(F6_SWEEP); \
+	  && { $(call f6_runs_count,$(F6_SWEEP),preview); \
 	  for dt in $(F6_DTS); do L=$$([ $$dt = 0.01 ] && echo _dt0.01); \
 	    awk -v dt=$$dt -v P0G=3.81 -v tag=preview -f recipes/fig6_values.awk \
 	      part=states $(F6P_D)/states$$L.tsv part=lines $(F6P_D)/lines$$L.tsv part=triple $(F6P_D)/triple$$L.tsv \
@@ -483,21 +504,31 @@ $(T1_VALUES): $(call vm_data_deps,$(T1_VALUES),$(T1_TSV))
 	       { for (i = 3; i <= n; i++) print "table1_" $$1 "_dt" $$2 "_" c[i], $$i }' $(T1_TSV) | LC_ALL=C sort; } > $@.tmp
 	mv $@.tmp $@
 
-$(F6_D)/values.tsv: $(call vm_data_deps,$(F6_D)/values.tsv,$(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple) \
-    $(call f6_files,cut_states) $(call f6_files,cut_lines) $(call f6_files,lvfit) recipes/fig6_values.awk)
+# (with the runs' count, the states' changes between the steps
+# (fig6_dtcompare.awk) and the second reading with the dt = 0.01 reference)
+$(F6_D)/values.tsv: $(call vm_data_deps,$(F6_D)/values.tsv,$(F6_SWEEP) $(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple) \
+    $(call f6_files,cut_states) $(call f6_files,cut_lines) $(call f6_files,lvfit) $(call f6_files,lineP02) $(F6_REF2_DATA) \
+    recipes/fig6_values.awk recipes/fig6_dtcompare.awk)
 	@mkdir -p $(@D)
-	{ $(call vm_provenance,Fig. 6: numbers for the report (recipes/fig6_values.awk),recipes/fig6.mk) \
-	  && for dt in $(F6_DTS); do L=$$([ $$dt = 0.01 ] && echo _dt0.01); \
+	{ $(call vm_provenance,Fig. 6: numbers for the report (recipes/fig6_values.awk; fig6_dtcompare.awk),recipes/fig6.mk) \
+	  && { $(call f6_runs_count,$(F6_SWEEP),); \
+	  for dt in $(F6_DTS); do L=$$([ $$dt = 0.01 ] && echo _dt0.01); \
 	    awk -v dt=$$dt -v P0G=3.81 -f recipes/fig6_values.awk \
 	      part=states $(F6_D)/states$$L.tsv part=lines $(F6_D)/lines$$L.tsv part=triple $(F6_D)/triple$$L.tsv \
 	      part=cut $(F6_D)/cut_states$$L.tsv part=cutlines $(F6_D)/cut_lines$$L.tsv part=fit $(F6_D)/lvfit$$L.tsv; \
-	  done | LC_ALL=C sort; } > $@.tmp
+	  done; awk -v dt=0.02 -v P0G=3.81 -v tag=_ref0.01 -f recipes/fig6_values.awk \
+	      part=states $(F6_D)/states_ref0.01.tsv part=lines $(F6_D)/lines_ref0.01.tsv part=triple $(F6_D)/triple_ref0.01.tsv \
+	      part=cut $(F6_D)/cut_states_ref0.01.tsv part=cutlines $(F6_D)/cut_lines_ref0.01.tsv | grep -v '_lv_'; \
+	  awk -f recipes/fig6_dtcompare.awk $(F6_D)/states.tsv $(F6_D)/states_dt0.01.tsv; \
+	  awk -v tag=_cut -f recipes/fig6_dtcompare.awk $(F6_D)/cut_states.tsv $(F6_D)/cut_states_dt0.01.tsv; \
+	  awk -v tag=_lineP02 -f recipes/fig6_dtcompare.awk $(F6_D)/lineP02.tsv $(F6_D)/lineP02_dt0.01.tsv; \
+	  } | LC_ALL=C sort; } > $@.tmp
 	mv $@.tmp $@
 
 F6_GRIDS := $(call f6_files,grid) $(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple)
 F6_CUTS := $(call f6_files,cut) $(call f6_files,cut_states) $(call f6_files,cut_lines)
 F6_FPAN := $(call f6_files,lineP02) $(call f6_files,cvP02) $(call f6_files,lvP02) $(call f6_files,lvfit)
-fig6_DATA := $(F6_SWEEP) $(F6_GRIDS) $(F6_CUTS) $(F6_FPAN) $(F6_D)/values.tsv
+fig6_DATA := $(F6_SWEEP) $(F6_GRIDS) $(F6_CUTS) $(F6_FPAN) $(F6_REF2_DATA) $(F6_D)/values.tsv
 fig1_DATA := $(call f6_files,states) $(call f6_files,lines) $(call f6_files,triple) $(F6_SNAPS) $(F6_FIELDS)
 table1_DATA := $(T1_LV) $(T1_TSV) $(T1_VALUES)
 figS5_DATA := $(call f6_files,states) $(call f6_files,lines) $(foreach dt,$(F6_DTS),$(FS5_D)/cvab2$(call f6_L,$(dt)).tsv)
