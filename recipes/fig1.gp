@@ -24,6 +24,10 @@ L(k) = k == 1 ? "" : "_dt0.01"
 DT(k) = k == 1 ? "0.02" : "0.01"
 snap(j) = sprintf("%s/../fig1/snap_%s.tsv", datadir, word(states, j))
 field(j) = sprintf("%s/../fig1/field_%s.tsv", datadir, word(states, j))
+# the state our rules give at representative point j (dt = 0.02), named in
+# (c) where it is not the one the point was chosen for
+ourst(j) = system(sprintf("awk -F'\\t' -v P=%.17g -v A=%.17g '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next } $c[\"P0\"] == P && $c[\"alpha_beta\"] == A { print $c[\"state_name\"] }' '%s/states.tsv'", repP0(j), repab(j), datadir))
+ournote(j) = (ourst(j) eq word(states, j) || ourst(j) eq "") ? "" : sprintf("\n(ours: %s)", ourst(j) eq "iso_flowing" ? "iso., flowing" : ourst(j))
 # a representative run that failed numerically leaves '# failed: ...' files
 # (recipes/fig6.mk): no point in (b), a note in (c)
 failed(j) = int(system(sprintf("grep -c '^# failed' '%s' || true", snap(j))))
@@ -139,7 +143,7 @@ do for [j = 1:5] {
     set xrange [0:Lbox]
     set yrange [0:Lbox]
     unset xtics; unset ytics
-    set title sprintf("%d %s\nP_0 = %g, αβ = %g\nmax |v| = %.2g%s", j, sname(j), repP0(j), repab(j), vmax, scale > 0 ? "" : "\n(at rest: no arrows)") font ",6" offset 0, -0.8
+    set title sprintf("%d %s%s\nP_0 = %g, αβ = %g\nmax |v| = %.2g%s", j, sname(j), ournote(j), repP0(j), repab(j), vmax, scale > 0 ? "" : "\n(at rest: no arrows)") font ",6" offset 0, -0.8
     if (j == 5) { set colorbox user origin 0.935, 0.12 size 0.01, 0.25; set cbtics 0.5 font ",6"; set cblabel "q_J" font ",6" offset -0.8, 0 } else { unset colorbox }
     plot for [a = -1:1] for [b = -1:1] snap(j) using ($2 + a*Lbox):($3 + b*Lbox):4 with filledcurves closed fillcolor palette, \
          field(j) using "x":"y":(scale > 0 ? scale * column("vx") : NaN):(scale * column("vy")) with vectors head filled size 0.15, 25 lw 0.6 lc rgb c_yellow

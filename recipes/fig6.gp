@@ -106,7 +106,7 @@ set size 0.31, 0.36
 eval panel_at("(f)", 0.01, 0.37)
 set xrange [0:*]
 set yrange [*:1]
-set xtics auto font ",7"
+set xtics 4 font ",7"
 set ytics auto font ",7"
 set xlabel "R" offset 0, 0.5
 set ylabel "C_v(R), P_0 = 2" offset 1.5, 0

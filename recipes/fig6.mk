@@ -372,10 +372,6 @@ $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) recipes/fig
 	  awk -v tag=preview_lineP02 -f recipes/fig6_dtcompare.awk $(F6P_D)/lineP02.tsv $(F6P_D)/lineP02_dt0.01.tsv;) \
 	  } | LC_ALL=C sort; } > $@.tmp
 	mv $@.tmp $@
-ifeq ($(SCALE),paper)
-  PAPER_VALUES += $(F6P_D)/values.tsv
-  paper/report.md: $(FIG_DIR)/fig6_preview.png
-endif
 
 f6_files = $(foreach dt,$(F6_DTS),$(F6_D)/$(1)$(call f6_L,$(dt)).tsv)
 F6_REP_STATES := $(foreach r,$(F6_REP),$(word 1,$(subst :, ,$(r))))
@@ -543,9 +539,13 @@ figS5_TOL :=
 F6_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(F6_SWEEP)),$(shell grep -q '^# partial:' $(F6_SWEEP) && echo 1),1))
 # the report quotes the final numbers once the sweep is complete (until
 # then, the preview's: PAPER_VALUES above)
+# (the preview's keys fig6preview_*, and its figure, only while the sweep is partial)
 ifeq ($(SCALE),paper)
   ifneq ($(F6_PENDING),1)
     PAPER_VALUES += $(F6_D)/values.tsv $(T1_VALUES)
+  else
+    PAPER_VALUES += $(F6P_D)/values.tsv
+    paper/report.md: $(FIG_DIR)/fig6_preview.png
   endif
 endif
 .PHONY: fig6 fig1 table1 figS5 fig6-data fig1-data table1-data figS5-data

@@ -64,7 +64,7 @@ set xlabel "R" offset 0, 0.5
 set ylabel "C_v(R), αβ = 2" offset 1.5, 0
 set cbrange [*:*]
 set cblabel "P_0" offset -0.5, 0
-set key top right font ",6"
+set key at graph 0.97, graph 0.97 right top samplen 2 font ",6"
 plot datadir . '/../figS5/cvab2.tsv' using "R":"C_v":"P0" with lines lc palette lw 1.0 title "dt = 0.02", \
      datadir . '/../figS5/cvab2_dt0.01.tsv' using "R":"C_v":"P0" with lines lc palette lw 1.0 dt 2 title "dt = 0.01", \
      0 with lines ls 9
