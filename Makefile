@@ -87,8 +87,12 @@ fuzz:
 	@$(MAKE) --no-print-directory SAN=1 all build/san/tests/test_fuzz
 	@BIN=build/san/bin FUZZ_BUDGET=$(FUZZ_BUDGET) build/san/tests/test_fuzz
 
-bench: $(PROGS)
-	@tests/bench.sh $(BIN)
+bench: $(PROGS) $(BUILD)/tests/bench_stream
+	@BENCH_STREAM=$(BUILD)/tests/bench_stream tests/bench.sh $(BIN)
+# one core's memory bandwidth, the bound of the step at large N (tests/bench.sh)
+$(BUILD)/tests/bench_stream: tests/bench/stream.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) $< -o $@
 
 # large tissues start: N = 4e4 (seeds 1-4) and 1e5 (tens of minutes; not in check)
 check-large: $(PROGS)

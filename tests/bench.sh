@@ -11,7 +11,9 @@
 # divides by V = 2N.  The tissues for (c, d) are relaxed only loosely
 # (relax_ftol = 0.01): the speed of a step does not depend on it.
 # Prints one table, then the peak memory of N = 1e5 while building the
-# tissue and while stepping (GNU time's maximum resident set size).
+# tissue and while stepping (GNU time's maximum resident set size), and
+# one core's memory bandwidth (BENCH_STREAM: tests/bench/stream.c, which
+# make bench builds).
 set -eu
 BIN=${1:-bin}
 REPS=${BENCH_REPS:-3}
@@ -63,5 +65,12 @@ if [ -n "$TIME" ]; then
          "stepping $(( $(cat $T/mem_run100000) / 1024 )) MB"
 else
     echo "peak memory: install GNU time (package 'time') to measure it"
+fi
+# one core's memory bandwidth: at N = 1e5 the step's tables (most of the
+# stepping memory above) are far larger than the caches, and each step
+# streams them at least once, so (stepping memory) / (bandwidth) bounds
+# a step from below there
+if [ -n "${BENCH_STREAM:-}" ] && [ -x "$BENCH_STREAM" ]; then
+    echo "memory bandwidth, one core (triad, 3 x 256 MB arrays, best of 10): $($BENCH_STREAM) GB/s"
 fi
 echo "machine: $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), load $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -346,10 +346,11 @@ static void cells_area_perim(int lo, int hi, const int *restrict nv, const int *
 
 /* Whether a cell that is not extruded (perimeter not zero, which a NaN
  * is not) has no positive area; branch-free, so that it vectorises. */
-static int cells_any_inverted(int N, const double *restrict area, const double *restrict perim)
+static int cells_any_inverted(int lo, int hi, const double *restrict area,
+                              const double *restrict perim)
 {
     double n = 0.0;
-    for (int c = 0; c < N; c++) n += !(perim[c] == 0.0) & !(area[c] > 0.0) ? 1.0 : 0.0;
+    for (int c = lo; c < hi; c++) n += !(perim[c] == 0.0) & !(area[c] > 0.0) ? 1.0 : 0.0;
     return n > 0.0;
 }
 
@@ -364,8 +365,13 @@ int mech_geometry(const mesh_t *m, mech_ws_t *w)
     double *area = w->area, *perim = w->perim;
     int nth = w->threads, N = m->N;
     PAR_RANGE(nth, w->E, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
-    PAR_RANGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim));
-    if (!cells_any_inverted(N, area, perim)) return -1;
+    /* the check in each thread's own share: a serial pass would pull the
+     * other core's half of the areas across every step */
+    int flag[PAR_MAX_THREADS] = {0}, any = 0;
+    PAR_RANGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim);
+              flag[par_thread()] = cells_any_inverted(lo, hi, area, perim));
+    for (int t = 0; t < nth; t++) any |= flag[t];
+    if (!any) return -1;
     for (int c = 0; c < N; c++)
         if (nv[c] > 0 && !(area[c] > 0.0)) return c;
     return -1;

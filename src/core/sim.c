@@ -78,7 +78,7 @@ sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double 
     }
     if (Qxx) memcpy(s->Qxx, Qxx, sizeof(double) * (size_t)N);
     if (Qxy) memcpy(s->Qxy, Qxy, sizeof(double) * (size_t)N);
-    s->mw->threads = s->nw->threads = p->threads;
+    s->mw->threads = s->nw->threads = s->tw->threads = p->threads;
     char err[64];
     if (refresh_topology(s, err, sizeof err) != SIM_OK) {
         s->m = NULL;
@@ -161,15 +161,23 @@ int sim_compute(sim_t *s, char *err, int errlen)
     return SIM_OK;
 }
 
+/* Any of the first nth per-thread flags set. */
+static int any_flag(const int *flag, int nth)
+{
+    int any = 0;
+    for (int t = 0; t < nth; t++) any |= flag[t];
+    return any;
+}
+
 /* Whether any cell may have fallen below t2_area: a looser form of
  * t2_pass's filter (at most MESH_KMAX sides; extruded cells have zero
  * perimeter), branch-free and without the int sides, so that gcc
  * vectorises it: nearly every step has no candidate at all. */
-static int t2_candidates(int N, const double *restrict area, const double *restrict perim,
-                         double d, double d2, double t2_area)
+static int t2_candidates(int lo, int hi, const double *restrict area,
+                         const double *restrict perim, double d, double d2, double t2_area)
 {
     double n = 0.0, slack = MESH_KMAX * d2;
-    for (int c = 0; c < N; c++)
+    for (int c = lo; c < hi; c++)
         n += (perim[c] > 0.0) & (area[c] - perim[c] * d - slack < t2_area) ? 1.0 : 0.0;
     return n > 0.0;
 }
@@ -186,7 +194,12 @@ static int t2_pass(sim_t *s, char *err, int errlen)
      * can swing with period two, so no looser rule will do) */
     double d = s->p.dt / s->p.nu * s->fmax * (1.0 + 1e-9) + 1e-15, d2 = d * d;
     const double *area = s->mw->area, *perim = s->mw->perim, t2_area = s->p.t2_area;
-    if (!t2_candidates(m->N, area, perim, d, d2, t2_area)) return 0;
+    /* each thread filters its own share (see mech_geometry) */
+    int nth = s->p.threads, *flag = s->flag;
+    for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
+    PAR_RANGE(nth, m->N, lo, hi,
+              flag[par_thread()] = t2_candidates(lo, hi, area, perim, d, d2, t2_area));
+    if (!any_flag(flag, nth)) return 0;
     for (int c = 0; c < m->N; c++) {
         if (m->nv[c] == 0 || !(area[c] - perim[c] * d - m->nv[c] * d2 < t2_area)) continue;
         double a, per;
@@ -220,14 +233,6 @@ static int t2_pass(sim_t *s, char *err, int errlen)
         }
     }
     return t2;
-}
-
-/* Any of the first nth per-thread flags set. */
-static int any_flag(const int *flag, int nth)
-{
-    int any = 0;
-    for (int t = 0; t < nth; t++) any |= flag[t];
-    return any;
 }
 
 /* Vertices moved by h f; returns nonzero if any left the box (or is not

@@ -11,10 +11,13 @@ t1_ws_t *t1_ws_alloc(int V)
     w->mark = calloc((size_t)V, sizeof(unsigned));
     /* a vertex flips at most once a pass: at most V/2 flips */
     w->changed = malloc(sizeof(int) * (2 * (size_t)V + 4));
-    if (!w->stamp || !w->mark || !w->changed) {
+    w->cand = malloc(sizeof(int) * (3 * (size_t)V / 2 + 1));   /* E = 3V/2 edges */
+    w->threads = 1;
+    if (!w->stamp || !w->mark || !w->changed || !w->cand) {
         free(w->stamp);
         free(w->mark);
         free(w->changed);
+        free(w->cand);
         free(w);
         return NULL;
     }
@@ -27,6 +30,7 @@ void t1_ws_free(t1_ws_t *w)
     free(w->stamp);
     free(w->mark);
     free(w->changed);
+    free(w->cand);
     free(w);
 }
 
@@ -105,6 +109,19 @@ static int visit_vertex(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, do
     return 0;
 }
 
+/* The lower ends of the edges lo..hi-1 that may be short, into
+ * out[lo], out[lo + 1], ...; *at = lo and *n = how many.  The
+ * workspace's edges run from the lower vertex index to the higher. */
+static void short_edges(int lo, int hi, const double *restrict el, const int *restrict eu,
+                        double bound, int *restrict out, int *at, int *n)
+{
+    int k = lo;
+    for (int e = lo; e < hi; e++)
+        if (!(el[e] >= bound)) out[k++] = eu[e];   /* also catches NaN */
+    *at = lo;
+    *n = k - lo;
+}
+
 int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
                  double threshold, double slack, double new_len)
 {
@@ -113,13 +130,21 @@ int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t
      * in vertex order gives the same flips */
     double bound = threshold + slack;
     unsigned pass = next_pass(w);
+    /* each thread scans its share of the edges (the tables its own
+     * kernels wrote: a serial scan would pull the other core's half of
+     * them across every step), listing candidates from the start of its
+     * range; the marks are then set serially */
+    int nth = w->threads, *cand = w->cand, *ncand = w->ncand, *cand_lo = w->cand_lo;
+    const double *el = mw->el;
+    const int *eu = mw->eu;
+    for (int t = 0; t < nth; t++) ncand[t] = 0;  /* a smaller team leaves some unset */
+    PAR_RANGE(nth, mw->E, lo, hi,
+              short_edges(lo, hi, el, eu, bound, cand, cand_lo + par_thread(), ncand + par_thread()));
     int any = 0;
-    /* the workspace's edges run from the lower vertex index to the higher */
-    for (int e = 0; e < mw->E; e++)
-        if (!(mw->el[e] >= bound)) {   /* also catches NaN */
-            w->mark[mw->eu[e]] = pass;
-            any = 1;
-        }
+    for (int t = 0; t < nth; t++) {
+        for (int i = 0; i < ncand[t]; i++) w->mark[cand[cand_lo[t] + i]] = pass;
+        any |= ncand[t] > 0;
+    }
     if (!any) return 0;
     double th2 = threshold * threshold;
     int flips = 0;
