@@ -10,6 +10,7 @@
 #define VM_T1_H
 
 #include "mech.h"
+#include "par.h"
 
 typedef struct {
     int V;
@@ -18,7 +19,7 @@ typedef struct {
     long long flips, refused_topology, refused_energy;
     unsigned *mark;    /* pass in which a vertex had a candidate edge (t1_pass_near) */
     int threads;       /* threads of t1_pass_near's scan (1: serial) */
-    int *cand;         /* [3V/2] its candidates: thread t's ncand[t] from cand_lo[t], */
+    int *cand;         /* [3V/2 + 1] its candidates: thread t's ncand[t] from cand_lo[t], */
     int ncand[PAR_MAX_THREADS], cand_lo[PAR_MAX_THREADS];   /* the start of its edge range */
     int *changed;      /* the cells the last pass's flips changed, four a flip (repeats) */
     int nchanged;
