@@ -12,12 +12,14 @@ t1_ws_t *t1_ws_alloc(int V)
     /* a vertex flips at most once a pass: at most V/2 flips */
     w->changed = malloc(sizeof(int) * (2 * (size_t)V + 4));
     w->cand = malloc(sizeof(int) * (3 * (size_t)V / 2 + 1));   /* E = 3V/2 edges */
+    w->visit = malloc(sizeof(int) * ((size_t)V + 1));
     w->threads = 1;
-    if (!w->stamp || !w->mark || !w->changed || !w->cand) {
+    if (!w->stamp || !w->mark || !w->changed || !w->cand || !w->visit) {
         free(w->stamp);
         free(w->mark);
         free(w->changed);
         free(w->cand);
+        free(w->visit);
         free(w);
         return NULL;
     }
@@ -31,6 +33,7 @@ void t1_ws_free(t1_ws_t *w)
     free(w->mark);
     free(w->changed);
     free(w->cand);
+    free(w->visit);
     free(w);
 }
 
@@ -122,6 +125,12 @@ static void short_edges(int lo, int hi, const double *restrict el, const int *re
     *n = k - lo;
 }
 
+static int int_ascending(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
 int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
                  double threshold, double slack, double new_len)
 {
@@ -140,17 +149,30 @@ int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t
     for (int t = 0; t < nth; t++) ncand[t] = 0;  /* a smaller team leaves some unset */
     PAR_RANGE(nth, mw->E, lo, hi,
               short_edges(lo, hi, el, eu, bound, cand, cand_lo + par_thread(), ncand + par_thread()));
-    int any = 0;
-    for (int t = 0; t < nth; t++) {
-        for (int i = 0; i < ncand[t]; i++) w->mark[cand[cand_lo[t] + i]] = pass;
-        any |= ncand[t] > 0;
-    }
-    if (!any) return 0;
+    /* the marked vertices, each once, in the list visit[] */
+    int nvisit = 0, *visit = w->visit;
+    for (int t = 0; t < nth; t++)
+        for (int i = 0; i < ncand[t]; i++) {
+            int a = cand[cand_lo[t] + i];
+            if (w->mark[a] != pass) {
+                w->mark[a] = pass;
+                visit[nvisit++] = a;
+            }
+        }
+    if (nvisit == 0) return 0;
     double th2 = threshold * threshold;
     int flips = 0;
-    for (int a = 0; a < m->V; a++)
-        if (w->mark[a] == pass && w->stamp[a] != pass)
-            flips += visit_vertex(w, m, p, a, th2, new_len);
+    /* in ascending vertex order: the list sorted when it is short (nearly
+     * every step), else a scan of the marks (a floppy tissue, a start) */
+    if (nvisit <= m->V / 16) {
+        qsort(visit, (size_t)nvisit, sizeof *visit, int_ascending);
+        for (int i = 0; i < nvisit; i++)
+            if (w->stamp[visit[i]] != pass) flips += visit_vertex(w, m, p, visit[i], th2, new_len);
+    } else {
+        for (int a = 0; a < m->V; a++)
+            if (w->mark[a] == pass && w->stamp[a] != pass)
+                flips += visit_vertex(w, m, p, a, th2, new_len);
+    }
     w->flips += flips;
     return flips;
 }

@@ -21,6 +21,7 @@ typedef struct {
     int threads;       /* threads of t1_pass_near's scan (1: serial) */
     int *cand;         /* [3V/2 + 1] its candidates: thread t's ncand[t] from cand_lo[t], */
     int ncand[PAR_MAX_THREADS], cand_lo[PAR_MAX_THREADS];   /* the start of its edge range */
+    int *visit;        /* [V + 1] the marked vertices of the pass, each once */
     int *changed;      /* the cells the last pass's flips changed, four a flip (repeats) */
     int nchanged;
 } t1_ws_t;
