@@ -201,12 +201,14 @@ static void long_active_run_keeps_invariants(void)
     sim_free(s);
 }
 
-/* the filtered T1 pass of the step loop makes exactly the full scan's flips */
-static void filtered_t1_pass_equals_full_scan(void)
+/* the filtered T1 pass of the step loop makes exactly the full scan's
+ * flips, with its candidate scan on one thread or split between two */
+static void filtered_t1_pass_matches(int threads)
 {
     params_t p;
     params_defaults(&p);
     p.N = 200;
+    p.threads = threads;
     p.alpha = p.beta = -sqrt(2.8);
     mesh_t *m1 = voronoi_random(p.N, 8, err, sizeof err);
     mesh_t *m2 = voronoi_random(p.N, 8, err, sizeof err);
@@ -240,6 +242,8 @@ static void filtered_t1_pass_equals_full_scan(void)
     mesh_free(m2);
     sim_free(s);
 }
+static void filtered_t1_pass_equals_full_scan(void) { filtered_t1_pass_matches(1); }
+static void filtered_t1_pass_equals_full_scan_2_threads(void) { filtered_t1_pass_matches(2); }
 
 /* quasi-static Lees-Edwards shear of a passive tissue: invariants hold,
  * the strain accumulates, and the tissue resists with sigma_xy > 0 */
@@ -381,6 +385,7 @@ int main(void)
     RUN(each_accepted_flip_lowers_energy);
     RUN(long_active_run_keeps_invariants);
     RUN(filtered_t1_pass_equals_full_scan);
+    RUN(filtered_t1_pass_equals_full_scan_2_threads);
     RUN(shear_protocol_keeps_invariants);
     RUN(t2_keeps_a_collapsing_tissue_going);
     RUN(fire_relaxation_ends_at_a_minimum);
