@@ -354,6 +354,9 @@ F6P_DATA := $(foreach k,grid states lines triple,$(foreach dt,$(F6_DTS),$(F6P_D)
 fig6-preview: $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png
 $(FIG_DIR)/fig6_preview.pdf $(FIG_DIR)/fig6_preview.png: $(FIG_DIR)/fig6_preview.%: $(F6P_DATA) recipes/fig6.gp recipes/style.gp
 	$(call vm_plot,recipes/fig6.gp,$(basename $@),$*,$(F6P_D),preview=1; row3=$(if $(F6P_ROW3),1,0))
+# the states of one set of points compared between the steps
+# (fig6_dtcompare.awk): 1 directory, 2 tag, 3 file stem (states, cut_states, lineP02)
+f6_dtcmp = awk -v tag=$(2) -f recipes/fig6_dtcompare.awk $(1)/$(3).tsv $(1)/$(3)_dt0.01.tsv
 # the sweep's runs, made and failed: keys fig6<tag>_runs_total/_ok/_failed (1: the sweep's TSV, 2: tag)
 f6_runs_count = awk -F'\t' -v OFS='\t' '/^\#/ { next } !h { for (i = 1; i <= NF; i++) if ($$i == "run_ok") c = i; h = 1; next } \
     { n++ } $$c == 1 { ok++ } $$c == 0 { bad++ } \
@@ -367,9 +370,8 @@ $(F6P_D)/values.tsv: $(call f6p_deps,$(F6P_D)/values.tsv,$(F6P_DATA) recipes/fig
 	      part=states $(F6P_D)/states$$L.tsv part=lines $(F6P_D)/lines$$L.tsv part=triple $(F6P_D)/triple$$L.tsv \
 	      $(if $(F6P_ROW3),part=cut $(F6P_D)/cut_states$$L.tsv part=cutlines $(F6P_D)/cut_lines$$L.tsv part=fit $(F6P_D)/lvfit$$L.tsv, \
 	      | grep -v '_\(cut\|lv\)_'); \
-	  done; awk -v tag=preview -f recipes/fig6_dtcompare.awk $(F6P_D)/states.tsv $(F6P_D)/states_dt0.01.tsv; \
-	  $(if $(F6P_ROW3),awk -v tag=preview_cut -f recipes/fig6_dtcompare.awk $(F6P_D)/cut_states.tsv $(F6P_D)/cut_states_dt0.01.tsv; \
-	  awk -v tag=preview_lineP02 -f recipes/fig6_dtcompare.awk $(F6P_D)/lineP02.tsv $(F6P_D)/lineP02_dt0.01.tsv;) \
+	  done; $(call f6_dtcmp,$(F6P_D),preview,states); \
+	  $(if $(F6P_ROW3),$(call f6_dtcmp,$(F6P_D),preview_cut,cut_states); $(call f6_dtcmp,$(F6P_D),preview_lineP02,lineP02);) \
 	  } | LC_ALL=C sort; } > $@.tmp
 	mv $@.tmp $@
 
@@ -515,9 +517,7 @@ $(F6_D)/values.tsv: $(call vm_data_deps,$(F6_D)/values.tsv,$(F6_SWEEP) $(call f6
 	  done; awk -v dt=0.02 -v P0G=3.81 -v tag=_ref0.01 -f recipes/fig6_values.awk \
 	      part=states $(F6_D)/states_ref0.01.tsv part=lines $(F6_D)/lines_ref0.01.tsv part=triple $(F6_D)/triple_ref0.01.tsv \
 	      part=cut $(F6_D)/cut_states_ref0.01.tsv part=cutlines $(F6_D)/cut_lines_ref0.01.tsv | grep -v '_lv_'; \
-	  awk -f recipes/fig6_dtcompare.awk $(F6_D)/states.tsv $(F6_D)/states_dt0.01.tsv; \
-	  awk -v tag=_cut -f recipes/fig6_dtcompare.awk $(F6_D)/cut_states.tsv $(F6_D)/cut_states_dt0.01.tsv; \
-	  awk -v tag=_lineP02 -f recipes/fig6_dtcompare.awk $(F6_D)/lineP02.tsv $(F6_D)/lineP02_dt0.01.tsv; \
+	  $(call f6_dtcmp,$(F6_D),,states); $(call f6_dtcmp,$(F6_D),_cut,cut_states); $(call f6_dtcmp,$(F6_D),_lineP02,lineP02); \
 	  } | LC_ALL=C sort; } > $@.tmp
 	mv $@.tmp $@
 
@@ -537,9 +537,8 @@ figS5_TOL :=
 # `make fig6-partial` (its '# partial:' line, recipes/sweep.mk) is not, and
 # the figures' other TSVs would need the runs still missing (see the plots below)
 F6_PENDING := $(if $(filter paper,$(SCALE)),$(if $(wildcard $(F6_SWEEP)),$(shell grep -q '^# partial:' $(F6_SWEEP) && echo 1),1))
-# the report quotes the final numbers once the sweep is complete (until
-# then, the preview's: PAPER_VALUES above)
-# (the preview's keys fig6preview_*, and its figure, only while the sweep is partial)
+# the report quotes the final numbers once the sweep is complete, and the
+# preview's (keys fig6preview_*, and its figure) while it is partial
 ifeq ($(SCALE),paper)
   ifneq ($(F6_PENDING),1)
     PAPER_VALUES += $(F6_D)/values.tsv $(T1_VALUES)

@@ -367,12 +367,11 @@ int mech_geometry(const mesh_t *m, mech_ws_t *w)
     PAR_RANGE(nth, w->E, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
     /* the check in each thread's own share: a serial pass would pull the
      * other core's half of the areas across every step */
-    int flag[PAR_MAX_THREADS], any = 0;
+    int flag[PAR_MAX_THREADS];
     for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
     PAR_RANGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim);
               flag[par_thread()] = cells_any_inverted(lo, hi, area, perim));
-    for (int t = 0; t < nth; t++) any |= flag[t];
-    if (!any) return -1;
+    if (!par_any_flag(flag, nth)) return -1;
     for (int c = 0; c < N; c++)
         if (nv[c] > 0 && !(area[c] > 0.0)) return c;
     return -1;

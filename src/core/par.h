@@ -47,6 +47,15 @@ static inline void par_share(int n, int *lo, int *hi)
     *hi = (int)(b < n ? b : n);
 }
 
+/* Whether any of the first nth per-thread flags of a parallel loop is set
+ * (the caller clears all nth first: a smaller team leaves some unset). */
+static inline int par_any_flag(const int *flag, int nth)
+{
+    int any = 0;
+    for (int t = 0; t < nth; t++) any |= flag[t];
+    return any;
+}
+
 #define PAR_RANGE(nth, n, lo, hi, ...)                                            \
     do {                                                                          \
         int par_n_ = (n);                                                         \

@@ -161,14 +161,6 @@ int sim_compute(sim_t *s, char *err, int errlen)
     return SIM_OK;
 }
 
-/* Any of the first nth per-thread flags set. */
-static int any_flag(const int *flag, int nth)
-{
-    int any = 0;
-    for (int t = 0; t < nth; t++) any |= flag[t];
-    return any;
-}
-
 /* Whether any cell may have fallen below t2_area: a looser form of
  * t2_pass's filter (at most MESH_KMAX sides; extruded cells have zero
  * perimeter), branch-free and without the int sides, so that gcc
@@ -199,7 +191,7 @@ static int t2_pass(sim_t *s, char *err, int errlen)
     for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
     PAR_RANGE(nth, m->N, lo, hi,
               flag[par_thread()] = t2_candidates(lo, hi, area, perim, d, d2, t2_area));
-    if (!any_flag(flag, nth)) return 0;
+    if (!par_any_flag(flag, nth)) return 0;
     for (int c = 0; c < m->N; c++) {
         if (m->nv[c] == 0 || !(area[c] - perim[c] * d - m->nv[c] * d2 < t2_area)) continue;
         double a, per;
@@ -287,12 +279,12 @@ int sim_advance(sim_t *s, char *err, int errlen)
     for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
     PAR_RANGE(nth, V, lo, hi,
               flag[par_thread()] = vertices_move(lo, hi, h, fx, fy, m->box.Lx, m->box.Ly, m->x, m->y));
-    if (any_flag(flag, nth)) PAR_RANGE(nth, V, lo, hi, vertices_wrap(lo, hi, m->box, m->x, m->y));
+    if (par_any_flag(flag, nth)) PAR_RANGE(nth, V, lo, hi, vertices_wrap(lo, hi, m->box, m->x, m->y));
     double *Qxx = s->Qxx, *Qxy = s->Qxy;
     const double *dQxx = s->dQxx, *dQxy = s->dQxy;
     for (int t = 0; t < nth; t++) flag[t] = 0;
     PAR_RANGE(nth, N, lo, hi, flag[par_thread()] = cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy));
-    if (any_flag(flag, nth)) {
+    if (par_any_flag(flag, nth)) {
         for (int c = 0; c < N; c++)
             if (!isfinite(Qxx[c]) || !isfinite(Qxy[c]))
                 return numeric_failure(s, c, "has a non-finite Q", err, errlen);

@@ -7,8 +7,9 @@
  * passes as GB/s, counting 4 streams of 8 bytes per element (two reads,
  * the write and the read that allocates the written line), as the step
  * loop's own arrays are read and written.  A step that must bring W bytes
- * of its tables from memory takes at least W / (that bandwidth): the
- * lower bound make bench prints beside the N = 1e5 row (tests/bench.sh). */
+ * of its tables from memory takes at least W / (that bandwidth): with the
+ * stepping memory make bench prints for N = 1e5, a lower bound to read
+ * its N = 1e5 row by (tests/bench.sh; README, "Tests and speed"). */
 #define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
 #include <stdlib.h>
