@@ -191,16 +191,40 @@ static unsigned next_tag(mech_ws_t *w)
     return w->tag;
 }
 
-/* The local update proper; -1 where the change was not T1s alone. */
+/* Edge g renamed f (f free): the slots and vertex entries that name it. */
+static void edge_move(const mesh_t *m, mech_ws_t *w, int g, int f)
+{
+    const int K = MESH_KMAX;
+    w->eu[f] = w->eu[g];
+    w->ev[f] = w->ev[g];
+    w->ecl[f] = w->ecl[g];
+    w->ecr[f] = w->ecr[g];
+    w->ejl[f] = w->ejl[g];
+    w->sidx[(size_t)w->ecl[g] * K + w->ejl[g]] = f;
+    int d = w->ecr[g];
+    for (int k = 0; k < m->nv[d]; k++)
+        if (w->sidx[(size_t)d * K + k] == g && w->ssg[(size_t)d * K + k] < 0.0)
+            w->sidx[(size_t)d * K + k] = f;
+    for (int end = 0; end < 2; end++) {
+        int *ve = w->vedge + 3 * (end ? w->ev[g] : w->eu[g]);
+        for (int k = 0; k < 3; k++)
+            if (ve[k] == 2 * g + end) ve[k] = 2 * f + end;
+    }
+}
+
+/* The local update proper; -1 where the change was not T1s and T2s. */
 static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells)
 {
     const int K = MESH_KMAX;
     unsigned tag = next_tag(w);
-    int nw = 0, nx = 0, nf = 0, nc = 0;
+    int nw = 0, nx = 0, nf = 0, nc = 0, nd = 0;
     /* W: every vertex of the changed cells; all whose neighbours or cells
-     * changed are among them, and the edges that changed are theirs */
+     * changed are among them, and the edges that changed are theirs,
+     * except the edges of vertices a T2 removed (dead: vn = -1), which are
+     * found from their old edges and listed after W (wl[nw..nw+nd)) */
     for (int i = 0; i < ncells; i++) {
         int c = cells[i];
+        if (m->nv[c] == 0) continue;  /* extruded: its vertices are its neighbours' */
         if (m->nv[c] < 3) return -1;
         for (int j = 0; j < m->nv[c]; j++) {
             int v = m->cv[(size_t)c * K + j];
@@ -210,9 +234,9 @@ static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int nce
             }
         }
     }
-    /* free the old edges of W (ids to reuse), and the entries that name
-     * them at their far ends outside W (the vertices X) */
-    for (int i = 0; i < nw; i++) {
+    /* free the old edges of W and of the dead (ids to reuse), and the
+     * entries that name them at their far ends outside (the vertices X) */
+    for (int i = 0; i < nw + nd; i++) {
         int *ve = w->vedge + 3 * w->wl[i];
         for (int k = 0; k < 3; k++) {
             int o = ve[k];
@@ -224,6 +248,12 @@ static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int nce
             w->fl[nf++] = e;
             int far = (o & 1) ? w->eu[e] : w->ev[e];
             if (w->vst[far] == tag) continue;
+            if (m->vn[3 * far] < 0) {  /* removed by a T2 */
+                if (nw + nd == w->V) return -1;
+                w->vst[far] = tag;
+                w->wl[nw + nd++] = far;
+                continue;
+            }
             int *vf = w->vedge + 3 * far;
             if (vf[0] >= 0 && vf[1] >= 0 && vf[2] >= 0) w->xl[nx++] = far;
             for (int q = 0; q < 3; q++)
@@ -252,7 +282,8 @@ static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int nce
                 return -1;
         }
     }
-    if (used != nf) return -1;
+    /* a T1 keeps the number of edges, a T2 removes three */
+    if (nd == 0 ? used != nf : used > nf) return -1;
     /* the slots of every cell at a vertex of W that touch W */
     for (int i = 0; i < nw; i++)
         for (int k = 0; k < 3; k++) {
@@ -276,12 +307,25 @@ static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int nce
             if (u < v) w->ejl[e] = j;
         }
     }
-    for (int i = 0; i < nf; i++)
+    for (int i = 0; i < used; i++)
         if (w->ejl[w->fl[i]] < 0) return -1;
     for (int i = 0; i < nw; i++)
         if (vedge_sort(w, w->wl[i]) != 0) return -1;
     for (int i = 0; i < nx; i++)
         if (vedge_sort(w, w->xl[i]) != 0) return -1;
+    /* ids left free (the T2s' edges): the edges numbered last move into
+     * those below the new count, so that 0..E-1 stay the edges (numbering
+     * is free, see mech_update_topology) */
+    int E = w->E - (nf - used);
+    for (int i = used; i < nf; i++) w->ejl[w->fl[i]] = -2;
+    int g = w->E;
+    for (int i = used; i < nf; i++) {
+        int f = w->fl[i];
+        if (f >= E) continue;
+        do g--; while (w->ejl[g] == -2);
+        edge_move(m, w, g, f);
+    }
+    w->E = E;
     return 0;
 }
 

@@ -81,13 +81,17 @@ void mech_ws_free(mech_ws_t *w);
  * mech_update_topology_local reuse edge ids. */
 void mech_update_topology(const mesh_t *m, mech_ws_t *w);
 
-/* The same tables after T1s (mesh_t1_flip) that changed only the lists of
- * the ncells cells in cells[] (any order, repeats allowed; a T1 changes
- * its four cells), updated around those cells only: O(ncells), not O(N).
- * The tables must describe the mesh as it was before those T1s.  Equal to
- * mech_update_topology up to the numbering of edges, so every result is
- * bit-identical (see above).  Returns 0, or 1 when it found the change
- * was not one of T1s alone (a T2) and rebuilt everything instead. */
+/* The same tables after T1s (mesh_t1_flip) and T2s (mesh_t2_collapse)
+ * that changed only the lists of the ncells cells in cells[] (any order,
+ * repeats allowed; a T1 changes its four cells, a T2 its cell and the
+ * cell's three neighbours), updated around those cells only: O(ncells),
+ * not O(N).  The vertices a T2 removed are found from their old edges.
+ * The tables must describe the mesh as it was before those changes.
+ * Equal to mech_update_topology up to the numbering of edges (a T2's three
+ * edges are dropped and the last-numbered edges take their ids, so E
+ * shrinks by three), so every result is bit-identical (see above).
+ * Returns 0, or 1 when it found the change was not one of T1s and T2s
+ * of those cells and rebuilt everything instead. */
 int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells);
 
 /* Edge vectors, areas and perimeters.  Returns -1, or the first cell whose

@@ -58,6 +58,27 @@ int mesh_cell_slot(const mesh_t *m, int c, int v)
     return -1;
 }
 
+/* Vertex v's view from its three incidences e[3q..3q+2] = (cell, the
+ * vertex after v in it, the one before), the first at k = 0, chained CCW:
+ * the cell after c is the one whose "next" is c's "prev".  0, or -1 with a
+ * message when they do not close up around v. */
+static int vertex_chain(mesh_t *m, int v, const int *e, char *err, int errlen)
+{
+    int cur = 0;
+    for (int k = 0; k < 3; k++) {
+        m->vc[3 * v + k] = e[3 * cur];
+        m->vn[3 * v + k] = e[3 * cur + 1];
+        int want = e[3 * cur + 2], nxt = -1;
+        for (int q = 0; q < 3; q++)
+            if (e[3 * q + 1] == want) nxt = q;
+        if (nxt < 0) break;
+        cur = nxt;
+        if (k == 2 && cur == 0) return 0;
+    }
+    snprintf(err, (size_t)errlen, "vertex %d: its cells do not close up around it", v);
+    return -1;
+}
+
 int mesh_build_vertex_view(mesh_t *m, char *err, int errlen)
 {
     /* Per vertex, collect (cell, next, prev) for each of its three cells,
@@ -110,24 +131,7 @@ int mesh_build_vertex_view(mesh_t *m, char *err, int errlen)
             rc = -1;
             goto done;
         }
-        int *e = inc + 9 * (size_t)v;
-        int cur = 0;
-        for (int k = 0; k < 3; k++) {
-            m->vc[3 * v + k] = e[3 * cur];
-            m->vn[3 * v + k] = e[3 * cur + 1];
-            int want = e[3 * cur + 2], nxt = -1;
-            for (int q = 0; q < 3; q++)
-                if (e[3 * q + 1] == want) nxt = q;
-            if (nxt < 0) {
-                snprintf(err, (size_t)errlen,
-                         "vertex %d: its cells do not close up around it", v);
-                rc = -1;
-                goto done;
-            }
-            cur = nxt;
-        }
-        if (cur != 0) {
-            snprintf(err, (size_t)errlen, "vertex %d: its cells do not close up around it", v);
+        if (vertex_chain(m, v, inc + 9 * (size_t)v, err, errlen) != 0) {
             rc = -1;
             goto done;
         }
@@ -467,6 +471,33 @@ int mesh_count_alive(const mesh_t *m)
 }
 
 /* Replace vertex `from` by `to` in cell c and drop the repeat this makes. */
+/* Vertex u's view made again from the lists of its three cells, as
+ * mesh_build_vertex_view makes it: the incidences in ascending cell order
+ * (so k = 0 is the lowest-numbered cell).  0, or -1 with a message. */
+static int vertex_view_from_cells(mesh_t *m, int u, const int cells[3], char *err, int errlen)
+{
+    int c3[3] = {cells[0], cells[1], cells[2]}, e[9];
+    for (int i = 1; i < 3; i++)
+        for (int j = i; j > 0 && c3[j] < c3[j - 1]; j--) {
+            int t = c3[j];
+            c3[j] = c3[j - 1];
+            c3[j - 1] = t;
+        }
+    for (int i = 0; i < 3; i++) {
+        int c = c3[i], j = c < 0 || (i > 0 && c == c3[i - 1]) ? -1 : mesh_cell_slot(m, c, u);
+        if (j < 0) {
+            snprintf(err, (size_t)errlen, "vertex %d is not in three distinct cells", u);
+            return -1;
+        }
+        const int *l = m->cv + (size_t)c * MESH_KMAX;
+        int n = m->nv[c];
+        e[3 * i] = c;
+        e[3 * i + 1] = l[(j + 1) % n];
+        e[3 * i + 2] = l[(j + n - 1) % n];
+    }
+    return vertex_chain(m, u, e, err, errlen);
+}
+
 static void cell_merge_vertex(mesh_t *m, int c, int from, int to)
 {
     int *l = m->cv + (size_t)c * MESH_KMAX;
@@ -508,7 +539,25 @@ int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen)
     m->x[v[0]] = cx;
     m->y[v[0]] = cy;
     /* the dead vertices keep their last position, out of every cell */
-    return mesh_build_vertex_view(m, err, errlen) == 0 ? 0 : -1;
+    for (int j = 1; j < 3; j++)
+        for (int k = 0; k < 3; k++) m->vn[3 * v[j] + k] = m->vc[3 * v[j] + k] = -1;
+    /* Only the vertices of the three neighbours can have changed: v[0]
+     * now lies in the three of them, and the others keep their cells (a
+     * neighbour of v[1] or v[2] now points to v[0] instead).  So the view
+     * is made again there alone, as the full rebuild would make it. */
+    for (int j = 0; j < 3; j++) {
+        const int *lj = m->cv + (size_t)nb[j] * MESH_KMAX;
+        for (int q = 0; q < m->nv[nb[j]]; q++) {
+            int u = lj[q], done = 0;
+            for (int i = 0; i < j; i++) done |= mesh_cell_slot(m, nb[i], u) >= 0;
+            if (done) continue;
+            int cells[3] = {nb[0], nb[1], nb[2]};
+            if (u != v[0])
+                for (int k = 0; k < 3; k++) cells[k] = m->vc[3 * u + k];
+            if (vertex_view_from_cells(m, u, cells, err, errlen) != 0) return -1;
+        }
+    }
+    return 0;
 }
 
 int mesh_renumber_vertices_by_cells(mesh_t *m)

@@ -98,9 +98,11 @@ void mesh_cell_area_perimeter(const mesh_t *m, int c, double *area, double *peri
  * becomes an extruded cell: nv[c] = 0, its list all -1.  Two vertices are
  * left in no cell ("dead": vn = vc = -1, position frozen).  Cell and vertex
  * indices of everything else are unchanged, so N and V stay fixed and
- * trajectories keep their shape.  Returns 0, 1 if refused (c is not a
- * triangle, or a neighbour has only three sides, or the neighbours are not
- * distinct), -1 with err if the result is not a tessellation. */
+ * trajectories keep their shape.  The vertex view is made again around
+ * the three neighbours only (O(1), as mesh_build_vertex_view would make
+ * it there).  Returns 0, 1 if refused (c is not a triangle, or a
+ * neighbour has only three sides, or the neighbours are not distinct), -1
+ * with err if the result is not a tessellation there. */
 int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen);
 
 /* Renumber the vertices in the order of their first appearance in the

@@ -27,13 +27,18 @@ static int refresh_topology(sim_t *s, char *err, int errlen)
     return SIM_OK;
 }
 
-/* The same after T1s alone, around the cells they changed (the last T1
- * pass's); bit-identical to refresh_topology (mech.h, canonical order). */
-static int refresh_topology_t1(sim_t *s, char *err, int errlen)
+/* The same after this step's T1s and T2s, around the cells they changed
+ * (the T1 pass's list and the T2 pass's); bit-identical to
+ * refresh_topology (mech.h, canonical order). */
+static int refresh_topology_local(sim_t *s, char *err, int errlen)
 {
-    const int *ch = s->tw->changed, n = s->tw->nchanged;
+    const t1_ws_t *tw = s->tw;
+    if (s->nt2_cells < 0) return refresh_topology(s, err, errlen);
+    int *ch = s->topo_cells, n = tw->nchanged + s->nt2_cells;
+    memcpy(ch, tw->changed, sizeof(int) * (size_t)tw->nchanged);
+    memcpy(ch + tw->nchanged, s->t2_cells, sizeof(int) * (size_t)s->nt2_cells);
     if (mech_update_topology_local(s->m, s->mw, ch, n) != 0) {
-        /* not T1s alone after all: everything was rebuilt */
+        /* not T1s and T2s of those cells after all: everything was rebuilt */
         if (s->p.align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, s->m, s->mw) != 0) {
             snprintf(err, (size_t)errlen, "out of memory");
             return SIM_ENOMEM;
@@ -42,6 +47,18 @@ static int refresh_topology_t1(sim_t *s, char *err, int errlen)
     }
     if (s->p.align == ALIGN_NEIGHBOURS) nematic_neighbourhood_edges_cells(s->nw, s->m, s->mw, ch, n);
     return SIM_OK;
+}
+
+/* Cells the T2 pass changed, for refresh_topology_local. */
+static void note_t2_cells(sim_t *s, const int *cells, int n)
+{
+    if (s->nt2_cells < 0) return;
+    if (s->nt2_cells + n > SIM_T2_CELLS) {
+        s->nt2_cells = -1;
+        return;
+    }
+    memcpy(s->t2_cells + s->nt2_cells, cells, sizeof(int) * (size_t)n);
+    s->nt2_cells += n;
 }
 
 sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double *Qxy, double t0,
@@ -70,8 +87,9 @@ sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double 
     s->syy = calloc((size_t)N, sizeof(double));
     s->fx = calloc((size_t)V, sizeof(double));
     s->fy = calloc((size_t)V, sizeof(double));
+    s->topo_cells = malloc(sizeof(int) * (2 * (size_t)V + 4 + SIM_T2_CELLS));
     if (!s->mw || !s->nw || !s->tw || !s->Qxx || !s->Qxy || !s->dQxx || !s->dQxy || !s->sxx ||
-        !s->sxy || !s->syy || !s->fx || !s->fy) {
+        !s->sxy || !s->syy || !s->fx || !s->fy || !s->topo_cells) {
         s->m = NULL; /* the caller keeps its mesh on failure */
         sim_free(s);
         return NULL;
@@ -104,6 +122,7 @@ void sim_free(sim_t *s)
     free(s->syy);
     free(s->fx);
     free(s->fy);
+    free(s->topo_cells);
     free(s);
 }
 
@@ -203,23 +222,31 @@ static int t2_pass(sim_t *s, char *err, int errlen)
             const int *l = m->cv + (size_t)c * MESH_KMAX;
             int n = m->nv[c], best = -1;
             double bl = INFINITY;
+            mesh_t1_cells_t t, tbest = {-1, -1, -1, -1, -1, -1};
             for (int j = 0; j < n; j++) {
                 int u = l[j], v = l[(j + 1) % n];
-                mesh_t1_cells_t t;
                 if (mesh_t1_cells(m, u, v, &t) != 0) continue;
                 double dx = m->x[v] - m->x[u], dy = m->y[v] - m->y[u];
                 box_min_image(&m->box, &dx, &dy);
                 if (dx * dx + dy * dy < bl) {
                     bl = dx * dx + dy * dy;
                     best = j;
+                    tbest = t;
                 }
             }
             if (best < 0) break;
             if (mesh_t1_flip(m, l[best], l[(best + 1) % n], s->p.t1_new_len, NULL) != 0) break;
+            int four[4] = {tbest.c_lose_a, tbest.c_lose_b, tbest.c_gain_a, tbest.c_gain_b};
+            note_t2_cells(s, four, 4);
         }
+        /* the cell and its neighbours: the cells at its three vertices */
+        int around[9];
+        for (int k = 0; k < 9 && m->nv[c] == 3; k++)
+            around[k] = m->vc[3 * m->cv[(size_t)c * MESH_KMAX + k / 3] + k % 3];
         int rc = mesh_t2_collapse(m, c, err, errlen);
         if (rc < 0) return -numeric_failure(s, c, "could not be extruded", err, errlen);
         if (rc == 0) {
+            note_t2_cells(s, around, 9);
             s->Qxx[c] = s->Qxy[c] = 0.0;
             t2++;
         }
@@ -295,6 +322,7 @@ int sim_advance(sim_t *s, char *err, int errlen)
      * no edge changed by more than twice the largest displacement */
     double slack = 2.0 * h * s->fmax * (1.0 + 1e-9) + 1e-12;
     int flips = 0, t2 = 0;
+    s->tw->nchanged = s->nt2_cells = 0;
     if (s->p.t1_threshold > 0.0)
         flips = t1_pass_near(s->tw, m, s->mw, &s->mp, s->p.t1_threshold, slack,
                              s->p.t1_new_len);
@@ -305,9 +333,9 @@ int sim_advance(sim_t *s, char *err, int errlen)
         if (t2 < 0) return -t2;
         s->t2_count += t2;
     }
-    /* a T2 (rare) rebuilds everything; T1s alone only around their cells */
-    if (t2 > 0 || flips > 0) {
-        int rc = t2 > 0 ? refresh_topology(s, err, errlen) : refresh_topology_t1(s, err, errlen);
+    /* T1s and T2s update the tables only around their cells */
+    if (t2 > 0 || flips > 0 || s->nt2_cells != 0) {
+        int rc = refresh_topology_local(s, err, errlen);
         if (rc) return rc;
     }
     s->computed = 0;

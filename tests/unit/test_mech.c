@@ -2,6 +2,7 @@
  * Eq. 3's edge form of the active force, the closed-form stress of a
  * stretched hexagonal tissue (Appendix A). */
 #include "testlib.h"
+#include "meshcmp.h"
 
 #include "mech.h"
 #include "voronoi.h"
@@ -211,14 +212,39 @@ static unsigned long lcg(unsigned long *s)
     return *s >> 33;
 }
 
-/* After random T1s (several a round, often next to each other), the
- * local update must give the full rebuild's tables up to the numbering of
- * the edges, and so the same forces and mean tension to the last bit. */
-static void local_topology_update_matches_full_rebuild(void)
+/* Cell c reduced to a triangle by T1s on its first edge (whatever the
+ * energy, as the T2 pass does) and extruded; the cells changed go to
+ * cells[*n].  1 if extruded. */
+static int reduce_and_extrude(mesh_t *m, int c, int *cells, int *n)
 {
-    mesh_t *m = voronoi_random(150, 4, err, sizeof err);
+    while (m->nv[c] > 3) {
+        const int *l = m->cv + (size_t)c * MESH_KMAX;
+        mesh_t1_cells_t t;
+        if (mesh_t1_cells(m, l[0], l[1], &t) != 0 || mesh_t1_flip(m, l[0], l[1], 0.015, NULL) != 0)
+            return 0;
+        cells[(*n)++] = t.c_lose_a;
+        cells[(*n)++] = t.c_lose_b;
+        cells[(*n)++] = t.c_gain_a;
+        cells[(*n)++] = t.c_gain_b;
+    }
+    int around[9];
+    for (int k = 0; k < 9; k++) around[k] = m->vc[3 * m->cv[(size_t)c * MESH_KMAX + k / 3] + k % 3];
+    if (mesh_t2_collapse(m, c, err, sizeof err) != 0) return 0;
+    for (int k = 0; k < 9; k++) cells[(*n)++] = around[k];
+    return 1;
+}
+
+/* After random T1s (several a round, often next to each other) and, if
+ * with_t2, T2s (a random cell reduced to a triangle and extruded, some
+ * rounds two, beside T1s), the local update must give the full rebuild's
+ * tables up to the numbering of the edges, and so the same forces and
+ * mean tension to the last bit. */
+static void local_update_rounds(int with_t2)
+{
+    mesh_t *m = voronoi_random(with_t2 ? 400 : 150, 4, err, sizeof err);
     if (!m) return;
     mech_ws_t *a = mech_ws_alloc(m->N, m->V), *b = mech_ws_alloc(m->N, m->V);
+    mesh_t *scratch = mesh_alloc(m->N, m->V);
     mech_params_t p = {1.0, 1.0, 0.1, -0.5};
     double *fa = malloc(sizeof(double) * 4 * (size_t)m->V), *fb = fa + 2 * m->V;
     double *qx = malloc(sizeof(double) * 2 * (size_t)m->N), *qy = qx + m->N;
@@ -228,13 +254,15 @@ static void local_topology_update_matches_full_rebuild(void)
         qy[c] = 0.001 * (double)(lcg(&seed) % 200) - 0.1;
     }
     mech_update_topology(m, a);
-    int cells[4 * 8], bad_tables = 0, bad_bits = 0, fallbacks = 0, flips = 0;
+    int cells[4 * 8 + 2 * (4 * MESH_KMAX + 9)], bad_tables = 0, bad_bits = 0, fallbacks = 0;
+    int flips = 0, t2s = 0, E0 = a->E, bad_mesh = 0;
     for (int round = 0; round < 400; round++) {
         int n = 0, want = 1 + (int)(lcg(&seed) % 8);
         for (int tries = 0; tries < 50 && n < 4 * want; tries++) {
             int u = (int)(lcg(&seed) % (unsigned long)m->V), v = m->vn[3 * u + lcg(&seed) % 3];
             mesh_t1_cells_t t;
-            if (mesh_t1_cells(m, u, v, &t) != 0 || mesh_t1_flip(m, u, v, 0.015, NULL) != 0)
+            if (v < 0 || mesh_t1_cells(m, u, v, &t) != 0 ||
+                mesh_t1_flip(m, u, v, 0.015, NULL) != 0)
                 continue;
             cells[n++] = t.c_lose_a;
             cells[n++] = t.c_lose_b;
@@ -242,6 +270,12 @@ static void local_topology_update_matches_full_rebuild(void)
             cells[n++] = t.c_gain_b;
             flips++;
         }
+        for (int k = 0; with_t2 && round % 3 == 0 && k < 1 + round % 2; k++) {
+            int c = (int)(lcg(&seed) % (unsigned long)m->N);
+            if (m->nv[c] > 0 && m->nv[c] <= 6) t2s += reduce_and_extrude(m, c, cells, &n);
+        }
+        /* the T2s' local update of the vertex view is the rebuild's */
+        if (mesh_views_differ(m, scratch) != 0) bad_mesh++;
         fallbacks += mech_update_topology_local(m, a, cells, n);
         mech_update_topology(m, b);
         if (a->E != b->E) bad_tables++;
@@ -254,7 +288,9 @@ static void local_topology_update_matches_full_rebuild(void)
             }
         for (int v = 0; v < 3 * m->V; v++) {
             int oa = a->vedge[v], ob = b->vedge[v];
-            if ((oa & 1) != (ob & 1) || !same_edge(a, oa >> 1, b, ob >> 1)) bad_tables++;
+            if ((oa < 0) != (ob < 0) ||
+                (oa >= 0 && ((oa & 1) != (ob & 1) || !same_edge(a, oa >> 1, b, ob >> 1))))
+                bad_tables++;
         }
         mech_geometry(m, a);
         mech_geometry(m, b);
@@ -265,22 +301,34 @@ static void local_topology_update_matches_full_rebuild(void)
         if (mech_mean_tension(m, a, &p) != mech_mean_tension(m, b, &p)) bad_bits++;
     }
     CHECK(flips > 1000, "only %d flips", flips);
+    if (with_t2) {
+        CHECK(t2s > 60, "only %d T2s", t2s);
+        CHECK(a->E == E0 - 3 * t2s, "%d edges after %d T2s, from %d", a->E, t2s, E0);
+    }
+    CHECK(bad_mesh == 0, "%d rounds left vertex views unlike the rebuild's", bad_mesh);
     CHECK(fallbacks == 0, "%d local updates fell back to the full rebuild", fallbacks);
     CHECK(bad_tables == 0, "%d table entries differ from the full rebuild", bad_tables);
     CHECK(bad_bits == 0, "%d forces or tensions differ in bits", bad_bits);
-    /* the edge ids are a permutation: each made at exactly one slot */
-    int *seen = calloc((size_t)a->E, sizeof(int)), dup = 0;
+    /* the edge ids are 0..E-1, each made at exactly one slot */
+    int *seen = calloc((size_t)a->E, sizeof(int)), dup = 0, made = 0;
     for (int c = 0; c < m->N; c++)
         for (int j = 0; j < m->nv[c]; j++)
-            if (a->ssg[(size_t)c * MESH_KMAX + j] > 0.0) dup += seen[a->sidx[(size_t)c * MESH_KMAX + j]]++ != 0;
-    CHECK(dup == 0, "%d edge ids used twice", dup);
+            if (a->ssg[(size_t)c * MESH_KMAX + j] > 0.0) {
+                dup += seen[a->sidx[(size_t)c * MESH_KMAX + j]]++ != 0;
+                made++;
+            }
+    CHECK(dup == 0 && made == a->E, "%d edge ids used twice, %d made of %d", dup, made, a->E);
     free(seen);
     free(fa);
     free(qx);
     mech_ws_free(a);
     mech_ws_free(b);
+    mesh_free(scratch);
     mesh_free(m);
 }
+
+static void local_topology_update_matches_full_rebuild(void) { local_update_rounds(0); }
+static void local_topology_update_after_t2_matches_full_rebuild(void) { local_update_rounds(1); }
 
 /* A zero-length edge (its two vertices coincide: floppy tissues beyond the
  * rigidity transition reach it, and no T1 lowers its energy) has no
@@ -342,6 +390,7 @@ int main(void)
     RUN(hexagon_stress_matches_closed_form);
     RUN(energy_is_sum_over_cells);
     RUN(local_topology_update_matches_full_rebuild);
+    RUN(local_topology_update_after_t2_matches_full_rebuild);
     RUN(zero_length_edge_forces_finite);
     TESTS_DONE();
 }

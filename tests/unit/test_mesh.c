@@ -1,5 +1,6 @@
 /* Mesh, box and Voronoi invariants; the T1 flip as a topological move. */
 #include "testlib.h"
+#include "meshcmp.h"
 
 #include "mesh.h"
 #include "voronoi.h"
@@ -244,11 +245,17 @@ static void t2_extrudes_a_triangle(void)
     for (int w = 0; w < m->V; w++) dead += m->vn[3 * w] == -1;
     CHECK(dead == 2, "%d dead vertices, expected 2", dead);
     CHECK(mesh_check(m, 1e-9, err, sizeof err) == 0, "after T2: %s", err);
-    /* a mesh with an extruded cell survives the rebuild of the vertex view */
+    /* a mesh with an extruded cell survives the rebuild of the vertex view,
+     * and the T2's own (local) update of the view is the rebuild's: each
+     * vertex's CCW list the same up to where it starts (meshcmp.h) */
     mesh_t *re = mesh_alloc(m->N, m->V);
     mesh_copy(re, m);
     CHECK(mesh_build_vertex_view(re, err, sizeof err) == 0 && mesh_check(re, 1e-9, err,
           sizeof err) == 0, "rebuilt: %s", err);
+    mesh_t *scratch = mesh_alloc(m->N, m->V);
+    int views_differ = mesh_views_differ(m, scratch);
+    mesh_free(scratch);
+    CHECK(views_differ == 0, "%d vertex views differ from the rebuild", views_differ);
     double cx, cy;
     mesh_cell_centroid(m, c, &cx, &cy);
     CHECK(isnan(cx) && isnan(cy), "an extruded cell has a centroid");
