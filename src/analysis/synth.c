@@ -135,7 +135,7 @@ static int make_t2(mesh_t *base, mesh_t *after, int n, int *which, unsigned char
         int ok = base->nv[c] == 3 && mesh_check(base, 1e-9, err, sizeof err) == 0;
         if (ok) {
             mesh_copy(after, base);
-            ok = mesh_t2_collapse(after, c, err, sizeof err) == 0 &&
+            ok = mesh_t2_collapse(after, c, NULL, err, sizeof err) == 0 &&
                  mesh_check(after, 1e-9, err, sizeof err) == 0;
         }
         if (!ok) {
@@ -148,7 +148,7 @@ static int make_t2(mesh_t *base, mesh_t *after, int n, int *which, unsigned char
     }
     mesh_copy(after, base);
     for (int i = 0; i < done; i++)
-        if (mesh_t2_collapse(after, which[i], err, sizeof err) != 0) done = -1;
+        if (mesh_t2_collapse(after, which[i], NULL, err, sizeof err) != 0) done = -1;
     mesh_free(save);
     return done;
 }

@@ -212,64 +212,79 @@ static void edge_move(const mesh_t *m, mech_ws_t *w, int g, int f)
     }
 }
 
-/* The local update proper; -1 where the change was not T1s and T2s. */
-static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells)
+/* The state of one local update: its stamp and the lengths of the
+ * workspace's scratch lists (mech.h): W = wl[0..nw) the vertices of the
+ * changed cells, then wl[nw..nw+nd) the vertices T2s removed; X = xl[0..nx)
+ * the vertices outside that lost an edge; fl[0..nf) the freed edge ids, of
+ * which the first `used` are taken again; cl[0..nc) the cells to re-slot. */
+typedef struct {
+    unsigned tag;
+    int nw, nd, nx, nf, used, nc;
+} local_t;
+
+/* W: every vertex of the changed cells.  All whose neighbours or cells
+ * changed are among them, and the edges that changed are theirs, except
+ * the edges of the vertices a T2 removed (local_free_edges finds those). */
+static int local_collect(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells, local_t *L)
 {
-    const int K = MESH_KMAX;
-    unsigned tag = next_tag(w);
-    int nw = 0, nx = 0, nf = 0, nc = 0, nd = 0;
-    /* W: every vertex of the changed cells; all whose neighbours or cells
-     * changed are among them, and the edges that changed are theirs,
-     * except the edges of vertices a T2 removed (dead: vn = -1), which are
-     * found from their old edges and listed after W (wl[nw..nw+nd)) */
     for (int i = 0; i < ncells; i++) {
         int c = cells[i];
         if (m->nv[c] == 0) continue;  /* extruded: its vertices are its neighbours' */
         if (m->nv[c] < 3) return -1;
         for (int j = 0; j < m->nv[c]; j++) {
-            int v = m->cv[(size_t)c * K + j];
-            if (w->vst[v] != tag) {
-                w->vst[v] = tag;
-                w->wl[nw++] = v;
+            int v = m->cv[(size_t)c * MESH_KMAX + j];
+            if (w->vst[v] != L->tag) {
+                w->vst[v] = L->tag;
+                w->wl[L->nw++] = v;
             }
         }
     }
-    /* free the old edges of W and of the dead (ids to reuse), and the
-     * entries that name them at their far ends outside (the vertices X) */
-    for (int i = 0; i < nw + nd; i++) {
+    return 0;
+}
+
+/* Free the old edges of W (ids to reuse), and the entries that name them
+ * at their far ends outside W (the vertices X).  A far end that a T2
+ * removed (vn = -1) had all its neighbours in W or removed too, so it is
+ * met here: it joins the list after W and its edges are freed as well. */
+static int local_free_edges(const mesh_t *m, mech_ws_t *w, local_t *L)
+{
+    for (int i = 0; i < L->nw + L->nd; i++) {
         int *ve = w->vedge + 3 * w->wl[i];
         for (int k = 0; k < 3; k++) {
             int o = ve[k];
             if (o < 0) return -1;
             ve[k] = -1;
             int e = o >> 1;
-            if (w->est[e] == tag) continue;
-            w->est[e] = tag;
-            w->fl[nf++] = e;
+            if (w->est[e] == L->tag) continue;
+            w->est[e] = L->tag;
+            w->fl[L->nf++] = e;
             int far = (o & 1) ? w->eu[e] : w->ev[e];
-            if (w->vst[far] == tag) continue;
+            if (w->vst[far] == L->tag) continue;
             if (m->vn[3 * far] < 0) {  /* removed by a T2 */
-                if (nw + nd == w->V) return -1;
-                w->vst[far] = tag;
-                w->wl[nw + nd++] = far;
+                w->vst[far] = L->tag;
+                w->wl[L->nw + L->nd++] = far;
                 continue;
             }
             int *vf = w->vedge + 3 * far;
-            if (vf[0] >= 0 && vf[1] >= 0 && vf[2] >= 0) w->xl[nx++] = far;
+            if (vf[0] >= 0 && vf[1] >= 0 && vf[2] >= 0) w->xl[L->nx++] = far;
             for (int q = 0; q < 3; q++)
                 if (vf[q] >= 0 && vf[q] >> 1 == e) vf[q] = -1;
         }
     }
-    /* the new edges of W, from the vertex view, under the freed ids */
-    int used = 0;
-    for (int i = 0; i < nw; i++) {
+    return 0;
+}
+
+/* The new edges of W, from the vertex view, under the freed ids. */
+static int local_make_edges(const mesh_t *m, mech_ws_t *w, local_t *L)
+{
+    for (int i = 0; i < L->nw; i++) {
         int u = w->wl[i];
         for (int k = 0; k < 3; k++) {
             int x = m->vn[3 * u + k];
             if (x < 0) return -1;
-            if (w->vst[x] == tag && x < u) continue;  /* made from x */
-            if (used == nf) return -1;
-            int e = w->fl[used++];
+            if (w->vst[x] == L->tag && x < u) continue;  /* made from x */
+            if (L->used == L->nf) return -1;
+            int e = w->fl[L->used++];
             /* the cell after u->x in the vertex view runs u -> x */
             int left = m->vc[3 * u + k], right = m->vc[3 * u + (k + 2) % 3];
             w->eu[e] = u < x ? u : x;
@@ -282,23 +297,29 @@ static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int nce
                 return -1;
         }
     }
-    /* a T1 keeps the number of edges, a T2 removes three */
-    if (nd == 0 ? used != nf : used > nf) return -1;
-    /* the slots of every cell at a vertex of W that touch W */
-    for (int i = 0; i < nw; i++)
+    /* a T1 keeps the number of edges; a T2 removes two vertices and three
+     * edges */
+    return 2 * (L->nf - L->used) == 3 * L->nd ? 0 : -1;
+}
+
+/* The slots of every cell at a vertex of W that touch W. */
+static int local_slots(const mesh_t *m, mech_ws_t *w, local_t *L)
+{
+    const int K = MESH_KMAX;
+    for (int i = 0; i < L->nw; i++)
         for (int k = 0; k < 3; k++) {
             int c = m->vc[3 * w->wl[i] + k];
-            if (w->cst[c] != tag) {
-                w->cst[c] = tag;
-                w->cl[nc++] = c;
+            if (w->cst[c] != L->tag) {
+                w->cst[c] = L->tag;
+                w->cl[L->nc++] = c;
             }
         }
-    for (int i = 0; i < nc; i++) {
+    for (int i = 0; i < L->nc; i++) {
         int c = w->cl[i], n = m->nv[c];
         const int *l = m->cv + (size_t)c * K;
         for (int j = 0; j < n; j++) {
             int u = l[j], v = l[j + 1 < n ? j + 1 : 0];
-            if (w->vst[u] != tag && w->vst[v] != tag) continue;
+            if (w->vst[u] != L->tag && w->vst[v] != L->tag) continue;
             int e = slot_edge(w, c, u, v);
             if (e < 0) return -1;
             w->sidx[(size_t)c * K + j] = e;
@@ -307,25 +328,39 @@ static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int nce
             if (u < v) w->ejl[e] = j;
         }
     }
-    for (int i = 0; i < used; i++)
+    for (int i = 0; i < L->used; i++)
         if (w->ejl[w->fl[i]] < 0) return -1;
-    for (int i = 0; i < nw; i++)
-        if (vedge_sort(w, w->wl[i]) != 0) return -1;
-    for (int i = 0; i < nx; i++)
-        if (vedge_sort(w, w->xl[i]) != 0) return -1;
-    /* ids left free (the T2s' edges): the edges numbered last move into
-     * those below the new count, so that 0..E-1 stay the edges (numbering
-     * is free, see mech_update_topology) */
-    int E = w->E - (nf - used);
-    for (int i = used; i < nf; i++) w->ejl[w->fl[i]] = -2;
-    int g = w->E;
-    for (int i = used; i < nf; i++) {
+    return 0;
+}
+
+/* Ids left free (the T2s' edges): the edges numbered last move into those
+ * below the new count, so that 0..E-1 stay the edges (numbering is free,
+ * see mech_update_topology). */
+static void local_compact(const mesh_t *m, mech_ws_t *w, const local_t *L)
+{
+    int E = w->E - (L->nf - L->used), g = w->E;
+    for (int i = L->used; i < L->nf; i++) w->ejl[w->fl[i]] = -2;
+    for (int i = L->used; i < L->nf; i++) {
         int f = w->fl[i];
         if (f >= E) continue;
-        do g--; while (w->ejl[g] == -2);
+        do g--; while (w->ejl[g] == -2);  /* the highest id still in use */
         edge_move(m, w, g, f);
     }
     w->E = E;
+}
+
+/* The local update proper; -1 where the change was not T1s and T2s. */
+static int update_local(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells)
+{
+    local_t L = {next_tag(w), 0, 0, 0, 0, 0, 0};
+    if (local_collect(m, w, cells, ncells, &L) != 0 || local_free_edges(m, w, &L) != 0 ||
+        local_make_edges(m, w, &L) != 0 || local_slots(m, w, &L) != 0)
+        return -1;
+    for (int i = 0; i < L.nw; i++)
+        if (vedge_sort(w, w->wl[i]) != 0) return -1;
+    for (int i = 0; i < L.nx; i++)
+        if (vedge_sort(w, w->xl[i]) != 0) return -1;
+    local_compact(m, w, &L);
     return 0;
 }
 
@@ -333,6 +368,7 @@ int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, 
 {
     if (w->topology_ready && update_local(m, w, cells, ncells) == 0) return 0;
     mech_update_topology(m, w);
+    w->local_fallbacks++;
     return 1;
 }
 

@@ -59,6 +59,7 @@ typedef struct {
     double f2max;           /* largest |f|^2 of the forces mech_force_stress last computed */
     double f2part[PAR_MAX_THREADS];   /* the same per thread */
     int topology_ready;     /* mech_update_topology ran for the current mesh */
+    long long local_fallbacks;   /* mech_update_topology_local calls that rebuilt everything */
     /* scratch of mech_update_topology_local: stamps and lists, no allocation per step */
     unsigned tag, *vst, *est, *cst;   /* [V], [E], [N] */
     int *wl, *xl, *fl, *cl;           /* [V], [V], [E], [N] */
@@ -91,7 +92,8 @@ void mech_update_topology(const mesh_t *m, mech_ws_t *w);
  * edges are dropped and the last-numbered edges take their ids, so E
  * shrinks by three), so every result is bit-identical (see above).
  * Returns 0, or 1 when it found the change was not one of T1s and T2s
- * of those cells and rebuilt everything instead. */
+ * of those cells and rebuilt everything instead.  A list that misses a
+ * changed cell is not always detected: the caller must list them all. */
 int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, int ncells);
 
 /* Edge vectors, areas and perimeters.  Returns -1, or the first cell whose

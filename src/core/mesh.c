@@ -79,6 +79,33 @@ static int vertex_chain(mesh_t *m, int v, const int *e, char *err, int errlen)
     return -1;
 }
 
+/* Vertex u's view made again from the lists of its three cells, as
+ * mesh_build_vertex_view makes it: the incidences in ascending cell order
+ * (so k = 0 is the lowest-numbered cell).  0, or -1 with a message. */
+static int vertex_view_from_cells(mesh_t *m, int u, const int cells[3], char *err, int errlen)
+{
+    int c3[3] = {cells[0], cells[1], cells[2]}, e[9];
+    for (int i = 1; i < 3; i++)
+        for (int j = i; j > 0 && c3[j] < c3[j - 1]; j--) {
+            int t = c3[j];
+            c3[j] = c3[j - 1];
+            c3[j - 1] = t;
+        }
+    for (int i = 0; i < 3; i++) {
+        int c = c3[i], j = c < 0 || (i > 0 && c == c3[i - 1]) ? -1 : mesh_cell_slot(m, c, u);
+        if (j < 0) {
+            snprintf(err, (size_t)errlen, "vertex %d is not in three distinct cells", u);
+            return -1;
+        }
+        const int *l = m->cv + (size_t)c * MESH_KMAX;
+        int n = m->nv[c];
+        e[3 * i] = c;
+        e[3 * i + 1] = l[(j + 1) % n];
+        e[3 * i + 2] = l[(j + n - 1) % n];
+    }
+    return vertex_chain(m, u, e, err, errlen);
+}
+
 int mesh_build_vertex_view(mesh_t *m, char *err, int errlen)
 {
     /* Per vertex, collect (cell, next, prev) for each of its three cells,
@@ -471,33 +498,6 @@ int mesh_count_alive(const mesh_t *m)
 }
 
 /* Replace vertex `from` by `to` in cell c and drop the repeat this makes. */
-/* Vertex u's view made again from the lists of its three cells, as
- * mesh_build_vertex_view makes it: the incidences in ascending cell order
- * (so k = 0 is the lowest-numbered cell).  0, or -1 with a message. */
-static int vertex_view_from_cells(mesh_t *m, int u, const int cells[3], char *err, int errlen)
-{
-    int c3[3] = {cells[0], cells[1], cells[2]}, e[9];
-    for (int i = 1; i < 3; i++)
-        for (int j = i; j > 0 && c3[j] < c3[j - 1]; j--) {
-            int t = c3[j];
-            c3[j] = c3[j - 1];
-            c3[j - 1] = t;
-        }
-    for (int i = 0; i < 3; i++) {
-        int c = c3[i], j = c < 0 || (i > 0 && c == c3[i - 1]) ? -1 : mesh_cell_slot(m, c, u);
-        if (j < 0) {
-            snprintf(err, (size_t)errlen, "vertex %d is not in three distinct cells", u);
-            return -1;
-        }
-        const int *l = m->cv + (size_t)c * MESH_KMAX;
-        int n = m->nv[c];
-        e[3 * i] = c;
-        e[3 * i + 1] = l[(j + 1) % n];
-        e[3 * i + 2] = l[(j + n - 1) % n];
-    }
-    return vertex_chain(m, u, e, err, errlen);
-}
-
 static void cell_merge_vertex(mesh_t *m, int c, int from, int to)
 {
     int *l = m->cv + (size_t)c * MESH_KMAX;
@@ -511,7 +511,7 @@ static void cell_merge_vertex(mesh_t *m, int c, int from, int to)
     m->nv[c] = k;
 }
 
-int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen)
+int mesh_t2_collapse(mesh_t *m, int c, int *neighbours, char *err, int errlen)
 {
     if (m->nv[c] != 3) return 1;
     int *l = m->cv + (size_t)c * MESH_KMAX;
@@ -557,6 +557,8 @@ int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen)
             if (vertex_view_from_cells(m, u, cells, err, errlen) != 0) return -1;
         }
     }
+    if (neighbours)
+        for (int j = 0; j < 3; j++) neighbours[j] = nb[j];
     return 0;
 }
 

@@ -71,6 +71,15 @@ typedef struct {
  * in tiny boxes), -1 if a and b are not neighbours. */
 int mesh_t1_cells(const mesh_t *m, int a, int b, mesh_t1_cells_t *t);
 
+/* The four cells of t, the cells whose lists a T1 changes, into out. */
+static inline void mesh_t1_cells_list(const mesh_t1_cells_t *t, int out[4])
+{
+    out[0] = t->c_lose_a;
+    out[1] = t->c_lose_b;
+    out[2] = t->c_gain_a;
+    out[3] = t->c_gain_b;
+}
+
 /* What a T1 changed, so that it can be taken back exactly. */
 typedef struct {
     int nvert, ncell;
@@ -100,10 +109,11 @@ void mesh_cell_area_perimeter(const mesh_t *m, int c, double *area, double *peri
  * indices of everything else are unchanged, so N and V stay fixed and
  * trajectories keep their shape.  The vertex view is made again around
  * the three neighbours only (O(1), as mesh_build_vertex_view would make
- * it there).  Returns 0, 1 if refused (c is not a triangle, or a
+ * it there).  If neighbours is not NULL, it receives the three cells
+ * that lost a side (with c, the cells whose lists changed).  Returns 0, 1 if refused (c is not a triangle, or a
  * neighbour has only three sides, or the neighbours are not distinct), -1
  * with err if the result is not a tessellation there. */
-int mesh_t2_collapse(mesh_t *m, int c, char *err, int errlen);
+int mesh_t2_collapse(mesh_t *m, int c, int *neighbours, char *err, int errlen);
 
 /* Renumber the vertices in the order of their first appearance in the
  * cell lists (cell 0's first, then cell 1's new ones, ...), so that the

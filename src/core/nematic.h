@@ -32,7 +32,8 @@ void nematic_ws_free(nematic_ws_t *w);
 int nematic_neighbourhood_edges(nematic_ws_t *w, const mesh_t *m, const mech_ws_t *mw);
 
 /* The edge neighbourhoods of the ncells cells in cells[] (repeats
- * allowed) made again after T1s changed them, the others kept; the same
+ * allowed) made again after T1s or T2s changed them (an extruded cell's
+ * is the cell alone), the others kept; the same
  * lists as nematic_neighbourhood_edges.  The workspace must hold edge
  * neighbourhoods (from that function) and mw the new topology. */
 void nematic_neighbourhood_edges_cells(nematic_ws_t *w, const mesh_t *m, const mech_ws_t *mw,

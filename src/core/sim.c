@@ -87,7 +87,7 @@ sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double 
     s->syy = calloc((size_t)N, sizeof(double));
     s->fx = calloc((size_t)V, sizeof(double));
     s->fy = calloc((size_t)V, sizeof(double));
-    s->topo_cells = malloc(sizeof(int) * (2 * (size_t)V + 4 + SIM_T2_CELLS));
+    s->topo_cells = malloc(sizeof(int) * (T1_CHANGED_ROOM(V) + SIM_T2_CELLS));
     if (!s->mw || !s->nw || !s->tw || !s->Qxx || !s->Qxy || !s->dQxx || !s->dQxy || !s->sxx ||
         !s->sxy || !s->syy || !s->fx || !s->fy || !s->topo_cells) {
         s->m = NULL; /* the caller keeps its mesh on failure */
@@ -193,6 +193,36 @@ static int t2_candidates(int lo, int hi, const double *restrict area,
     return n > 0.0;
 }
 
+/* A small polygon about to be extruded is first reduced to a triangle:
+ * T1s on its shortest edges, whatever the energy (it is being extruded),
+ * for as long as one is allowed. */
+static void reduce_to_triangle(sim_t *s, int c)
+{
+    mesh_t *m = s->m;
+    while (m->nv[c] > 3) {
+        const int *l = m->cv + (size_t)c * MESH_KMAX;
+        int n = m->nv[c], best = -1;
+        double bl = INFINITY;
+        mesh_t1_cells_t t, tbest = {-1, -1, -1, -1, -1, -1};
+        for (int j = 0; j < n; j++) {
+            int u = l[j], v = l[(j + 1) % n];
+            if (mesh_t1_cells(m, u, v, &t) != 0) continue;
+            double dx = m->x[v] - m->x[u], dy = m->y[v] - m->y[u];
+            box_min_image(&m->box, &dx, &dy);
+            if (dx * dx + dy * dy < bl) {
+                bl = dx * dx + dy * dy;
+                best = j;
+                tbest = t;
+            }
+        }
+        if (best < 0) break;
+        if (mesh_t1_flip(m, l[best], l[(best + 1) % n], s->p.t1_new_len, NULL) != 0) break;
+        int four[4];
+        mesh_t1_cells_list(&tbest, four);
+        note_t2_cells(s, four, 4);
+    }
+}
+
 /* The T2 pass of sim_advance: extrude every cell whose area fell below
  * t2_area in this step (sim.h).  Returns the number extruded, or
  * -SIM_ENUMERIC with err. */
@@ -216,37 +246,12 @@ static int t2_pass(sim_t *s, char *err, int errlen)
         double a, per;
         mesh_cell_area_perimeter(m, c, &a, &per);
         if (!(a < s->p.t2_area)) continue;
-        /* a small polygon is first reduced to a triangle: T1s on its
-         * shortest edges, whatever the energy (it is being extruded) */
-        while (m->nv[c] > 3) {
-            const int *l = m->cv + (size_t)c * MESH_KMAX;
-            int n = m->nv[c], best = -1;
-            double bl = INFINITY;
-            mesh_t1_cells_t t, tbest = {-1, -1, -1, -1, -1, -1};
-            for (int j = 0; j < n; j++) {
-                int u = l[j], v = l[(j + 1) % n];
-                if (mesh_t1_cells(m, u, v, &t) != 0) continue;
-                double dx = m->x[v] - m->x[u], dy = m->y[v] - m->y[u];
-                box_min_image(&m->box, &dx, &dy);
-                if (dx * dx + dy * dy < bl) {
-                    bl = dx * dx + dy * dy;
-                    best = j;
-                    tbest = t;
-                }
-            }
-            if (best < 0) break;
-            if (mesh_t1_flip(m, l[best], l[(best + 1) % n], s->p.t1_new_len, NULL) != 0) break;
-            int four[4] = {tbest.c_lose_a, tbest.c_lose_b, tbest.c_gain_a, tbest.c_gain_b};
-            note_t2_cells(s, four, 4);
-        }
-        /* the cell and its neighbours: the cells at its three vertices */
-        int around[9];
-        for (int k = 0; k < 9 && m->nv[c] == 3; k++)
-            around[k] = m->vc[3 * m->cv[(size_t)c * MESH_KMAX + k / 3] + k % 3];
-        int rc = mesh_t2_collapse(m, c, err, errlen);
+        reduce_to_triangle(s, c);
+        int changed[4] = {c};  /* the cell and its three neighbours */
+        int rc = mesh_t2_collapse(m, c, changed + 1, err, errlen);
         if (rc < 0) return -numeric_failure(s, c, "could not be extruded", err, errlen);
         if (rc == 0) {
-            note_t2_cells(s, around, 9);
+            note_t2_cells(s, changed, 4);
             s->Qxx[c] = s->Qxy[c] = 0.0;
             t2++;
         }
@@ -334,7 +339,7 @@ int sim_advance(sim_t *s, char *err, int errlen)
         s->t2_count += t2;
     }
     /* T1s and T2s update the tables only around their cells */
-    if (t2 > 0 || flips > 0 || s->nt2_cells != 0) {
+    if (flips > 0 || s->nt2_cells != 0) {
         int rc = refresh_topology_local(s, err, errlen);
         if (rc) return rc;
     }

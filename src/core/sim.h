@@ -31,7 +31,8 @@ enum { SIM_OK = 0, SIM_ENUMERIC = 3, SIM_ENOMEM = 1 };
 #define SIM_NSERIES 13
 extern const char *const sim_series_names[SIM_NSERIES];
 
-#define SIM_T2_CELLS 1024   /* room for the cells of a step's T2s (about 30 T2s) */
+#define SIM_T2_CELLS 1024   /* room for the cells of a step's T2 pass: 4 a T2, 4 a
+                               reducing T1 (at least 64 T2s of hexagons) */
 
 typedef struct {
     params_t p;
@@ -53,7 +54,7 @@ typedef struct {
     /* the cells this step's T2 pass changed (its T1s' four, each T2's cell
      * and neighbours); -1 when more than fit: then everything is rebuilt */
     int t2_cells[SIM_T2_CELLS], nt2_cells;
-    int *topo_cells;    /* [2V + 4 + SIM_T2_CELLS] the T1 pass's and the T2 pass's, joined */
+    int *topo_cells;    /* [T1_CHANGED_ROOM(V) + SIM_T2_CELLS] the T1 pass's and the T2 pass's, joined */
 } sim_t;
 
 /* Take ownership of mesh m; Q from Qxx, Qxy (NULL: zero), time t0 and

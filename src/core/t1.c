@@ -9,8 +9,7 @@ t1_ws_t *t1_ws_alloc(int V)
     w->V = V;
     w->stamp = calloc((size_t)V, sizeof(unsigned));
     w->mark = calloc((size_t)V, sizeof(unsigned));
-    /* a vertex flips at most once a pass: at most V/2 flips */
-    w->changed = malloc(sizeof(int) * (2 * (size_t)V + 4));
+    w->changed = malloc(sizeof(int) * T1_CHANGED_ROOM(V));
     w->cand = malloc(sizeof(int) * (3 * (size_t)V / 2 + 1));   /* E = 3V/2 edges */
     w->visit = malloc(sizeof(int) * ((size_t)V + 1));
     w->threads = 1;
@@ -68,11 +67,7 @@ static int try_edge(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, int b,
     double e1 = four_cell_energy(m, p, &t);
     if (e1 < e0) {
         w->stamp[a] = w->stamp[b] = w->pass;
-        int *ch = w->changed + w->nchanged;
-        ch[0] = t.c_lose_a;
-        ch[1] = t.c_lose_b;
-        ch[2] = t.c_gain_a;
-        ch[3] = t.c_gain_b;
+        mesh_t1_cells_list(&t, w->changed + w->nchanged);
         w->nchanged += 4;
         return 1;
     }

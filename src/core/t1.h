@@ -12,6 +12,10 @@
 #include "mech.h"
 #include "par.h"
 
+/* Room for the cells a pass changes: a vertex flips at most once a pass,
+ * so there are at most V/2 flips of four cells each. */
+#define T1_CHANGED_ROOM(V) (2 * (size_t)(V) + 4)
+
 typedef struct {
     int V;
     unsigned *stamp;   /* pass number in which a vertex last flipped */
@@ -22,7 +26,8 @@ typedef struct {
     int *cand;         /* [3V/2 + 1] its candidates: thread t's ncand[t] from cand_lo[t], */
     int ncand[PAR_MAX_THREADS], cand_lo[PAR_MAX_THREADS];   /* the start of its edge range */
     int *visit;        /* [V + 1] the marked vertices of the pass, each once */
-    int *changed;      /* the cells the last pass's flips changed, four a flip (repeats) */
+    int *changed;      /* [T1_CHANGED_ROOM(V)] the cells the last pass's flips changed,
+                          four a flip (repeats) */
     int nchanged;
 } t1_ws_t;
 

@@ -85,8 +85,8 @@ static int build(void)
         int ok = make_triangle(m, c) == 0;
         if (ok) {
             mesh_copy(probe, m);
-            ok = mesh_t2_collapse(probe, cellA, err, sizeof err) == 0 &&
-                 mesh_t2_collapse(probe, c, err, sizeof err) == 0 &&
+            ok = mesh_t2_collapse(probe, cellA, NULL, err, sizeof err) == 0 &&
+                 mesh_t2_collapse(probe, c, NULL, err, sizeof err) == 0 &&
                  mesh_check(probe, 1e-9, err, sizeof err) == 0;
         }
         mesh_free(probe);
@@ -107,11 +107,11 @@ static int build(void)
     int rc = w ? 0 : -1;
     for (int k = 0; k < NF && rc == 0; k++) {
         if (k == 1) {
-            rc |= mesh_t2_collapse(m, cellA, err, sizeof err);
+            rc |= mesh_t2_collapse(m, cellA, NULL, err, sizeof err);
             Qxx[cellA] = Qxy[cellA] = 0.0;
         }
         if (k == 3) {
-            rc |= mesh_t2_collapse(m, cellB, err, sizeof err);
+            rc |= mesh_t2_collapse(m, cellB, NULL, err, sizeof err);
             Qxx[cellB] = Qxy[cellB] = 0.0;
         }
         double t = 1.0 * k;

@@ -1,5 +1,6 @@
 /* The nematic equation, neighbourhoods, the T1 pass and the integrator. */
 #include "testlib.h"
+#include "topocmp.h"
 
 #include "sim.h"
 #include "voronoi.h"
@@ -299,6 +300,46 @@ static void t2_keeps_a_collapsing_tissue_going(void)
     sim_free(s);
 }
 
+/* The step keeps its topology tables and edge neighbourhoods up to date
+ * around each step's T1s and T2s (sim.c hands mech_update_topology_local
+ * every changed cell): after every step they equal the full rebuilds', and
+ * no local update fell back to a rebuild.  A large t2_area extrudes cells
+ * often (74 T2s and about 100 T1s in 5000 steps of this seed). */
+static void step_topology_matches_full_rebuild(void)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = 400;
+    p.alpha = p.beta = -sqrt(3.0);
+    p.t2_area = 0.5;
+    mesh_t *m = voronoi_random(p.N, 5, err, sizeof err);
+    if (!m) return;
+    sim_t *s = sim_create(&p, m, NULL, NULL, 0.0, 0);
+    mech_ws_t *full = mech_ws_alloc(m->N, m->V);
+    nematic_ws_t *nfull = nematic_ws_alloc(m->N);
+    mesh_t *scratch = mesh_alloc(m->N, m->V);
+    int rc = 0, bad_steps = 0, steps = 0;
+    long long t1_before = sim_t1_count(s);
+    for (; steps < 5000 && rc == 0 && mesh_count_alive(s->m) > p.N / 2; steps++) {
+        rc = sim_step(s, err, sizeof err);
+        mech_update_topology(s->m, full);
+        if (nematic_neighbourhood_edges(nfull, s->m, full) != 0) break;
+        int bad = tables_differ(s->m, s->mw, full) + neighbourhoods_differ(p.N, s->nw, nfull) +
+                  mesh_views_differ(s->m, scratch);
+        bad_steps += bad != 0;
+    }
+    CHECK(rc == 0, "%s", err);
+    CHECK(s->t2_count >= 50 && sim_t1_count(s) - t1_before >= 50, "only %lld T2s and %lld T1s in %d steps",
+          s->t2_count, sim_t1_count(s) - t1_before, steps);
+    CHECK(bad_steps == 0, "%d of %d steps left tables unlike the full rebuild", bad_steps, steps);
+    CHECK(s->mw->local_fallbacks == 0, "%lld local updates fell back to the full rebuild",
+          s->mw->local_fallbacks);
+    mesh_free(scratch);
+    nematic_ws_free(nfull);
+    mech_ws_free(full);
+    sim_free(s);
+}
+
 /* The tissue relaxed from seed S by FIRE (fire = 1) or Euler (0); its
  * steps in *steps, its energy in *energy.  NULL on failure. */
 static sim_t *relaxed(int N, unsigned long seed, int fire, long *steps, double *energy)
@@ -388,6 +429,7 @@ int main(void)
     RUN(filtered_t1_pass_equals_full_scan_2_threads);
     RUN(shear_protocol_keeps_invariants);
     RUN(t2_keeps_a_collapsing_tissue_going);
+    RUN(step_topology_matches_full_rebuild);
     RUN(fire_relaxation_ends_at_a_minimum);
     RUN(nan_is_reported_with_step_and_cell);
     TESTS_DONE();

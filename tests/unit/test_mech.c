@@ -2,7 +2,7 @@
  * Eq. 3's edge form of the active force, the closed-form stress of a
  * stretched hexagonal tissue (Appendix A). */
 #include "testlib.h"
-#include "meshcmp.h"
+#include "topocmp.h"
 
 #include "mech.h"
 #include "voronoi.h"
@@ -199,13 +199,6 @@ static void energy_is_sum_over_cells(void)
     mesh_free(m);
 }
 
-/* Edge e of workspace w as what it is, not its number. */
-static int same_edge(const mech_ws_t *a, int ea, const mech_ws_t *b, int eb)
-{
-    return a->eu[ea] == b->eu[eb] && a->ev[ea] == b->ev[eb] && a->ecl[ea] == b->ecl[eb] &&
-           a->ecr[ea] == b->ecr[eb] && a->ejl[ea] == b->ejl[eb];
-}
-
 static unsigned long lcg(unsigned long *s)
 {
     *s = *s * 6364136223846793005UL + 1442695040888963407UL;
@@ -222,15 +215,12 @@ static int reduce_and_extrude(mesh_t *m, int c, int *cells, int *n)
         mesh_t1_cells_t t;
         if (mesh_t1_cells(m, l[0], l[1], &t) != 0 || mesh_t1_flip(m, l[0], l[1], 0.015, NULL) != 0)
             return 0;
-        cells[(*n)++] = t.c_lose_a;
-        cells[(*n)++] = t.c_lose_b;
-        cells[(*n)++] = t.c_gain_a;
-        cells[(*n)++] = t.c_gain_b;
+        mesh_t1_cells_list(&t, cells + *n);
+        *n += 4;
     }
-    int around[9];
-    for (int k = 0; k < 9; k++) around[k] = m->vc[3 * m->cv[(size_t)c * MESH_KMAX + k / 3] + k % 3];
-    if (mesh_t2_collapse(m, c, err, sizeof err) != 0) return 0;
-    for (int k = 0; k < 9; k++) cells[(*n)++] = around[k];
+    if (mesh_t2_collapse(m, c, cells + *n + 1, err, sizeof err) != 0) return 0;
+    cells[*n] = c;
+    *n += 4;
     return 1;
 }
 
@@ -254,7 +244,7 @@ static void local_update_rounds(int with_t2)
         qy[c] = 0.001 * (double)(lcg(&seed) % 200) - 0.1;
     }
     mech_update_topology(m, a);
-    int cells[4 * 8 + 2 * (4 * MESH_KMAX + 9)], bad_tables = 0, bad_bits = 0, fallbacks = 0;
+    int cells[4 * 8 + 2 * 4 * MESH_KMAX], bad_tables = 0, bad_bits = 0, fallbacks = 0;
     int flips = 0, t2s = 0, E0 = a->E, bad_mesh = 0;
     for (int round = 0; round < 400; round++) {
         int n = 0, want = 1 + (int)(lcg(&seed) % 8);
@@ -278,20 +268,7 @@ static void local_update_rounds(int with_t2)
         if (mesh_views_differ(m, scratch) != 0) bad_mesh++;
         fallbacks += mech_update_topology_local(m, a, cells, n);
         mech_update_topology(m, b);
-        if (a->E != b->E) bad_tables++;
-        for (int c = 0; c < m->N; c++)
-            for (int j = 0; j < m->nv[c]; j++) {
-                size_t q = (size_t)c * MESH_KMAX + j;
-                if (!same_edge(a, a->sidx[q], b, b->sidx[q]) || a->ssg[q] != b->ssg[q] ||
-                    a->nb[q] != b->nb[q])
-                    bad_tables++;
-            }
-        for (int v = 0; v < 3 * m->V; v++) {
-            int oa = a->vedge[v], ob = b->vedge[v];
-            if ((oa < 0) != (ob < 0) ||
-                (oa >= 0 && ((oa & 1) != (ob & 1) || !same_edge(a, oa >> 1, b, ob >> 1))))
-                bad_tables++;
-        }
+        bad_tables += tables_differ(m, a, b);
         mech_geometry(m, a);
         mech_geometry(m, b);
         mech_forces(m, a, &p, -1.3, qx, qy, fa, fa + m->V);
@@ -329,6 +306,32 @@ static void local_update_rounds(int with_t2)
 
 static void local_topology_update_matches_full_rebuild(void) { local_update_rounds(0); }
 static void local_topology_update_after_t2_matches_full_rebuild(void) { local_update_rounds(1); }
+
+/* The edges a T2 drops can hold the highest ids (the full rebuild numbers
+ * edges in cell order, so the last cells' edges come last): extruding the
+ * last cells right after a rebuild must still leave 0..E-1 the edges. */
+static void t2_of_the_last_cells_compacts_the_edge_ids(void)
+{
+    mesh_t *m = voronoi_random(150, 5, err, sizeof err);
+    if (!m) return;
+    mech_ws_t *a = mech_ws_alloc(m->N, m->V), *b = mech_ws_alloc(m->N, m->V);
+    int cells[2 * 4 * MESH_KMAX], t2s = 0, fallbacks = 0, bad = 0;
+    for (int c = m->N - 1; c >= m->N - 12; c--) {
+        mech_update_topology(m, a);
+        int n = 0, top = a->E;
+        if (!reduce_and_extrude(m, c, cells, &n)) continue;
+        t2s++;
+        fallbacks += mech_update_topology_local(m, a, cells, n);
+        mech_update_topology(m, b);
+        bad += tables_differ(m, a, b) + (a->E != top - 3);
+    }
+    CHECK(t2s >= 6, "only %d of the last cells extruded", t2s);
+    CHECK(fallbacks == 0, "%d fell back to the full rebuild", fallbacks);
+    CHECK(bad == 0, "%d table entries differ from the full rebuild", bad);
+    mech_ws_free(a);
+    mech_ws_free(b);
+    mesh_free(m);
+}
 
 /* A zero-length edge (its two vertices coincide: floppy tissues beyond the
  * rigidity transition reach it, and no T1 lowers its energy) has no
@@ -391,6 +394,7 @@ int main(void)
     RUN(energy_is_sum_over_cells);
     RUN(local_topology_update_matches_full_rebuild);
     RUN(local_topology_update_after_t2_matches_full_rebuild);
+    RUN(t2_of_the_last_cells_compacts_the_edge_ids);
     RUN(zero_length_edge_forces_finite);
     TESTS_DONE();
 }

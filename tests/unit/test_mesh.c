@@ -1,6 +1,6 @@
 /* Mesh, box and Voronoi invariants; the T1 flip as a topological move. */
 #include "testlib.h"
-#include "meshcmp.h"
+#include "topocmp.h"
 
 #include "mesh.h"
 #include "voronoi.h"
@@ -222,7 +222,7 @@ static void t2_extrudes_a_triangle(void)
         if (mesh_t1_flip(m, a, b, 0.015, NULL) != 0) break;
     }
     CHECK(m->nv[c] == 3, "no triangle (%d sides)", m->nv[c]);
-    CHECK(mesh_t2_collapse(m, 1, err, sizeof err) == (m->nv[1] == 3 ? 0 : 1),
+    CHECK(mesh_t2_collapse(m, 1, NULL, err, sizeof err) == (m->nv[1] == 3 ? 0 : 1),
           "a non-triangle was extruded");
     int v[3] = {m->cv[0], m->cv[1], m->cv[2]}, sides = 0, nbr[3], nn[3];
     for (int j = 0; j < 3; j++) {
@@ -232,7 +232,7 @@ static void t2_extrudes_a_triangle(void)
     }
     for (int q = 0; q < m->N; q++) sides += m->nv[q];
     int alive = mesh_count_alive(m);
-    int rc = mesh_t2_collapse(m, c, err, sizeof err);
+    int rc = mesh_t2_collapse(m, c, NULL, err, sizeof err);
     CHECK(rc == 0, "T2 refused or failed (%d): %s", rc, err);
     CHECK(m->nv[c] == 0 && m->cv[c * MESH_KMAX] == -1, "the cell is still there");
     CHECK(mesh_count_alive(m) == alive - 1, "alive %d -> %d", alive, mesh_count_alive(m));
@@ -247,7 +247,7 @@ static void t2_extrudes_a_triangle(void)
     CHECK(mesh_check(m, 1e-9, err, sizeof err) == 0, "after T2: %s", err);
     /* a mesh with an extruded cell survives the rebuild of the vertex view,
      * and the T2's own (local) update of the view is the rebuild's: each
-     * vertex's CCW list the same up to where it starts (meshcmp.h) */
+     * vertex's CCW list the same up to where it starts (topocmp.h) */
     mesh_t *re = mesh_alloc(m->N, m->V);
     mesh_copy(re, m);
     CHECK(mesh_build_vertex_view(re, err, sizeof err) == 0 && mesh_check(re, 1e-9, err,
