@@ -443,14 +443,16 @@ int mech_geometry(const mesh_t *m, mech_ws_t *w)
     const double *ssg = w->ssg;
     double *ex = w->ex, *ey = w->ey, *el = w->el, *ei = w->ei;
     double *area = w->area, *perim = w->perim;
-    int nth = w->threads, N = m->N;
-    PAR_RANGE(nth, w->E, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
+    int nth = w->threads, N = m->N, E = w->E;
     /* the check in each thread's own share: a serial pass would pull the
      * other core's half of the areas across every step */
     int flag[PAR_MAX_THREADS];
     for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
-    PAR_RANGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim);
-              flag[par_thread()] = cells_any_inverted(lo, hi, area, perim));
+    PAR_REGION(nth,
+               PAR_STAGE(nth, E, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
+               PAR_SYNC(nth);
+               PAR_STAGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim);
+                         flag[par_thread()] = cells_any_inverted(lo, hi, area, perim)));
     if (!par_any_flag(flag, nth)) return -1;
     for (int c = 0; c < N; c++)
         if (nv[c] > 0 && !(area[c] > 0.0)) return c;
@@ -573,30 +575,29 @@ void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, do
                        const double *Qxx, const double *Qxy, double *fx, double *fy,
                        double *sxx, double *sxy, double *syy)
 {
-    int nth = w->threads, N = m->N;
+    int nth = w->threads, N = m->N, E = w->E, V = m->V;
     const mech_params_t pp = *p;
     const double *area = w->area, *perim = w->perim;
     const double *qx = Qxx && Qxy && alpha != 0.0 ? Qxx : NULL, *qy = qx ? Qxy : NULL;
     double *hm = w->hm, *tp = w->tp;
-    PAR_RANGE(nth, N, lo, hi, cells_coefficients(lo, hi, area, perim, pp, alpha, qx, qy, hm, tp));
-    const int *ecl = w->ecl, *ecr = w->ecr;
+    const int *ecl = w->ecl, *ecr = w->ecr, *vedge = w->vedge, *nv = m->nv, *sidx = w->sidx;
     const double *ex = w->ex, *ey = w->ey, *ei = w->ei;
-    double *fe = fx ? w->fe : NULL, *te = sxx ? w->te : NULL;
-    PAR_RANGE(nth, w->E, lo, hi, edges_force_stress(lo, hi, ecl, ecr, ex, ey, ei, hm, tp, fe, te));
+    double *fe = fx ? w->fe : NULL, *te = sxx ? w->te : NULL, *f2part = w->f2part;
+    for (int t = 0; t < nth; t++) f2part[t] = 0.0;  /* a smaller team leaves some unset */
+    /* the vertices' forces and the cells' stresses read different outputs
+     * of the edge loop, so they need no sync between them */
+    PAR_REGION(nth,
+               PAR_STAGE(nth, N, lo, hi, cells_coefficients(lo, hi, area, perim, pp, alpha, qx, qy, hm, tp));
+               PAR_SYNC(nth);
+               PAR_STAGE(nth, E, lo, hi, edges_force_stress(lo, hi, ecl, ecr, ex, ey, ei, hm, tp, fe, te));
+               PAR_SYNC(nth);
+               if (fx) PAR_STAGE(nth, V, lo, hi, vertices_force(lo, hi, vedge, fe, fx, fy, f2part + par_thread()));
+               if (sxx) PAR_STAGE(nth, N, lo, hi, cells_stress(lo, hi, nv, sidx, area, te, pp.Ka, pp.A0, sxx, sxy, syy)));
     if (fx) {
-        const int *vedge = w->vedge;
-        double *f2part = w->f2part;
-        for (int t = 0; t < nth; t++) f2part[t] = 0.0;  /* a smaller team leaves some unset */
-        PAR_RANGE(nth, m->V, lo, hi,
-                  vertices_force(lo, hi, vedge, fe, fx, fy, f2part + par_thread()));
         double big = 0.0;
         for (int t = 0; t < nth; t++)
             if (f2part[t] > big) big = f2part[t];
         w->f2max = big;
-    }
-    if (sxx) {
-        const int *nv = m->nv, *sidx = w->sidx;
-        PAR_RANGE(nth, N, lo, hi, cells_stress(lo, hi, nv, sidx, area, te, pp.Ka, pp.A0, sxx, sxy, syy));
     }
 }
 

@@ -233,9 +233,12 @@ void nematic_rhs(nematic_ws_t *w, const double *area, double m_coef, double beta
     int N = w->N, nth = w->threads;
     double *wdxx = w->wdxx, *wdxy = w->wdxy;
     const int *start = w->start, *end = w->end, *list = w->list;
-    if (beta != 0.0)
-        PAR_RANGE(nth, N, lo, hi, cells_weighted_deviator(lo, hi, area, sxx, sxy, syy, wdxx, wdxy));
-    PAR_RANGE(nth, N, lo, hi,
-              cells_rhs(lo, hi, start, end, list, wdxx, wdxy, area, m_coef, beta, inv_tau, Qxx, Qxy,
-                        dQxx, dQxy));
+    PAR_REGION(nth,
+               if (beta != 0.0) {
+                   PAR_STAGE(nth, N, lo, hi, cells_weighted_deviator(lo, hi, area, sxx, sxy, syy, wdxx, wdxy));
+                   PAR_SYNC(nth);
+               }
+               PAR_STAGE(nth, N, lo, hi,
+                         cells_rhs(lo, hi, start, end, list, wdxx, wdxy, area, m_coef, beta, inv_tau, Qxx,
+                                   Qxy, dQxx, dQxy)));
 }

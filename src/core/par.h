@@ -14,7 +14,17 @@
  * loop).  With nth == 1 no OpenMP runtime call is made at all: its
  * fork/join would cost several per cent of a small step.  The pragma
  * names the variable `nth` literally, so the first argument must be an int
- * variable called nth. */
+ * variable called nth.
+ *
+ * PAR_REGION(nth, body) runs several such loops in one parallel region,
+ * so that the step pays one fork and join for them instead of one each
+ * (about 3 us on the 2-core VM, against 1 us for a barrier): inside the
+ * body, PAR_STAGE(nth, n, lo, hi, call) is one loop on the thread's share
+ * and PAR_SYNC(nth) waits until every thread has done the loops before
+ * it (a loop that reads what another wrote must follow one).  Every
+ * thread must meet the same stages and syncs, so any condition around
+ * them may read only what all threads share.  Serial (nth == 1) the body
+ * runs once with the whole range, again without a runtime call. */
 #ifndef VM_PAR_H
 #define VM_PAR_H
 
@@ -69,6 +79,32 @@ static inline int par_any_flag(const int *flag, int nth)
         } else {                                                                  \
             int lo = 0, hi = par_n_;                                              \
             __VA_ARGS__;                                                          \
+        }                                                                         \
+    } while (0)
+
+#define PAR_REGION(nth, ...)                                                      \
+    do {                                                                          \
+        if ((nth) > 1) {                                                          \
+            _Pragma("omp parallel num_threads(nth)")                              \
+            {                                                                     \
+                __VA_ARGS__;                                                      \
+            }                                                                     \
+        } else {                                                                  \
+            __VA_ARGS__;                                                          \
+        }                                                                         \
+    } while (0)
+
+#define PAR_STAGE(nth, n, lo, hi, ...)                                            \
+    do {                                                                          \
+        int lo = 0, hi = (n);                                                     \
+        if ((nth) > 1) par_share(hi, &lo, &hi);                                   \
+        __VA_ARGS__;                                                              \
+    } while (0)
+
+#define PAR_SYNC(nth)                                                             \
+    do {                                                                          \
+        if ((nth) > 1) {                                                          \
+            _Pragma("omp barrier")                                                \
         }                                                                         \
     } while (0)
 

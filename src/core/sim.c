@@ -307,16 +307,17 @@ int sim_advance(sim_t *s, char *err, int errlen)
     const double *fx = s->fx, *fy = s->fy;
     /* of state k, found by the force loop: the T1 and T2 filters need it */
     s->fmax = sqrt(s->mw->f2max);
-    int *flag = s->flag;
-    for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
-    PAR_RANGE(nth, V, lo, hi,
-              flag[par_thread()] = vertices_move(lo, hi, h, fx, fy, m->box.Lx, m->box.Ly, m->x, m->y));
-    if (par_any_flag(flag, nth)) PAR_RANGE(nth, V, lo, hi, vertices_wrap(lo, hi, m->box, m->x, m->y));
+    int *flag = s->flag, *qflag = s->qflag;
     double *Qxx = s->Qxx, *Qxy = s->Qxy;
     const double *dQxx = s->dQxx, *dQxy = s->dQxy;
-    for (int t = 0; t < nth; t++) flag[t] = 0;
-    PAR_RANGE(nth, N, lo, hi, flag[par_thread()] = cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy));
-    if (par_any_flag(flag, nth)) {
+    for (int t = 0; t < nth; t++) flag[t] = qflag[t] = 0;  /* a smaller team leaves some unset */
+    /* the vertices and Q move independently: one region, no sync */
+    PAR_REGION(nth,
+               PAR_STAGE(nth, V, lo, hi,
+                         flag[par_thread()] = vertices_move(lo, hi, h, fx, fy, m->box.Lx, m->box.Ly, m->x, m->y));
+               PAR_STAGE(nth, N, lo, hi, qflag[par_thread()] = cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy)));
+    if (par_any_flag(flag, nth)) PAR_RANGE(nth, V, lo, hi, vertices_wrap(lo, hi, m->box, m->x, m->y));
+    if (par_any_flag(qflag, nth)) {
         for (int c = 0; c < N; c++)
             if (!isfinite(Qxx[c]) || !isfinite(Qxy[c]))
                 return numeric_failure(s, c, "has a non-finite Q", err, errlen);
