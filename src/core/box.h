@@ -36,6 +36,23 @@ static inline void box_min_image(const box_t *b, double *dx, double *dy)
 /* Minimum image for a displacement of any size (a few box lengths). */
 void box_min_image_far(const box_t *b, double *dx, double *dy);
 
+/* The same for the displacement between two points wrapped into the box
+ * (|dx| < Lx, |dy| < Ly), at the cost of box_min_image: one conditional
+ * shift per axis, box_min_image_far's rule only where a sheared box's y
+ * crossing pushed dx beyond 1.5 Lx.  It gives box_min_image_far's vector
+ * bit for bit wherever that vector is not within rounding of half the box
+ * in a component; where the two differ, both are about half a box long
+ * (so a search within a radius below a third of the box finds the same
+ * points with either). */
+static inline void box_min_image_near(const box_t *b, double *dx, double *dy)
+{
+    if (*dy > 0.5 * b->Ly) { *dy -= b->Ly; *dx -= b->shift; }
+    else if (*dy < -0.5 * b->Ly) { *dy += b->Ly; *dx += b->shift; }
+    if (*dx > 1.5 * b->Lx || *dx < -1.5 * b->Lx) box_min_image_far(b, dx, dy);
+    else if (*dx > 0.5 * b->Lx) *dx -= b->Lx;
+    else if (*dx < -0.5 * b->Lx) *dx += b->Lx;
+}
+
 /* Map a point into [0,Lx) x [0,Ly), crossing the y boundary with the
  * Lees-Edwards shift.  Works for any distance outside the box. */
 void box_wrap_far(const box_t *b, double *x, double *y);

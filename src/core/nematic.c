@@ -16,11 +16,15 @@ nematic_ws_t *nematic_ws_alloc(int N)
     w->list = malloc(sizeof(int) * (size_t)w->cap);
     w->cx = malloc(sizeof(double) * (size_t)N);
     w->cy = malloc(sizeof(double) * (size_t)N);
-    w->cell_next = malloc(sizeof(int) * (size_t)N);
+    w->bin_cells = malloc(sizeof(int) * (size_t)N);
+    w->bin_of = malloc(sizeof(int) * (size_t)N);
+    w->bcx = malloc(sizeof(double) * (size_t)N);
+    w->bcy = malloc(sizeof(double) * (size_t)N);
     w->wdxx = malloc(sizeof(double) * (size_t)N);
     w->wdxy = malloc(sizeof(double) * (size_t)N);
     w->threads = 1;
-    if (!w->start || !w->end || !w->list || !w->cx || !w->cy || !w->cell_next || !w->wdxx || !w->wdxy) {
+    if (!w->start || !w->end || !w->list || !w->cx || !w->cy || !w->bin_cells || !w->bin_of || !w->bcx ||
+        !w->bcy || !w->wdxx || !w->wdxy) {
         nematic_ws_free(w);
         return NULL;
     }
@@ -35,8 +39,11 @@ void nematic_ws_free(nematic_ws_t *w)
     free(w->list);
     free(w->cx);
     free(w->cy);
-    free(w->cell_head);
-    free(w->cell_next);
+    free(w->bin_start);
+    free(w->bin_cells);
+    free(w->bin_of);
+    free(w->bcx);
+    free(w->bcy);
     free(w->wdxx);
     free(w->wdxy);
     free(w);
@@ -85,6 +92,65 @@ void nematic_neighbourhood_edges_cells(nematic_ws_t *w, const mesh_t *m, const m
     for (int i = 0; i < ncells; i++) edge_neighbourhood(w, m, mw, cells[i]);
 }
 
+/* The cells that are not extruded sorted into ncx x ncy bins by their
+ * centroids (a counting sort, so each bin lists its cells in ascending
+ * order), with the centroids copied beside them: the search then reads
+ * each bin in a row. */
+static void bin_cells(nematic_ws_t *w, const mesh_t *m, int ncx, int ncy)
+{
+    const box_t *b = &m->box;
+    int nb = ncx * ncy, *start = w->bin_start, n_alive = 0;
+    for (int h = 0; h <= nb; h++) start[h] = 0;
+    for (int c = 0; c < m->N; c++) {
+        w->bin_of[c] = -1;
+        if (m->nv[c] == 0) continue;
+        int ix = (int)(w->cx[c] / b->Lx * ncx), iy = (int)(w->cy[c] / b->Ly * ncy);
+        if (ix >= ncx) ix = ncx - 1;
+        if (iy >= ncy) iy = ncy - 1;
+        w->bin_of[c] = iy * ncx + ix;
+        start[w->bin_of[c] + 1]++;
+        n_alive++;
+    }
+    for (int h = 0; h < nb; h++) start[h + 1] += start[h];
+    /* fill each bin from its end backwards, highest cell first, which
+     * leaves start[h + 1] at bin h's first place */
+    for (int c = m->N - 1; c >= 0; c--) {
+        int h = w->bin_of[c];
+        if (h < 0) continue;
+        int p = --start[h + 1];
+        w->bin_cells[p] = c;
+        w->bcx[p] = w->cx[c];
+        w->bcy[p] = w->cy[c];
+    }
+    /* start[h + 1] now holds bin h's first place: move it to start[h] */
+    for (int h = 0; h < nb; h++) start[h] = start[h + 1];
+    start[nb] = n_alive;
+}
+
+/* The cells of bin places p0..p1-1 other than c within the radius (r2 its
+ * square) of (x0, y0), appended to the list at `at`; returns the new end.
+ * An unsheared box only: box_min_image_near's vector, by the same
+ * operations (a shift by -1, 0 or +1 box lengths, multiplied in, is the
+ * same subtraction), without branches, since whether a cell is in is a
+ * coin toss that a branch mispredicts. */
+static int bin_search_unsheared(nematic_ws_t *w, int c, int p0, int p1, double x0, double y0,
+                                double Lx, double Ly, double r2, int at)
+{
+    const int *restrict cells = w->bin_cells;
+    const double *restrict bx = w->bcx, *restrict by = w->bcy;
+    int *restrict list = w->list;
+    double hx = 0.5 * Lx, hy = 0.5 * Ly;
+    for (int p = p0; p < p1; p++) {
+        int d = cells[p];
+        double dx = bx[p] - x0, dy = by[p] - y0;
+        dy -= (double)((dy > hy) - (dy < -hy)) * Ly;
+        dx -= (double)((dx > hx) - (dx < -hx)) * Lx;
+        list[at] = d;
+        at += (dx * dx + dy * dy <= r2) & (d != c);
+    }
+    return at;
+}
+
 int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius)
 {
     int N = m->N;
@@ -106,33 +172,28 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
     int ncx = (int)(b->Lx / radius), ncy = (int)(b->Ly / radius);
     if (ncx < 1) ncx = 1;
     if (ncy < 1) ncy = 1;
-    if (ncx * ncy != w->ncx * w->ncy || !w->cell_head) {
-        free(w->cell_head);
-        w->cell_head = malloc(sizeof(int) * (size_t)(ncx * ncy));
-        if (!w->cell_head) return -1;
+    if (ncx * ncy != w->ncx * w->ncy || !w->bin_start) {
+        free(w->bin_start);
+        w->bin_start = malloc(sizeof(int) * (size_t)(ncx * ncy + 1));
+        if (!w->bin_start) return -1;
     }
     w->ncx = ncx;
     w->ncy = ncy;
-    for (int i = 0; i < ncx * ncy; i++) w->cell_head[i] = -1;
-    for (int c = N - 1; c >= 0; c--) {
-        if (m->nv[c] == 0) continue;
-        int ix = (int)(w->cx[c] / b->Lx * ncx), iy = (int)(w->cy[c] / b->Ly * ncy);
-        if (ix >= ncx) ix = ncx - 1;
-        if (iy >= ncy) iy = ncy - 1;
-        int h = iy * ncx + ix;
-        w->cell_next[c] = w->cell_head[h];
-        w->cell_head[h] = c;
-    }
+    bin_cells(w, m, ncx, ncy);
+    /* the one-shift minimum image finds the same cells as the exact one
+     * while the radius is below a third of the box (box.h), as it is with
+     * three bins or more a side */
+    int near = ncx >= 3 && ncy >= 3;
     double r2 = radius * radius;
     int at = 0;
     for (int c = 0; c < N; c++) {
         w->start[c] = at;
         if (ensure_cap(w, at + N) != 0) return -1;
         w->list[at++] = c;
-        if (m->nv[c] == 0) continue;
-        int ix = (int)(w->cx[c] / b->Lx * ncx), iy = (int)(w->cy[c] / b->Ly * ncy);
-        if (ix >= ncx) ix = ncx - 1;
-        if (iy >= ncy) iy = ncy - 1;
+        w->end[c] = at;
+        if (m->nv[c] == 0) continue;  /* extruded: its own neighbourhood alone */
+        int h = w->bin_of[c], ix = h % ncx, iy = h / ncx;
+        double x0 = w->cx[c], y0 = w->cy[c];
         int ylo = ncy < 3 ? 0 : iy - 1, yhi = ncy < 3 ? ncy - 1 : iy + 1;
         for (int jy = ylo; jy <= yhi; jy++) {
             int wy = (jy + ncy) % ncy;
@@ -140,13 +201,19 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
             int xlo = (ncx < 3 || crosses) ? 0 : ix - 1;
             int xhi = (ncx < 3 || crosses) ? ncx - 1 : ix + 1;
             for (int jx = xlo; jx <= xhi; jx++) {
-                int wx = (jx + ncx) % ncx;
-                for (int d = w->cell_head[wy * ncx + wx]; d >= 0; d = w->cell_next[d]) {
-                    if (d == c) continue;
-                    double dx = w->cx[d] - w->cx[c], dy = w->cy[d] - w->cy[c];
-                    box_min_image_far(b, &dx, &dy);
-                    if (dx * dx + dy * dy <= r2) w->list[at++] = d;
-                }
+                int wx = (jx + ncx) % ncx, p0 = w->bin_start[wy * ncx + wx];
+                int p1 = w->bin_start[wy * ncx + wx + 1];
+                if (near && b->shift == 0.0)
+                    at = bin_search_unsheared(w, c, p0, p1, x0, y0, b->Lx, b->Ly, r2, at);
+                else
+                    for (int p = p0; p < p1; p++) {
+                        int d = w->bin_cells[p];
+                        if (d == c) continue;
+                        double dx = w->bcx[p] - x0, dy = w->bcy[p] - y0;
+                        if (near) box_min_image_near(b, &dx, &dy);
+                        else box_min_image_far(b, &dx, &dy);
+                        if (dx * dx + dy * dy <= r2) w->list[at++] = d;
+                    }
             }
         }
         /* small grids visit a bin more than once: drop repeats */

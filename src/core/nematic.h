@@ -19,7 +19,10 @@ typedef struct {
     int *start, *end, *list;  /* neighbourhoods [N], [N], [cap] */
     int cap;             /* capacity of list */
     double *cx, *cy;     /* centroids (radius mode) */
-    int *cell_head, *cell_next, ncx, ncy;  /* bins for the radius search */
+    /* bins for the radius search: the cells of bin h are bin_cells[bin_start[h] ..
+     * bin_start[h+1]-1] in ascending order, their centroids beside them in bcx, bcy */
+    int *bin_start, *bin_cells, *bin_of, ncx, ncy;
+    double *bcx, *bcy;
     double *wdxx, *wdxy; /* [N] weighted deviatoric stress of each cell (nematic_rhs) */
     int threads;         /* OpenMP threads for nematic_rhs (1: serial) */
 } nematic_ws_t;

@@ -6,6 +6,7 @@
 #include "voronoi.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 static char err[256];
 
@@ -110,6 +111,59 @@ static void neighbourhoods_of_a_hexagonal_tissue(void)
     }
     nematic_ws_free(w);
     mech_ws_free(mw);
+    mesh_free(m);
+}
+
+/* The radius search (bins, the one-shift minimum image, the branch-free
+ * unsheared loop) finds exactly the cells a brute-force search finds with
+ * the exact minimum image (box_min_image_far): on a random tissue, for
+ * radii from one to three cell sizes and up to half the box, in an
+ * unsheared box and under strains that shift the top row by up to two box
+ * widths, with an extruded cell; each neighbourhood its cell first, then
+ * each other cell once. */
+static void radius_neighbourhoods_match_brute_force(void)
+{
+    mesh_t *m = voronoi_random(300, 8, err, sizeof err);
+    if (!m) return;
+    int c3 = -1;  /* extrude one triangle, if the tissue has one */
+    for (int c = 0; c < m->N && c3 < 0; c++)
+        if (m->nv[c] == 3 && mesh_t2_collapse(m, c, NULL, err, sizeof err) == 0) c3 = c;
+    nematic_ws_t *w = nematic_ws_alloc(m->N);
+    char *in = malloc((size_t)m->N);
+    double radii[] = {1.0, 2.15, 3.2, 5.9, 8.6}, strains[] = {0.0, 0.37, 1.45};
+    int bad = 0, members = 0;
+    for (int si = 0; si < 3; si++) {
+        if (strains[si] > 0.0) box_shear_affine(&m->box, strains[si], m->x, m->y, m->V);
+        for (int ri = 0; ri < 5; ri++) {
+            double r = radii[ri];
+            CHECK(nematic_neighbourhood_radius(w, m, r) == 0, "radius %g", r);
+            for (int c = 0; c < m->N; c++) {
+                memset(in, 0, (size_t)m->N);
+                int n = w->end[c] - w->start[c], want = 1;
+                bad += n < 1 || w->list[w->start[c]] != c;
+                for (int q = w->start[c] + 1; q < w->end[c]; q++) bad += in[w->list[q]]++ != 0;
+                if (m->nv[c] == 0) {
+                    bad += n != 1;
+                    continue;
+                }
+                for (int d = 0; d < m->N; d++) {
+                    if (d == c || m->nv[d] == 0) continue;
+                    double dx = w->cx[d] - w->cx[c], dy = w->cy[d] - w->cy[c];
+                    box_min_image_far(&m->box, &dx, &dy);
+                    int near = dx * dx + dy * dy <= r * r;
+                    want += near;
+                    bad += near != in[d];
+                }
+                bad += n != want;
+                members += n - 1;
+            }
+        }
+    }
+    CHECK(c3 >= 0, "no cell extruded: the test does not exercise it");
+    CHECK(bad == 0, "%d neighbourhood entries unlike the brute-force search's", bad);
+    CHECK(members > 100000, "only %d neighbours found", members);
+    free(in);
+    nematic_ws_free(w);
     mesh_free(m);
 }
 
@@ -428,6 +482,7 @@ int main(void)
     RUN(filtered_t1_pass_equals_full_scan);
     RUN(filtered_t1_pass_equals_full_scan_2_threads);
     RUN(shear_protocol_keeps_invariants);
+    RUN(radius_neighbourhoods_match_brute_force);
     RUN(t2_keeps_a_collapsing_tissue_going);
     RUN(step_topology_matches_full_rebuild);
     RUN(fire_relaxation_ends_at_a_minimum);
