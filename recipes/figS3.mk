@@ -33,7 +33,7 @@
 #                gamma_c is judged, and the onset of flow), 2.4 and 2.8, for
 #                n = 0..3; shear at the same ab up to 2.4.  93 runs (40 +
 #                8 at dt = 0.01 + 18 steady states of seeds 2, 3 + 27 shear
-#                runs), about 5 core-hours (make print-figS3-cost).  The
+#                runs), about 8 core-hours (make print-figS3-cost).  The
 #                paper gives no grid.
 #   SCALE=quick: N = 100, t_end = 1000, frames every 20, window [500, 1000],
 #                tau = 20; ab = 0.6, 1.6, 2.4 for n = 0..3, snapshots at
@@ -202,14 +202,20 @@ $(FS3_CORR): $(FS3_D)/corr_%.tsv: $$(call vm_data_deps,$$@,$$(call vm_sw_made,$(
 # per-run files and the shear runs' rows, so that once it is done the runs
 # can be thrown away
 figS3-runs: $(FS3_SNAPS) $(FS3_CENTS) $(FS3_CORR) figS3sh-runs
-# minutes of one core per run: 3 per 2e6 steps at N = 1000
+# minutes of one core per run of 2e6 steps at N = 1000 (t = 4e4 at dt =
+# 0.02), by n: the disk search grows with the disk (measured 2026-12-21,
+# build 6eebe6b, a quiet core: 46, 144, 242 and 444 us/step); a run at dt
+# = 0.01 takes twice the steps, a shear run (Fig. 5's) r times a steady state
+FS3_MIN_PER_RUN := 1.5 5 8 15
 print-figS3-cost:
-	@awk -v ss=$(words $(filter %_dt$(FS3_DT)_s1.h5 %_dt$(FS3_DT)_s2.h5 %_dt$(FS3_DT)_s3.h5,$(figS3_RUNS))) \
-	  -v ss2=$(words $(filter %_dt$(FS3_DT2)_s1.h5,$(figS3_RUNS))) -v sh=$(words $(figS3sh_RUNS)) \
+	@printf '%s\n' $(notdir $(figS3_RUNS)) | awk -v cost='$(FS3_MIN_PER_RUN)' -v sh=$(words $(figS3sh_RUNS)) \
 	  -v todo='$(figS3_TODO) + $(figS3sh_TODO)' \
 	  -v r=$$(awk 'BEGIN { print ($(FIG5_TEND) - $(FIG5_T0)) / $(FIG5_T0) }') \
-	  'BEGIN { t = 3 * (ss + 2 * ss2 + r * sh); \
-	    printf "figS3 (SCALE=$(SCALE)): %d steady states at dt = $(FS3_DT), %d at $(FS3_DT2), %d shear runs (%s still to make); about %.1f core-hours at paper scale (make -j2 -k figS3-runs)\n", ss, ss2, sh, todo, t / 60 }'
+	  'BEGIN { split(cost, c, " ") } \
+	   { n = $$0; sub(/^n/, "", n); sub(/_.*/, "", n); dt = $$0; sub(/.*_dt/, "", dt); sub(/_s.*/, "", dt); \
+	     t += c[n + 1] * 0.02 / dt; runs++; if (dt + 0 == 0.02) ss++; else ss2++ } \
+	   END { t += r * c[1] * sh; \
+	     printf "figS3 (SCALE=$(SCALE)): %d steady states at dt = $(FS3_DT), %d at $(FS3_DT2), %d shear runs (%s still to make); about %.1f core-hours at paper scale (make -j2 -k figS3-runs)\n", ss, ss2, sh, todo, t / 60 }'
 
 # ---- analysis
 $(FS3_D)/shear_summary.tsv: $(call vm_data_deps,$(FS3_D)/shear_summary.tsv,$(figS3sh_TSV) recipes/fig5.awk)
