@@ -34,9 +34,15 @@ static int refresh_topology_local(sim_t *s, char *err, int errlen)
 {
     const t1_ws_t *tw = s->tw;
     if (s->nt2_cells < 0) return refresh_topology(s, err, errlen);
-    int *ch = s->topo_cells, n = tw->nchanged + s->nt2_cells;
-    memcpy(ch, tw->changed, sizeof(int) * (size_t)tw->nchanged);
-    memcpy(ch + tw->nchanged, s->t2_cells, sizeof(int) * (size_t)s->nt2_cells);
+    /* the T1 pass's list as it is when the T2 pass changed nothing (the
+     * common step): joined with the T2 pass's only when there is one */
+    const int *ch = tw->changed;
+    int n = tw->nchanged + s->nt2_cells;
+    if (s->nt2_cells > 0) {
+        memcpy(s->topo_cells, tw->changed, sizeof(int) * (size_t)tw->nchanged);
+        memcpy(s->topo_cells + tw->nchanged, s->t2_cells, sizeof(int) * (size_t)s->nt2_cells);
+        ch = s->topo_cells;
+    }
     if (mech_update_topology_local(s->m, s->mw, ch, n) != 0) {
         /* not T1s and T2s of those cells after all: everything was rebuilt */
         if (s->p.align == ALIGN_NEIGHBOURS && nematic_neighbourhood_edges(s->nw, s->m, s->mw) != 0) {
