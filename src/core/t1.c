@@ -107,15 +107,25 @@ static int visit_vertex(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, do
     return 0;
 }
 
-/* The lower ends of the edges lo..hi-1 that may be short, into
- * out[lo], out[lo + 1], ...; *at = lo and *n = how many.  The
+/* The lower ends of the edges lo..hi-1 that are now shorter than the
+ * threshold (th2 its square), into out[lo], out[lo + 1], ...; *at = lo and
+ * *n = how many.  Only the edges whose length el in the geometry before
+ * the move was below bound can be (the rest fail el >= bound, a NaN among
+ * them); their length now is tested exactly as try_edge tests it.  The
  * workspace's edges run from the lower vertex index to the higher. */
 static void short_edges(int lo, int hi, const double *restrict el, const int *restrict eu,
-                        double bound, int *restrict out, int *at, int *n)
+                        const int *restrict ev, const double *restrict x,
+                        const double *restrict y, box_t b, double bound, double th2,
+                        int *restrict out, int *at, int *n)
 {
     int k = lo;
-    for (int e = lo; e < hi; e++)
-        if (!(el[e] >= bound)) out[k++] = eu[e];   /* also catches NaN */
+    for (int e = lo; e < hi; e++) {
+        if (el[e] >= bound) continue;
+        int u = eu[e], v = ev[e];
+        double dx = x[v] - x[u], dy = y[v] - y[u];
+        box_min_image(&b, &dx, &dy);
+        if (dx * dx + dy * dy < th2) out[k++] = u;
+    }
     *at = lo;
     *n = k - lo;
 }
@@ -129,21 +139,27 @@ static int int_ascending(const void *a, const void *b)
 int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
                  double threshold, double slack, double new_len)
 {
-    /* mark the lower end of every edge that may be short; the full scan
-     * finds nothing at an unmarked vertex, so visiting only the marked ones
-     * in vertex order gives the same flips */
-    double bound = threshold + slack;
+    /* mark the lower end of every edge that is now short.  The full scan
+     * flips nothing at an unmarked vertex: until a pass's flips reach them,
+     * an edge's two vertices keep their places and the edge its cells,
+     * and the edges a flip reaches have a vertex that flipped, which the
+     * pass tries no more.  So visiting only the marked vertices, in vertex
+     * order, gives the same flips. */
+    double bound = threshold + slack, th2 = threshold * threshold;
     unsigned pass = next_pass(w);
-    /* each thread scans its share of the edges (the tables its own
-     * kernels wrote: a serial scan would pull the other core's half of
-     * them across every step), listing candidates from the start of its
+    /* each thread scans its share of the edges (the tables and the
+     * vertices its own kernels wrote: a serial scan, or a serial test of
+     * every candidate's length, would pull the other core's half of them
+     * across every step), listing the short edges from the start of its
      * range; the marks are then set serially */
     int nth = w->threads, *cand = w->cand, *ncand = w->ncand, *cand_lo = w->cand_lo;
-    const double *el = mw->el;
-    const int *eu = mw->eu;
+    const double *el = mw->el, *x = m->x, *y = m->y;
+    const int *eu = mw->eu, *ev = mw->ev;
+    const box_t box = m->box;
     for (int t = 0; t < nth; t++) ncand[t] = 0;  /* a smaller team leaves some unset */
     PAR_RANGE(nth, mw->E, lo, hi,
-              short_edges(lo, hi, el, eu, bound, cand, cand_lo + par_thread(), ncand + par_thread()));
+              short_edges(lo, hi, el, eu, ev, x, y, box, bound, th2, cand, cand_lo + par_thread(),
+                          ncand + par_thread()));
     /* the marked vertices, each once, in the list visit[] */
     int nvisit = 0, *visit = w->visit;
     for (int t = 0; t < nth; t++)
@@ -155,7 +171,6 @@ int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t
             }
         }
     if (nvisit == 0) return 0;
-    double th2 = threshold * threshold;
     int flips = 0;
     /* in ascending vertex order: the list sorted when it is short (nearly
      * every step), else a scan of the marks (a floppy tissue, a start) */

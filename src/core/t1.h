@@ -37,11 +37,13 @@ void t1_ws_free(t1_ws_t *w);
 /* One pass over all edges; returns the number of flips. */
 int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, double new_len);
 
-/* The same pass, visiting only edges that can be short: those whose length
- * in the workspace geometry mw (the state before the vertices last moved)
- * is below threshold + slack, where slack bounds how much any edge can
- * have grown or shrunk since (twice the largest vertex displacement).
- * Gives exactly the flips of t1_pass, at a fraction of the cost. */
+/* The same pass, visiting only the vertices with a short edge: of the
+ * edges whose length in the workspace geometry mw (the state before the
+ * vertices last moved) is below threshold + slack, where slack bounds how
+ * much any edge can have grown or shrunk since (twice the largest vertex
+ * displacement), those now shorter than the threshold (each thread tests
+ * its share of the edges).  Gives exactly the flips of t1_pass, at a
+ * fraction of the cost. */
 int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
                  double threshold, double slack, double new_len);
 
