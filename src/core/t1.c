@@ -110,9 +110,10 @@ static int visit_vertex(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, do
 /* The lower ends of the edges lo..hi-1 that are now shorter than the
  * threshold (th2 its square), into out[lo], out[lo + 1], ...; *at = lo and
  * *n = how many.  Only the edges whose length el in the geometry before
- * the move was below bound can be (the rest fail el >= bound, a NaN among
- * them); their length now is tested exactly as try_edge tests it.  The
- * workspace's edges run from the lower vertex index to the higher. */
+ * the move was below bound can be, so the rest (el >= bound) are skipped;
+ * a NaN el is not, and its edge is tested too.  The length now is tested
+ * exactly as try_edge tests it.  The workspace's edges run from the lower
+ * vertex index to the higher. */
 static void short_edges(int lo, int hi, const double *restrict el, const int *restrict eu,
                         const int *restrict ev, const double *restrict x,
                         const double *restrict y, box_t b, double bound, double th2,
@@ -140,11 +141,12 @@ int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t
                  double threshold, double slack, double new_len)
 {
     /* mark the lower end of every edge that is now short.  The full scan
-     * flips nothing at an unmarked vertex: until a pass's flips reach them,
-     * an edge's two vertices keep their places and the edge its cells,
-     * and the edges a flip reaches have a vertex that flipped, which the
-     * pass tries no more.  So visiting only the marked vertices, in vertex
-     * order, gives the same flips. */
+     * tries nothing at an unmarked vertex: until a pass's flips reach them,
+     * an edge's two vertices keep their places and the edge its cells (a
+     * refused flip is undone bit for bit), and the edges a flip reaches
+     * have a vertex that flipped, which the pass tries no more.  So
+     * visiting only the marked vertices, in vertex order, gives the same
+     * flips and the same refused tries. */
     double bound = threshold + slack, th2 = threshold * threshold;
     unsigned pass = next_pass(w);
     /* each thread scans its share of the edges (the tables and the

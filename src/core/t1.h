@@ -21,9 +21,11 @@ typedef struct {
     unsigned *stamp;   /* pass number in which a vertex last flipped */
     unsigned pass;
     long long flips, refused_topology, refused_energy;
-    unsigned *mark;    /* pass in which a vertex had a candidate edge (t1_pass_near) */
+    unsigned *mark;    /* pass in which a vertex was the lower end of a short edge
+                          (t1_pass_near) */
     int threads;       /* threads of t1_pass_near's scan (1: serial) */
-    int *cand;         /* [3V/2 + 1] its candidates: thread t's ncand[t] from cand_lo[t], */
+    int *cand;         /* [3V/2 + 1] the lower ends of its short edges: thread t's
+                          ncand[t] from cand_lo[t], */
     int ncand[PAR_MAX_THREADS], cand_lo[PAR_MAX_THREADS];   /* the start of its edge range */
     int *visit;        /* [V + 1] the marked vertices of the pass, each once */
     int *changed;      /* [T1_CHANGED_ROOM(V)] the cells the last pass's flips changed,
@@ -37,13 +39,13 @@ void t1_ws_free(t1_ws_t *w);
 /* One pass over all edges; returns the number of flips. */
 int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, double new_len);
 
-/* The same pass, visiting only the vertices with a short edge: of the
- * edges whose length in the workspace geometry mw (the state before the
- * vertices last moved) is below threshold + slack, where slack bounds how
- * much any edge can have grown or shrunk since (twice the largest vertex
- * displacement), those now shorter than the threshold (each thread tests
- * its share of the edges).  Gives exactly the flips of t1_pass, at a
- * fraction of the cost. */
+/* The same pass, visiting only the lower ends of the edges that are short
+ * now: of the edges whose length in the workspace geometry mw (the state
+ * before the vertices last moved) is below threshold + slack, where slack
+ * bounds how much any edge can have grown or shrunk since (twice the
+ * largest vertex displacement), those now shorter than the threshold (each
+ * thread tests its share of the edges).  Gives exactly the flips and the
+ * refused tries of t1_pass, at a fraction of the cost. */
 int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
                  double threshold, double slack, double new_len);
 

@@ -287,6 +287,7 @@ static void filtered_t1_pass_matches(int threads)
         flips_full += t1_pass(tw, m2, &s->mp, p.t1_threshold, p.t1_new_len);
         if (sim_advance(s, err, sizeof err) != 0) break;
         same = memcmp(m2->x, s->m->x, sizeof(double) * m2->V) == 0 &&
+               memcmp(m2->y, s->m->y, sizeof(double) * m2->V) == 0 &&
                memcmp(m2->cv, s->m->cv, sizeof(int) * MESH_KMAX * m2->N) == 0;
     }
     CHECK(same, "filtered and full T1 passes diverged");
@@ -299,6 +300,82 @@ static void filtered_t1_pass_matches(int threads)
 }
 static void filtered_t1_pass_equals_full_scan(void) { filtered_t1_pass_matches(1); }
 static void filtered_t1_pass_equals_full_scan_2_threads(void) { filtered_t1_pass_matches(2); }
+
+/* the same pass, step by step on two copies of the moved tissue, in a run
+ * with T2s (the workspace's edges renumbered by the local updates) and
+ * Lees-Edwards shear: the same flips, the same refused tries (the full
+ * scan tries every edge shorter than the threshold), the same mesh.  The
+ * copies are dropped; the run itself keeps the model's threshold. */
+static void filtered_t1_pass_tries_as_full_scan(int threads)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = 400;
+    p.threads = threads;
+    p.alpha = p.beta = -sqrt(3.0);
+    p.t2_area = 3e-3;
+    mesh_t *m0 = voronoi_random(p.N, 11, err, sizeof err);
+    if (!m0) return;
+    sim_t *s = sim_create(&p, m0, NULL, NULL, 0.0, 0);
+    mesh_t *ma = mesh_alloc(s->m->N, s->m->V), *mb = mesh_alloc(s->m->N, s->m->V);
+    t1_ws_t *wa = t1_ws_alloc(s->m->V), *wb = t1_ws_alloc(s->m->V);
+    if (!ma || !mb || !wa || !wb) return;
+    wa->threads = threads;
+    double h = p.dt / p.nu;
+    int same = 1, k;
+    long long flips = 0;
+    for (k = 0; k < 800 && same; k++) {
+        if (k % 100 == 50) sim_shear(s, 0.05);
+        if (sim_compute(s, err, sizeof err) != 0) break;
+        mesh_copy(ma, s->m);
+        for (int v = 0; v < ma->V; v++) {
+            ma->x[v] += h * s->fx[v];
+            ma->y[v] += h * s->fy[v];
+            box_wrap(&ma->box, &ma->x[v], &ma->y[v]);
+        }
+        mesh_copy(mb, ma);
+        /* the step loop's slack (sim_advance) */
+        double slack = 2.0 * h * sqrt(s->mw->f2max) * (1.0 + 1e-9) + 1e-12;
+        /* a threshold 25 times the model's, so that every step tries many
+         * edges, those across the sheared boundary among them */
+        int fa = t1_pass_near(wa, ma, s->mw, &s->mp, 0.25, slack, 0.3);
+        int fb = t1_pass(wb, mb, &s->mp, 0.25, 0.3);
+        flips += fb;
+        same = fa == fb && wa->refused_energy == wb->refused_energy &&
+               wa->refused_topology == wb->refused_topology &&
+               memcmp(ma->x, mb->x, sizeof(double) * ma->V) == 0 &&
+               memcmp(ma->y, mb->y, sizeof(double) * ma->V) == 0 &&
+               memcmp(ma->vn, mb->vn, sizeof(int) * 3 * ma->V) == 0 &&
+               memcmp(ma->vc, mb->vc, sizeof(int) * 3 * ma->V) == 0 &&
+               memcmp(ma->nv, mb->nv, sizeof(int) * ma->N) == 0 &&
+               memcmp(ma->cv, mb->cv, sizeof(int) * MESH_KMAX * ma->N) == 0;
+        if (sim_advance(s, err, sizeof err) != 0) break;
+    }
+    CHECK(same, "step %d: filtered pass %lld flips, %lld + %lld refused; full scan %lld, %lld + %lld",
+          k - 1, wa->flips, wa->refused_energy, wa->refused_topology, wb->flips, wb->refused_energy,
+          wb->refused_topology);
+    if (same) {
+        CHECK(k == 800, "stopped at step %d: %s", k, err);
+        CHECK(flips > 1000 && wb->refused_energy > 1000,
+              "only %lld flips and %lld refused tries: the comparison is weak", flips,
+              wb->refused_energy);
+        CHECK(s->t2_count > 0, "no T2 in the run: the renumbered edges are not exercised");
+        CHECK(s->m->box.gamma > 0.2, "sheared only to %g", s->m->box.gamma);
+    }
+    t1_ws_free(wa);
+    t1_ws_free(wb);
+    mesh_free(ma);
+    mesh_free(mb);
+    sim_free(s);
+}
+static void filtered_t1_pass_tries_as_full_scan_1_thread(void)
+{
+    filtered_t1_pass_tries_as_full_scan(1);
+}
+static void filtered_t1_pass_tries_as_full_scan_2_threads(void)
+{
+    filtered_t1_pass_tries_as_full_scan(2);
+}
 
 /* quasi-static Lees-Edwards shear of a passive tissue: invariants hold,
  * the strain accumulates, and the tissue resists with sigma_xy > 0 */
@@ -481,6 +558,8 @@ int main(void)
     RUN(long_active_run_keeps_invariants);
     RUN(filtered_t1_pass_equals_full_scan);
     RUN(filtered_t1_pass_equals_full_scan_2_threads);
+    RUN(filtered_t1_pass_tries_as_full_scan_1_thread);
+    RUN(filtered_t1_pass_tries_as_full_scan_2_threads);
     RUN(shear_protocol_keeps_invariants);
     RUN(radius_neighbourhoods_match_brute_force);
     RUN(t2_keeps_a_collapsing_tissue_going);
