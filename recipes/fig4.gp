@@ -61,7 +61,7 @@ set key bottom left font ",7" samplen 1.5 spacing 0.9
 have = 0
 do for [k = 1:3] { have = have + have_file(series(n1, word(ab1, k))) }
 if (have == 0) { eval pending_label("(b)"); set xrange [0:1]; set yrange [1e-4:1]; plot NaN notitle } else {
-    plot for [k = 1:3] (have_file(series(n1, word(ab1, k))) ? series(n1, word(ab1, k)) : "/dev/null") \
+    plot for [k = 1:3] for [i = 1:have_file(series(n1, word(ab1, k)))] series(n1, word(ab1, k)) \
         using "time":(column("v") > 0 ? column("v") : NaN) with lines lc rgb tcol(k) lw 0.8 \
         title sprintf("{/Symbol ab} = %s (%s)", word(ab1, k), tname(k))
 }
@@ -87,10 +87,10 @@ set yrange [-0.2:(ndp_max > 0 ? 1.7 * ndp_max : 4)]
 set key inside top right noopaque font ",7" samplen 1.5 spacing 0.9
 # solid: the plaquette count; dotted: the paper's algorithm
 if (have == 0) { eval pending_label("(c)"); set xrange [0:1]; set yrange [0:4]; plot NaN notitle } else {
-    plot for [k = 1:3] (have_file(series(n1, word(ab1, k))) ? series(n1, word(ab1, k)) : "/dev/null") \
+    plot for [k = 1:3] for [i = 1:have_file(series(n1, word(ab1, k)))] series(n1, word(ab1, k)) \
             using "time":(column("N_dp_pl") + 0.06 * (k - 2)) with steps lc rgb tcol(k) lw 0.8 \
             title sprintf("{/Symbol ab} = %s", word(ab1, k)), \
-         for [k = 1:3] (have_file(series(n1, word(ab1, k))) ? series(n1, word(ab1, k)) : "/dev/null") \
+         for [k = 1:3] for [i = 1:have_file(series(n1, word(ab1, k)))] series(n1, word(ab1, k)) \
             using "time":(column("N_dp") + 0.06 * (k - 2)) with steps lc rgb tcol(k) lw 0.5 dt 3 notitle, \
          NaN with lines lc rgb c_grey lw 0.5 dt 3 title "paper method"
 }
@@ -165,7 +165,7 @@ abcol(k) = nab > 1 ? 2 + (k - 1.0) / (nab - 1) : 2
 have_c = 0
 do for [k = 1:nab] { have_c = have_c + have_file(corr(n4, word(ab4, k))) }
 if (have_c == 0) { eval pending_label("(g)"); set xrange [0:1]; plot NaN notitle } else {
-    plot for [k = 1:nab] (have_file(corr(n4, word(ab4, k))) ? corr(n4, word(ab4, k)) : "/dev/null") \
+    plot for [k = 1:nab] for [i = 1:have_file(corr(n4, word(ab4, k)))] corr(n4, word(ab4, k)) \
         using "R":"C_v":(abcol(k)) with linespoints lc palette pt 7 ps 0.3 lw 0.8 title word(ab4, k)
 }
 unset label 98

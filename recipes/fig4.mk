@@ -261,7 +261,7 @@ fig4: $(foreach f,$(F4_FIGS),$(f).pdf $(f).png)
 # rest "pending"): its prerequisites are the data files present, so that
 # `make fig4` never starts the paper-scale runs.  At SCALE=quick, everything.
 F4_PLOT_DATA := $(if $(filter paper,$(SCALE)),$(wildcard $(fig4_DATA)),$(fig4_DATA))
-F4_PLOT_DEPS := $(F4_PLOT_DATA) recipes/fig4.gp recipes/style.gp
+F4_PLOT_DEPS := $(F4_PLOT_DATA) recipes/fig4.gp recipes/fig4_field.gp recipes/style.gp
 # $(call f4_plot,OUT-WITHOUT-EXTENSION,FORMAT,DT): recipes/fig4.gp as vm_plot runs a script
 f4_plot = @echo "gnuplot recipes/fig4.gp (dt = $(3)) -> $(1).$(2)" && mkdir -p $(dir $(1)) \
     && TZ=UTC $(GNUPLOT) -e "fmt='$(2)'; out='$(1).$(2).tmp'; datadir='$(F4_D)'; dt='$(3)'" \

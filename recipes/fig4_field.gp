@@ -35,15 +35,23 @@ if (!have_file(fld)) {
         vmax = FV_max
     }
     sv = vmax > 0 ? 0.9 * hf / vmax : 0
+    # a defect class without defects, and the arrows when there are none,
+    # get no plot clause at all: gnuplot warns about every data clause
+    # without a valid point
+    ndef(m, s) = int(system(sprintf('awk -F ''\t'' -v m=%s -v s=%d ''$1 == m && $5 * s > 0 { n++ } END { print n + 0 }'' ''%s''', m, s, dfc)))
     isd(m, s) = (strcol("method") eq m && column("charge") * s > 0) ? 1 : NaN
     plot fld using ($1 - sq*$5*cos($6)):($2 - sq*$5*sin($6)):(2*sq*$5*cos($6)):(2*sq*$5*sin($6)) \
              with vectors nohead lc rgb c_red lw 0.7, \
-         (arrows && vmax > 0 ? fld : "/dev/null") using 1:2:(sv*$7):(sv*$8) \
+         for [i = 1:(arrows && vmax > 0 ? 1 : 0)] fld using 1:2:(sv*$7):(sv*$8) \
              with vectors head size hf*0.25,20 filled lc rgb c_blue lw 0.6, \
-         dfc using (isd("plaquette", 1) * column("x")):"y" with points pt 7 ps 1.1 lc rgb "#B00000", \
-         dfc using (isd("plaquette", -1) * column("x")):"y" with points pt 9 ps 1.2 lc rgb "#003090", \
-         dfc using (isd("paper", 1) * column("x")):"y" with points pt 6 ps 1.8 lc rgb "#B00000", \
-         dfc using (isd("paper", -1) * column("x")):"y" with points pt 8 ps 1.9 lc rgb "#003090"
+         for [i = 1:(ndef("plaquette", 1) > 0)] dfc using (isd("plaquette", 1) * column("x")):"y" \
+             with points pt 7 ps 1.1 lc rgb "#B00000", \
+         for [i = 1:(ndef("plaquette", -1) > 0)] dfc using (isd("plaquette", -1) * column("x")):"y" \
+             with points pt 9 ps 1.2 lc rgb "#003090", \
+         for [i = 1:(ndef("paper", 1) > 0)] dfc using (isd("paper", 1) * column("x")):"y" \
+             with points pt 6 ps 1.8 lc rgb "#B00000", \
+         for [i = 1:(ndef("paper", -1) > 0)] dfc using (isd("paper", -1) * column("x")):"y" \
+             with points pt 8 ps 1.9 lc rgb "#003090"
 }
 unset title
 set size noratio

@@ -42,10 +42,10 @@ do for [k = 1:3] {
 }
 if (nmiss == 3) { set yrange [-0.2:4] } else { set yrange [-0.2:(ymax > 0 ? 2.0 * ymax : 4)] }
 set key top right Right noreverse font ",7" samplen 1.5 spacing 0.9
-plot for [k = 1:3] (have_file(series(word(sizes, k))) ? series(word(sizes, k)) : "/dev/null") \
+plot for [k = 1:3] for [i = 1:have_file(series(word(sizes, k)))] series(word(sizes, k)) \
         using "time":(column("N_dp_pl") + 0.06 * (k - 2)) with steps lc rgb scol(k) lw 0.8 \
         title sprintf("N = %s", word(sizes, k)), \
-     for [k = 1:3] (have_file(series(word(sizes, k))) ? series(word(sizes, k)) : "/dev/null") \
+     for [k = 1:3] for [i = 1:have_file(series(word(sizes, k)))] series(word(sizes, k)) \
         using "time":(column("N_dp") + 0.06 * (k - 2)) with steps lc rgb scol(k) lw 0.5 dt 3 notitle, \
      NaN with lines lc rgb c_grey lw 0.5 dt 3 title "paper method", \
      for [k = 1:3] NaN with lines lc rgb c_grey lw 0 \
@@ -63,10 +63,10 @@ set ylabel "C_v" offset 1, 0
 set xrange [0:0.5]
 set yrange [-0.4:1.05]
 set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead ls 9
-plot for [k = 1:3] (have_file(corr(word(sizes, k))) ? corr(word(sizes, k)) : "/dev/null") \
+plot for [k = 1:3] for [i = 1:have_file(corr(word(sizes, k)))] corr(word(sizes, k)) \
         using (column("R") / sqrt(real(word(sizes, k)))):"C_v" with linespoints lc rgb scol(k) pt 7 ps 0.3 lw 0.8 \
         title sprintf("N = %s", word(sizes, k)), \
-     for [k = 1:3] (have_file(corrd(word(sizes, k))) ? corrd(word(sizes, k)) : "/dev/null") \
+     for [k = 1:3] for [i = 1:have_file(corrd(word(sizes, k)))] corrd(word(sizes, k)) \
         using (column("R") / sqrt(real(word(sizes, k)))):"C_v" with lines lc rgb scol(k) lw 0.6 dt 2 notitle, \
      NaN with lines lc rgb c_grey lw 0.6 dt 2 title "displacements"
 unset arrow 1
