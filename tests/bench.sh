@@ -14,11 +14,25 @@
 # tissue and while stepping (GNU time's maximum resident set size), and
 # one core's memory bandwidth (BENCH_STREAM: tests/bench/stream.c, which
 # make bench builds).
+# The relaxed tissues (building the N = 1e5 one takes most of the bench's
+# time) and their build's peak memory are kept in BENCH_CACHE (default
+# build/bench-cache), under the binary's checksum, so that running the bench
+# again on the same build only steps; BENCH_CACHE=off builds them afresh.
 set -eu
 BIN=${1:-bin}
 REPS=${BENCH_REPS:-3}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
+CACHE=${BENCH_CACHE:-build/bench-cache}
+if [ "$CACHE" = off ]; then
+    TIS=$T
+else
+    # one build's tissues at a time: another build's are dropped
+    KEY=$(sha256sum "$BIN/vmsim" | cut -c1-16)
+    TIS=$CACHE/$KEY
+    mkdir -p "$TIS"
+    find "$CACHE" -mindepth 1 -maxdepth 1 ! -name "$KEY" -exec rm -rf {} +
+fi
 AB=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
 MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9"
 TIME=/usr/bin/time
@@ -35,8 +49,10 @@ median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] 
 tissue() {
     local N=$1 extra=""
     [ "$N" -gt 1000 ] && extra="relax_ftol=0.01"
-    [ -f $T/relaxed$N.h5 ] || ${TIME:+$TIME -f %M -o $T/mem_build$N} \
-        $BIN/vmsim N=$N seed=1 t_end=0 $extra out=$T/relaxed$N.h5 quiet=1
+    [ -f $TIS/relaxed$N.h5 ] && return
+    ${TIME:+$TIME -f %M -o $TIS/mem_build$N} \
+        $BIN/vmsim N=$N seed=1 t_end=0 $extra out=$TIS/building$N.h5 quiet=1
+    mv $TIS/building$N.h5 $TIS/relaxed$N.h5
 }
 
 # row NAME N THREADS STEPS ARGS...: median us/step over REPS runs
@@ -46,7 +62,7 @@ row() {
     local tend
     tend=$(awk -v s=$steps 'BEGIN { print s * 0.02 }')
     for r in $(seq $REPS); do
-        ${TIME:+$TIME -f %M -o $T/mem_run$N} $BIN/vmsim init=$T/relaxed$N.h5 "$@" threads=$th \
+        ${TIME:+$TIME -f %M -o $T/mem_run$N} $BIN/vmsim init=$TIS/relaxed$N.h5 "$@" threads=$th \
             t_end=$tend out=$T/run.h5 2>$T/log || { cat $T/log >&2; exit 1; }
         us_per_step $T/log
     done | median | awk -v n="$name" -v N=$N -v th=$th '
@@ -60,11 +76,12 @@ row "(b) passive P0=3.8 Kp=1" 1000 1 10000 Ka=1 Kp=1 P0=3.8 alpha=0 beta=0 \
 row "(c) active ab=2.4" 10000 1 5000 $MODEL
 row "(c) active ab=2.4" 100000 1 500 $MODEL
 row "(d) active ab=2.4" 10000 2 5000 $MODEL
-if [ -n "$TIME" ]; then
-    echo "peak memory N=100000: building the tissue $(( $(cat $T/mem_build100000) / 1024 )) MB," \
+if [ -n "$TIME" ] && [ -s $TIS/mem_build100000 ]; then
+    echo "peak memory N=100000: building the tissue $(( $(cat $TIS/mem_build100000) / 1024 )) MB," \
          "stepping $(( $(cat $T/mem_run100000) / 1024 )) MB"
 else
-    echo "peak memory: install GNU time (package 'time') to measure it"
+    echo "peak memory: not measured (GNU time, package 'time', measures it; a tissue kept in" \
+         "$CACHE from a run without it needs BENCH_CACHE=off)"
 fi
 # one core's memory bandwidth: at N = 1e5 the step's tables (most of the
 # stepping memory above) are far larger than the caches, and each step
