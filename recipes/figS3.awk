@@ -16,7 +16,8 @@
 # and k_T1 >= kT1_min.
 # Keys (prefix figS3_):
 #   rows, failed_runs, notmade_runs      steady states of seed 1, and those not usable
-#   nN_abX_dtD_q, _kT1, _v               each run of seed 1 (q is the mean of the
+#   nN_abX_dtD_q, _kT1, _v, _cells       each run of seed 1 (_cells: live cells at
+#                                        the end, of N; q is the mean of the
 #                                        cells' q_J: local order, not long-range)
 #   nN_abX_dtD_lQ, _CQfar                where a corr file is given: the first zero
 #                                        of C_Q (nan when C_Q stays positive out to
@@ -43,6 +44,9 @@
 #   shear_n0_gamma_c_min, _max, _n       gamma_c of n = 0 over the rigid activities
 #                                        1 < ab < 2 (the soft solid's range)
 #   shear_ref_gamma_c_min, _max, _n      the same from Fig. 5 (neighbour average)
+#   shear_n0_gamma_half_min, _max, _n    gamma_half (the midpoint of the stress's
+#   shear_ref_gamma_half_min, _max, _n   rise, the end of the stress-free range) over
+#                                        the same activities, n = 0 and Fig. 5
 #   shear_n0_rigid_abs                   the activities where n = 0 keeps a yield stress
 function fail(msg) { print "figS3.awk: " msg > "/dev/stderr"; err = 1; exit 2 }
 function g(x) { return x == "nan" || x == "" ? "nan" : (x == 0) ? "0" : sprintf("%.3g", x) }
@@ -67,8 +71,8 @@ cstem != "" {
 }
 /^#/ { next }
 !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1
-     if (part == "sweep") need = "align_n ab dt seed run_ok q k_T1 v v_se"
-     else if (part == "shear" || part == "ref5") need = "alpha_beta gamma_c rigid"
+     if (part == "sweep") need = "align_n ab dt seed run_ok q k_T1 v v_se cells_end"
+     else if (part == "shear" || part == "ref5") need = "alpha_beta gamma_c gamma_half rigid"
      else if (part == "ref3") need = "ab run_ok q"
      else fail("unknown part '" part "'")
      n = split(need, nd, " ")
@@ -81,6 +85,7 @@ part == "sweep" {
     if ($c["run_ok"] == -1) { notmade = notmade " n" $c["align_n"] "_ab" $c["ab"] "_dt" $c["dt"]; next }
     if ($c["run_ok"] != 1 || !num($c["q"])) { failed = failed " n" $c["align_n"] "_ab" $c["ab"] "_dt" $c["dt"]; next }
     Q[k] = $c["q"]; K[k] = $c["k_T1"]; V[k] = $c["v"] + 0; VS[k] = num($c["v_se"]) ? $c["v_se"] + 0 : 0
+    CE[k] = $c["cells_end"]
     abs[$c["ab"] + 0] = 1; dts[$c["dt"] + 0] = 1
     next
 }
@@ -95,6 +100,12 @@ part == "shear" || part == "ref5" {
         if (!(p in gmin) || x < gmin[p]) gmin[p] = x
         if (!(p in gmax) || x > gmax[p]) gmax[p] = x
     }
+    if ($c["rigid"] == 1 && a > 1 && a < 2 && num($c["gamma_half"])) {
+        p = part == "shear" ? "n0" : "ref"
+        x = $c["gamma_half"] + 0; hn[p]++
+        if (!(p in hmin) || x < hmin[p]) hmin[p] = x
+        if (!(p in hmax) || x > hmax[p]) hmax[p] = x
+    }
     next
 }
 END {
@@ -105,7 +116,7 @@ END {
     for (k in Q) {
         split(k, f, SUBSEP)
         st = "n" f[1] "_ab" f[2] "_dt" f[3]
-        out(st "_q", g(Q[k])); out(st "_kT1", g(K[k])); out(st "_v", g(V[k]))
+        out(st "_q", g(Q[k])); out(st "_kT1", g(K[k])); out(st "_v", g(V[k])); out(st "_cells", CE[k])
         if (st in lQ) out(st "_lQ", g(lQ[st]))
         if (st in nb) {
             rmax = cR[st, nb[st]] + 0; sum = 0; m = 0
@@ -171,6 +182,9 @@ END {
         out("shear_" pp "_gamma_c_n", gn[pp] + 0)
         out("shear_" pp "_gamma_c_min", (pp in gmin) ? g(gmin[pp]) : "nan")
         out("shear_" pp "_gamma_c_max", (pp in gmax) ? g(gmax[pp]) : "nan")
+        out("shear_" pp "_gamma_half_n", hn[pp] + 0)
+        out("shear_" pp "_gamma_half_min", (pp in hmin) ? g(hmin[pp]) : "nan")
+        out("shear_" pp "_gamma_half_max", (pp in hmax) ? g(hmax[pp]) : "nan")
     }
     out("shear_n0_rigid_abs", rigid_abs == "" ? "none" : rigid_abs)
 }

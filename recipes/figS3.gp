@@ -112,7 +112,7 @@ do for [p = 1:3] {
              for [n = 0:3] sweep using (pick(n, 0.01, column("ab"))):(fl(column("v"))) with points lc rgb ncol(n) pt 6 ps 0.7 notitle, \
              ref3 using "ab":(ok3(fl(column("v")))) with lines lc rgb c_black dt 2 lw 1 notitle, \
              v_min with lines lc rgb c_grey dt 3 lw 0.8 notitle
-        set label 91 "open: dt = 0.01" at graph 0.97, 0.08 right font ",6"
+        set label 91 "open: dt = 0.01" at graph 0.04, 0.94 left font ",6"
         replot
         unset label 91
     }
@@ -129,7 +129,8 @@ set xtics 1
 # (e1) moduli and stresses, (e2) gamma_c, n = 0 (solid) against Fig. 5 (dashed)
 set origin 0.0, ye
 set size pw, he
-eval panel_at("(e)  n = 0", 0.01, ye + he - 0.01)
+eval panel_at("(e)", 0.01, ye + he - 0.01)
+set title "n = 0 (dashed: Fig. 5)" font ",7" offset 0, -0.6
 set ylabel "G_0, σ_{max}, σ_{py}" offset 1.5, 0 font ",7"
 set yrange [0:*]
 set key top right font ",6" samplen 1 spacing 0.9 width -2
@@ -141,24 +142,29 @@ plot shear using "alpha_beta":"G0" with linespoints lc rgb c_blue pt 7 ps 0.45 t
      ref5 using "alpha_beta":"sigma_py" with lines lc rgb c_green dt 2 lw 0.8 notitle
 unset label 99
 set origin pw, ye
+unset title
 set ylabel "γ_c" offset 1.5, 0 font ",7"
+set key bottom right
 # gamma_c only where the tissue keeps a yield stress (rigid = 1; nan, one
 # seed, is drawn); the strain runs to 3
 rig(y) = strcol("rigid") eq "0" ? NaN : y
 set yrange [0:3.1]
 plot shear using "alpha_beta":(rig(column("gamma_c"))) with linespoints lc rgb c_black pt 7 ps 0.45 title "n = 0", \
-     ref5 using "alpha_beta":(rig(column("gamma_c"))) with linespoints lc rgb c_grey dt 2 pt 6 ps 0.45 title "neighbours (Fig. 5)"
+     ref5 using "alpha_beta":(rig(column("gamma_c"))) with linespoints lc rgb c_grey dt 2 pt 6 ps 0.45 title "Fig. 5"
 # (f, g) C_Q(R) per n; dashed: dt = 0.01
 set xrange [0:*]
-set xtics auto
-set yrange [*:*]
+r_step = L > 20 ? 8 : 2
+set xtics r_step
+# headroom above C_Q(0) = 1 for the key
+set yrange [*:1.6]
 set xlabel "R" offset 0, 0.7 font ",7"
 set ylabel "C_Q" offset 1.5, 0 font ",7"
 do for [k = 1:nsnap] {
     set origin (1 + k) * pw, ye
     set size pw, he
-    eval panel_at(sprintf("(%s)  {/Symbol ab} = %s", k == 1 ? "f" : "g", word(snap_ab, k)), (1 + k) * pw + 0.01, ye + he - 0.01)
-    set key bottom left font ",6" samplen 1 spacing 0.9 width -2
+    eval panel_at(k == 1 ? "(f)" : "(g)", (1 + k) * pw + 0.01, ye + he - 0.01)
+    set title sprintf("{/Symbol ab} = %s", word(snap_ab, k)) font ",7" offset 0, -0.6
+    set key top right font ",6" samplen 1 spacing 0.9 width -2
     if (has_dt2(k)) {
         plot for [n = 0:3] corr(n, k, "0.02") using "R":"C_Q" with lines lc rgb ncol(n) lw 1.1 title sprintf("n = %d", n), \
              for [n = 0:3] corr(n, k, "0.01") using "R":"C_Q" with lines lc rgb ncol(n) dt 2 lw 0.8 notitle, \
