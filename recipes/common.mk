@@ -126,7 +126,7 @@ vm_provenance = printf '\# %s\n' \
 # chose the pending rule before the data was there).
 vm_pending_page = @echo "$(1): the paper-scale data is not made yet: make -j2 -k $(1)-runs (make print-$(1)-cost), then make $(1)-data; drawing a page that says so" >&2; \
     mkdir -p $(@D) && TZ=UTC $(GNUPLOT) -e "fmt='$*'; out='$@.tmp'; what='$(1)'; runs='$(1)-runs'; then='then make $(1)-data'" recipes/fig6_pending.gp \
-    && $(if $(filter pdf,$*),$(VM_PDF_FIXDATE) $@.tmp &&) touch -d @0 $@.tmp && mv $@.tmp $@
+    && $(if $(filter pdf,$*),$(VM_PDF_FIXDATE) $@.tmp &&) TZ=UTC touch -t 197001010000 $@.tmp && mv $@.tmp $@
 
 VM_GP_THRESHOLDS = v_min = $(VM_V_MIN); q_min = $(VM_Q_MIN); T_min = $(VM_T_MIN); dev_frac = $(VM_DEV_FRAC); kT1_min = $(VM_KT1_MIN)
 VM_PDF_FIXDATE := LC_ALL=C sed -i 's|/CreationDate (D:[0-9]\{14\}|/CreationDate (D:19700101000000|'

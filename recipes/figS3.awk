@@ -5,9 +5,9 @@
 #       part=ref5 fig5/summary.tsv corr=n0_ab2_dt0.02 corr_n0_ab2_dt0.02.tsv ... | sort
 #
 # Inputs: the steady-state sweep (columns align_n ab dt seed run_ok q k_T1 v
-# v_se), the n = 0 shear numbers per ab (recipes/fig5.awk: alpha_beta gamma_c
-# rigid), Fig. 3's sweep (the neighbour average: ab run_ok q), Fig. 5's summary
-# (alpha_beta gamma_c rigid), and the C_Q files named by corr= (vmanalyze corr:
+# v_se cells_end), the n = 0 shear numbers per ab (recipes/fig5.awk: alpha_beta
+# G0 gamma_c gamma_half rigid), Fig. 3's sweep (the neighbour average: ab
+# run_ok q), Fig. 5's summary (the same columns as the shear numbers), and the C_Q files named by corr= (vmanalyze corr:
 # R C_v C_Q pairs, then '# v = ..; ..; l_Q = X').
 # Only seed 1 enters the steady-state keys: n >= 1 is run for seed 1 alone
 # (seeds 2 and 3 of n = 0 are there for the shear average), so every
@@ -17,7 +17,7 @@
 # Keys (prefix figS3_):
 #   rows, failed_runs, notmade_runs      steady states of seed 1, and those not usable
 #   nN_abX_dtD_q, _kT1, _v, _cells       each run of seed 1 (_cells: live cells at
-#                                        the end, of N; q is the mean of the
+#                                        the end, of the initial N; q is the mean of the
 #                                        cells' q_J: local order, not long-range)
 #   nN_abX_dtD_lQ, _CQfar                where a corr file is given: the first zero
 #                                        of C_Q (nan when C_Q stays positive out to
@@ -45,8 +45,10 @@
 #                                        1 < ab < 2 (the soft solid's range)
 #   shear_ref_gamma_c_min, _max, _n      the same from Fig. 5 (neighbour average)
 #   shear_n0_gamma_half_min, _max, _n    gamma_half (the midpoint of the stress's
-#   shear_ref_gamma_half_min, _max, _n   rise, the end of the stress-free range) over
-#                                        the same activities, n = 0 and Fig. 5
+#   shear_ref_gamma_half_min, _max, _n   rise) over the same activities, n = 0 and
+#                                        Fig. 5
+#   shear_G0_ratio_min, _max, _n         G0 of n = 0 over Fig. 5's G0 at the activities
+#                                        where both are rigid, 1 < ab < 2
 #   shear_n0_rigid_abs                   the activities where n = 0 keeps a yield stress
 function fail(msg) { print "figS3.awk: " msg > "/dev/stderr"; err = 1; exit 2 }
 function g(x) { return x == "nan" || x == "" ? "nan" : (x == 0) ? "0" : sprintf("%.3g", x) }
@@ -72,7 +74,7 @@ cstem != "" {
 /^#/ { next }
 !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1
      if (part == "sweep") need = "align_n ab dt seed run_ok q k_T1 v v_se cells_end"
-     else if (part == "shear" || part == "ref5") need = "alpha_beta gamma_c gamma_half rigid"
+     else if (part == "shear" || part == "ref5") need = "alpha_beta G0 gamma_c gamma_half rigid"
      else if (part == "ref3") need = "ab run_ok q"
      else fail("unknown part '" part "'")
      n = split(need, nd, " ")
@@ -100,6 +102,7 @@ part == "shear" || part == "ref5" {
         if (!(p in gmin) || x < gmin[p]) gmin[p] = x
         if (!(p in gmax) || x > gmax[p]) gmax[p] = x
     }
+    if ($c["rigid"] == 1 && a > 1 && a < 2 && num($c["G0"])) G0[part, a] = $c["G0"] + 0
     if ($c["rigid"] == 1 && a > 1 && a < 2 && num($c["gamma_half"])) {
         p = part == "shear" ? "n0" : "ref"
         x = $c["gamma_half"] + 0; hn[p]++
@@ -187,4 +190,15 @@ END {
         out("shear_" pp "_gamma_half_max", (pp in hmax) ? g(hmax[pp]) : "nan")
     }
     out("shear_n0_rigid_abs", rigid_abs == "" ? "none" : rigid_abs)
+    nr = 0
+    for (gk in G0) {
+        split(gk, gpa, SUBSEP)
+        if (gpa[1] != "shear" || !(("ref5", gpa[2]) in G0) || G0["ref5", gpa[2]] == 0) continue
+        gr = G0[gk] / G0["ref5", gpa[2]]; nr++
+        if (nr == 1 || gr < grlo) grlo = gr
+        if (nr == 1 || gr > grhi) grhi = gr
+    }
+    out("shear_G0_ratio_n", nr)
+    out("shear_G0_ratio_min", nr ? g(grlo) : "nan")
+    out("shear_G0_ratio_max", nr ? g(grhi) : "nan")
 }

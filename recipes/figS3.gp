@@ -126,7 +126,7 @@ ye = 0.0
 he = yb - 0.01
 pw = 0.25
 set xtics 1
-# (e1) moduli and stresses, (e2) gamma_c, n = 0 (solid) against Fig. 5 (dashed)
+# (e1) moduli and stresses, (e2) gamma_c and gamma_half, n = 0 (solid) against Fig. 5 (dashed)
 set origin 0.0, ye
 set size pw, he
 eval panel_at("(e)", 0.01, ye + he - 0.01)
@@ -143,14 +143,16 @@ plot shear using "alpha_beta":"G0" with linespoints lc rgb c_blue pt 7 ps 0.45 t
 unset label 99
 set origin pw, ye
 unset title
-set ylabel "γ_c" offset 1.5, 0 font ",7"
-set key bottom right
-# gamma_c only where the tissue keeps a yield stress (rigid = 1; nan, one
+set ylabel "γ_c, γ_{half}" offset 1.5, 0 font ",7"
+set key top left
+# gamma_c and gamma_half only where the tissue keeps a yield stress (rigid = 1; nan, one
 # seed, is drawn); the strain runs to 3
 rig(y) = strcol("rigid") eq "0" ? NaN : y
 set yrange [0:3.1]
-plot shear using "alpha_beta":(rig(column("gamma_c"))) with linespoints lc rgb c_black pt 7 ps 0.45 title "n = 0", \
-     ref5 using "alpha_beta":(rig(column("gamma_c"))) with linespoints lc rgb c_grey dt 2 pt 6 ps 0.45 title "Fig. 5"
+plot shear using "alpha_beta":(rig(column("gamma_c"))) with linespoints lc rgb c_black pt 7 ps 0.45 title "γ_c", \
+     ref5 using "alpha_beta":(rig(column("gamma_c"))) with linespoints lc rgb c_grey dt 2 pt 6 ps 0.45 notitle, \
+     shear using "alpha_beta":(rig(column("gamma_half"))) with linespoints lc rgb c_blue pt 5 ps 0.45 title "γ_{half}", \
+     ref5 using "alpha_beta":(rig(column("gamma_half"))) with linespoints lc rgb c_blue dt 2 pt 4 ps 0.45 notitle
 # (f, g) C_Q(R) per n; dashed: dt = 0.01
 set xrange [0:*]
 r_step = L > 20 ? 8 : 2
@@ -166,6 +168,7 @@ do for [k = 1:nsnap] {
     set title sprintf("{/Symbol ab} = %s", word(snap_ab, k)) font ",7" offset 0, -0.6
     set key top right font ",6" samplen 1 spacing 0.9 width -2
     if (has_dt2(k)) {
+        set label 92 "dashed:\ndt = 0.01" at graph 0.98, 0.4 right font ",6"
         plot for [n = 0:3] corr(n, k, "0.02") using "R":"C_Q" with lines lc rgb ncol(n) lw 1.1 title sprintf("n = %d", n), \
              for [n = 0:3] corr(n, k, "0.01") using "R":"C_Q" with lines lc rgb ncol(n) dt 2 lw 0.8 notitle, \
              0 with lines lc rgb c_grey dt 3 lw 0.6 notitle
@@ -174,5 +177,6 @@ do for [k = 1:nsnap] {
              0 with lines lc rgb c_grey dt 3 lw 0.6 notitle
     }
     unset label 99
+    unset label 92
 }
 unset multiplot
