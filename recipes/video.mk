@@ -39,8 +39,9 @@
 #   which makes a three-frame movie instead): 51-101 frames per video;
 #   1.5-4 min wall clock each with make -j2 while the machine was loaded by
 #   other jobs (load average 5-100), runs included (a few seconds each).
-#   SCALE=paper (N = 1000; NOT run by us; runs at about 1.5 min per 2e6
-#   steps on one core, the speed make bench measures):
+#   SCALE=paper (N = 1000; made 2026-12-22 on the 2-core machine: all four
+#   in about 30 min with make -j2, the missing Fig. 3 runs included; runs
+#   at about 1.5 min per 2e6 steps on one core):
 #     S1  the three Fig. 3 runs (~5 min if missing) + 401 frames (~15 min CPU)
 #     S2  3 runs of 1.5e6 steps (~1.2 min each) from the Fig. 3 runs at
 #         ab = 0.6, 1.4, 2.2 (~5 min if missing) + 301 frames (~11 min CPU)
