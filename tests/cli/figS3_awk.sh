@@ -3,8 +3,9 @@
 #   the state rule (a run below the k_T1 cut is not plastic, so its activity
 #   leaves the <v>-against-n count), strict rises and rises beyond the
 #   standard errors, l_Q with "no zero crossing" counted as the longest, the
-#   far tail of C_Q, gamma_c over the rigid soft-solid activities only, and
-#   runs not made or failed.
+#   far tail of C_Q, gamma_c, gamma_half and the ratio of the G0 over the
+#   rigid soft-solid activities only, a run's live cells, and runs not made
+#   or failed.
 # Prints "PASS: figS3_awk.sh:name" / "FAIL: ..." lines.
 set -u
 cd "$(dirname "$0")/../.."
@@ -29,11 +30,13 @@ for n in 0 1 2 3; do
   else printf '%s\t1.2\t-1.1\t0.02\t1\t1\t0.2\t0\t1e-7\t1e-8\t0\n' $n; fi
 done
 printf '0\t2.4\t-1.5\t0.02\t2\t1\t0.9\t0\t9\t0\t9\n'
-} > "$t/sweep.tsv"
+} | awk 'BEGIN { FS = OFS = "\t" } /^#/ { print; next } !h { print $0, "cells_end"; h = 1; next }
+         { print $0, ($1 == 0 && $2 == 2.4 && $5 == 1) ? 482 : 1000 }' > "$t/sweep.tsv"
 # shear: rigid at 1.2 (0.2) and 1.6 (0.3), not rigid at 1.4, rigid outside
-# (1, 2) at 0.6 (2.5): gamma_c over 0.2-0.3 from 2 activities
-printf 'alpha_beta\tgamma_c\trigid\n0.6\t2.5\t1\n1.2\t0.2\t1\n1.4\t0.05\t0\n1.6\t0.3\t1\n' > "$t/shear.tsv"
-printf 'alpha_beta\tgamma_c\trigid\n1.2\t1.5\t1\n1.6\t1.9\t1\n' > "$t/ref5.tsv"
+# (1, 2) at 0.6 (2.5): gamma_c over 0.2-0.3 and gamma_half over 1-1.3 from 2
+# activities; G0 3 and 2 times Fig. 5's there (the 1.4 and 0.6 rows, 10 times, left out)
+printf 'alpha_beta\tG0\tgamma_c\tgamma_half\trigid\n0.6\t0.2\t2.5\t0.7\t1\n1.2\t0.03\t0.2\t1\t1\n1.4\t9\t0.05\t0.1\t0\n1.6\t0.04\t0.3\t1.3\t1\n' > "$t/shear.tsv"
+printf 'alpha_beta\tG0\tgamma_c\tgamma_half\trigid\n0.6\t0.02\t1\t0.5\t1\n1.2\t0.01\t1.5\t1.1\t1\n1.6\t0.02\t1.9\t1.6\t1\n' > "$t/ref5.tsv"
 printf 'ab\trun_ok\tq\n2\t1\t0.35\n2.4\t1\t0.45\n' > "$t/ref3.tsv"
 # C_Q at ab = 2.4: n = 1 crosses at 3, n = 2 at 5, n = 3 never (nan); far
 # tails over R > 3 (rmax 6): n = 1 -0.1, n = 2 0.05 (bins 4..6: 0.1 0.05 0)
@@ -65,6 +68,9 @@ ok lQ_nan_longest "[ \"\$(key lQ_rises_ab2.4_dt0.02)\" = 1 ] && [ \"\$(key n3_ab
 ok CQfar "[ \"\$(key n1_ab2.4_dt0.02_CQfar)\" = -0.1 ] && [ \"\$(key n2_ab2.4_dt0.02_CQfar)\" = 0.05 ] && [ \"\$(key CQfar_nge1_min_ab2.4_dt0.02)\" = -0.1 ]"
 ok gamma_c_soft_rigid "[ \"\$(key shear_n0_gamma_c_n)\" = 2 ] && [ \"\$(key shear_n0_gamma_c_min)\" = 0.2 ] && [ \"\$(key shear_n0_gamma_c_max)\" = 0.3 ]"
 ok gamma_c_ref "[ \"\$(key shear_ref_gamma_c_min)\" = 1.5 ] && [ \"\$(key shear_ref_gamma_c_max)\" = 1.9 ]"
+ok gamma_half "[ \"\$(key shear_n0_gamma_half_n)\" = 2 ] && [ \"\$(key shear_n0_gamma_half_min)\" = 1 ] && [ \"\$(key shear_n0_gamma_half_max)\" = 1.3 ] && [ \"\$(key shear_ref_gamma_half_min)\" = 1.1 ] && [ \"\$(key shear_ref_gamma_half_max)\" = 1.6 ]"
+ok G0_ratio "[ \"\$(key shear_G0_ratio_n)\" = 2 ] && [ \"\$(key shear_G0_ratio_min)\" = 2 ] && [ \"\$(key shear_G0_ratio_max)\" = 3 ]"
+ok cells "[ \"\$(key n0_ab2.4_dt0.02_cells)\" = 482 ] && [ \"\$(key n1_ab2.4_dt0.02_cells)\" = 1000 ]"
 ok rigid_abs "[ \"\$(key shear_n0_rigid_abs)\" = '0.6 1.2 1.6' ]"
 # q over n = 1..3 above ab = 1: spread 0.01 at 1.6 (0.31, 0.32; n = 3 missing)
 # and 0 elsewhere; departure from Fig. 3: 0.05 at 2 (0.4 against 0.35) and 2.4
