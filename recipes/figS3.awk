@@ -58,6 +58,17 @@ function plastic(k) { return (k in Q) && Q[k] + 0 >= q_min && V[k] + 0 >= v_min 
 # l_Q with "never crosses 0 within half the box" as the longest
 function lq(st) { return !(st in lQ) ? "" : num(lQ[st]) ? lQ[st] + 0 : 1e300 }
 function rises(k1, k2) { return V[k2] - V[k1] > sqrt(VS[k1] ^ 2 + VS[k2] ^ 2) }
+# the range of the values of NAME (rn: how many), and its three keys
+function widen(name, x) {
+    rn[name]++
+    if (!(name in rlo) || x < rlo[name]) rlo[name] = x
+    if (!(name in rhi) || x > rhi[name]) rhi[name] = x
+}
+function out_range(name) {
+    out(name "_n", rn[name] + 0)
+    out(name "_min", (name in rlo) ? g(rlo[name]) : "nan")
+    out(name "_max", (name in rhi) ? g(rhi[name]) : "nan")
+}
 BEGIN {
     FS = OFS = "\t"
     if (dt == "" || q_min == "" || v_min == "" || kT1_min == "") fail("give -v dt= q_min= v_min= kT1_min=")
@@ -95,20 +106,13 @@ part == "ref3" { if ($c["run_ok"] == 1) Qref[$c["ab"] + 0] = $c["q"]; next }
 part == "shear" || part == "ref5" {
     a = $c["alpha_beta"] + 0
     if (part == "shear" && $c["rigid"] == 1) rigid_abs = rigid_abs (rigid_abs == "" ? "" : " ") $c["alpha_beta"]
-    # the soft solid of Fig. 3/5 lies between the I-N point (1) and the onset of flow (~2)
-    if ($c["rigid"] == 1 && a > 1 && a < 2 && num($c["gamma_c"])) {
-        p = part == "shear" ? "n0" : "ref"
-        x = $c["gamma_c"] + 0; gn[p]++
-        if (!(p in gmin) || x < gmin[p]) gmin[p] = x
-        if (!(p in gmax) || x > gmax[p]) gmax[p] = x
-    }
-    if ($c["rigid"] == 1 && a > 1 && a < 2 && num($c["G0"])) G0[part, a] = $c["G0"] + 0
-    if ($c["rigid"] == 1 && a > 1 && a < 2 && num($c["gamma_half"])) {
-        p = part == "shear" ? "n0" : "ref"
-        x = $c["gamma_half"] + 0; hn[p]++
-        if (!(p in hmin) || x < hmin[p]) hmin[p] = x
-        if (!(p in hmax) || x > hmax[p]) hmax[p] = x
-    }
+    # the soft solid of Fig. 3/5 lies between the I-N point (1) and the onset
+    # of flow (~2); only where the tissue keeps a yield stress
+    p = part == "shear" ? "n0" : "ref"
+    soft = $c["rigid"] == 1 && a > 1 && a < 2
+    if (soft && num($c["gamma_c"])) widen("shear_" p "_gamma_c", $c["gamma_c"] + 0)
+    if (soft && num($c["gamma_half"])) widen("shear_" p "_gamma_half", $c["gamma_half"] + 0)
+    if (soft && num($c["G0"])) G0[p, a] = $c["G0"] + 0
     next
 }
 END {
@@ -180,25 +184,13 @@ END {
         }
         out("v_incr_" d "_n", ni); out("v_incr_" d "_sig", nsig); out("v_incr_" d "_of", nof); out("v_incr0_" d "_n", ni0)
     }
-    for (p = 1; p <= 2; p++) {
-        pp = p == 1 ? "n0" : "ref"
-        out("shear_" pp "_gamma_c_n", gn[pp] + 0)
-        out("shear_" pp "_gamma_c_min", (pp in gmin) ? g(gmin[pp]) : "nan")
-        out("shear_" pp "_gamma_c_max", (pp in gmax) ? g(gmax[pp]) : "nan")
-        out("shear_" pp "_gamma_half_n", hn[pp] + 0)
-        out("shear_" pp "_gamma_half_min", (pp in hmin) ? g(hmin[pp]) : "nan")
-        out("shear_" pp "_gamma_half_max", (pp in hmax) ? g(hmax[pp]) : "nan")
-    }
+    out_range("shear_n0_gamma_c"); out_range("shear_ref_gamma_c")
+    out_range("shear_n0_gamma_half"); out_range("shear_ref_gamma_half")
     out("shear_n0_rigid_abs", rigid_abs == "" ? "none" : rigid_abs)
-    nr = 0
     for (gk in G0) {
-        split(gk, gpa, SUBSEP)
-        if (gpa[1] != "shear" || !(("ref5", gpa[2]) in G0) || G0["ref5", gpa[2]] == 0) continue
-        gr = G0[gk] / G0["ref5", gpa[2]]; nr++
-        if (nr == 1 || gr < grlo) grlo = gr
-        if (nr == 1 || gr > grhi) grhi = gr
+        split(gk, ga, SUBSEP)
+        if (ga[1] == "n0" && (("ref", ga[2]) in G0) && G0["ref", ga[2]] != 0)
+            widen("shear_G0_ratio", G0[gk] / G0["ref", ga[2]])
     }
-    out("shear_G0_ratio_n", nr)
-    out("shear_G0_ratio_min", nr ? g(grlo) : "nan")
-    out("shear_G0_ratio_max", nr ? g(grhi) : "nan")
+    out_range("shear_G0_ratio")
 }
