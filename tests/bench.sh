@@ -8,7 +8,14 @@
 #   (c) N = 1e4 and 1e5, 1 thread              scaling with N (memory locality)
 #   (d) N = 1e4, 2 threads                     the threads= key
 # Each time is the median of BENCH_REPS runs (default 3); ns/vertex-step
-# divides by V = 2N.  The tissues for (c, d) are relaxed only loosely
+# divides by V = 2N.  A run's time per step is that of its step loop
+# alone: the difference between a run of STEPS steps and one of STEPS/5
+# from the same tissue, divided by the difference in steps, so that what
+# a run pays once (the first and last frames, the series rows, the first
+# touch of the step's tables) cancels; at N = 1e5 that is about 0.5 s, a
+# tenth of the 500 steps' time.  The last column is the long run's own
+# average (the whole loop's time over its steps), the measure of the
+# tables before 2026-12-22's last one.  The tissues for (c, d) are relaxed only loosely
 # (relax_ftol = 0.01): the speed of a step does not depend on it.
 # Prints one table, then the peak memory of N = 1e5 while building the
 # tissue and while stepping (GNU time's maximum resident set size), and
@@ -38,10 +45,11 @@ MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_ever
 TIME=/usr/bin/time
 [ -x $TIME ] || TIME=
 
-# us/step of one run: vmsim's summary line "K steps in S s"
-us_per_step() {
-    awk '/ steps in / { for (i = 1; i <= NF; i++) if ($i == "steps" && $(i+1) == "in") { k = $(i-1); s = $(i+2) } }
-         END { if (k > 0) printf "%.3f\n", 1e6 * s / k; else print "nan" }' "$1"
+# "STEPS SECONDS" of one run's loop, from vmsim's summary line "K steps
+# in S s (U us/step": K U, finer than the rounded S
+loop_time() {
+    awk '/ steps in / { for (i = 1; i <= NF; i++) if ($i == "steps" && $(i+1) == "in") { k = $(i-1); u = $(i+4) } }
+         END { sub(/^\(/, "", u); if (k > 0) printf "%d %.9g\n", k, 1e-6 * k * u; else print "0 nan" }' "$1"
 }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
 
@@ -55,21 +63,31 @@ tissue() {
     mv $TIS/building$N.h5 $TIS/relaxed$N.h5
 }
 
-# row NAME N THREADS STEPS ARGS...: median us/step over REPS runs
+# row NAME N THREADS STEPS ARGS...: median us/step of the step loop over REPS runs
 row() {
     local name=$1 N=$2 th=$3 steps=$4; shift 4
     tissue $N
     local tend
     tend=$(awk -v s=$steps 'BEGIN { print s * 0.02 }')
+    local tshort
+    tshort=$(awk -v s=$steps 'BEGIN { print s / 5 * 0.02 }')
     for r in $(seq $REPS); do
         ${TIME:+$TIME -f %M -o $T/mem_run$N} $BIN/vmsim init=$TIS/relaxed$N.h5 "$@" threads=$th \
             t_end=$tend out=$T/run.h5 2>$T/log || { cat $T/log >&2; exit 1; }
-        us_per_step $T/log
-    done | median | awk -v n="$name" -v N=$N -v th=$th '
-        { printf "%-30s %7d %7d %12.2f %14.2f\n", n, N, th, $1, 1e3 * $1 / (2 * N) }'
+        $BIN/vmsim init=$TIS/relaxed$N.h5 "$@" threads=$th \
+            t_end=$tshort out=$T/run.h5 2>$T/log_short || { cat $T/log_short >&2; exit 1; }
+        # the loop's time per step, then the long run's (the whole run's
+        # average, as this table gave until 2026-12-22), kept beside it
+        echo "$(loop_time $T/log) $(loop_time $T/log_short)" |
+            awk '{ printf "%.9g %.9g\n", 1e6 * ($2 - $4) / ($1 - $3), 1e6 * $2 / $1 }'
+    done >$T/times
+    local whole
+    whole=$(awk '{ print $2 }' $T/times | median)
+    awk '{ print $1 }' $T/times | median | awk -v n="$name" -v N=$N -v th=$th -v w=$whole '
+        { printf "%-30s %7d %7d %12.2f %14.2f %16.2f\n", n, N, th, $1, 1e3 * $1 / (2 * N), w }'
 }
 
-printf "%-30s %7s %7s %12s %14s\n" workload N threads us/step ns/vertex-step
+printf "%-30s %7s %7s %12s %14s %16s\n" workload N threads us/step ns/vertex-step "us/step(whole)"
 row "(a) active ab=2.4" 1000 1 100000 $MODEL
 row "(b) passive P0=3.8 Kp=1" 1000 1 10000 Ka=1 Kp=1 P0=3.8 alpha=0 beta=0 \
     frame_every=1e9 series_every=1e9
