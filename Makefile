@@ -87,10 +87,14 @@ fuzz:
 	@$(MAKE) --no-print-directory SAN=1 all build/san/tests/test_fuzz
 	@BIN=build/san/bin FUZZ_BUDGET=$(FUZZ_BUDGET) build/san/tests/test_fuzz
 
-bench: $(PROGS) $(BUILD)/tests/bench_stream
-	@BENCH_STREAM=$(BUILD)/tests/bench_stream tests/bench.sh $(BIN)
+bench: $(PROGS) $(BUILD)/tests/bench_stream $(BUILD)/tests/bench_pages
+	@BENCH_STREAM=$(BUILD)/tests/bench_stream BENCH_PAGES=$(BUILD)/tests/bench_pages tests/bench.sh $(BIN)
 # one core's memory bandwidth, the bound of the step at large N (tests/bench.sh)
 $(BUILD)/tests/bench_stream: tests/bench/stream.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) $< -o $@
+# what a load costs when its page translation is not at hand (tests/bench.sh)
+$(BUILD)/tests/bench_pages: tests/bench/pages.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(OPT) $< -o $@
 

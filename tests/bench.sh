@@ -20,7 +20,8 @@
 # Prints one table, then the peak memory of N = 1e5 while building the
 # tissue and while stepping (GNU time's maximum resident set size), and
 # one core's memory bandwidth (BENCH_STREAM: tests/bench/stream.c, which
-# make bench builds).
+# make bench builds) and the cost of a load whose page translation the TLB
+# does not hold, over spans of 4 to 64 MB (BENCH_PAGES: tests/bench/pages.c).
 # The relaxed tissues (building the N = 1e5 one takes most of the bench's
 # time) and their build's peak memory are kept in BENCH_CACHE (default
 # build/bench-cache), under the binary's checksum, so that running the bench
@@ -107,5 +108,10 @@ fi
 # a step from below there
 if [ -n "${BENCH_STREAM:-}" ] && [ -x "$BENCH_STREAM" ]; then
     echo "memory bandwidth, one core (triad, 3 x 256 MB arrays, best of 10): $($BENCH_STREAM) GB/s"
+fi
+# the cost of a page translation the TLB does not hold: the tables of N =
+# 1e4 (about 14 MB) fit within its reach, those of 1e5 (144 MB) do not
+if [ -n "${BENCH_PAGES:-}" ] && [ -x "$BENCH_PAGES" ]; then
+    echo "page translation (tests/bench/pages.c): $($BENCH_PAGES)"
 fi
 echo "machine: $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), load $(cut -d' ' -f1-3 /proc/loadavg)"
