@@ -7,7 +7,7 @@
 #   (b) passive N = 1000, Ka = Kp = 1, P0 = 3.8, 1e4 steps, 1 thread
 #   (c) N = 1e4 and 1e5, 1 thread              scaling with N (memory locality)
 #   (d) N = 1e4, 2 threads                     the threads= key
-# Each time is the median of BENCH_REPS runs (default 3); ns/vertex-step
+# Each time is the median of BENCH_REPS pairs of runs (default 3); ns/vertex-step
 # divides by V = 2N.  A run's time per step is that of its step loop
 # alone: the difference between a run of STEPS steps and one of STEPS/5
 # from the same tissue, divided by the difference in steps, so that what
@@ -15,7 +15,7 @@
 # touch of the step's tables) cancels; at N = 1e5 that is about 0.5 s, a
 # tenth of the 500 steps' time.  The last column is the long run's own
 # average (the whole loop's time over its steps), the measure of the
-# tables before 2026-12-22's last one.  The tissues for (c, d) are relaxed only loosely
+# tables up to 6cabcf6's.  The tissues for (c, d) are relaxed only loosely
 # (relax_ftol = 0.01): the speed of a step does not depend on it.
 # Prints one table, then the peak memory of N = 1e5 while building the
 # tissue and while stepping (GNU time's maximum resident set size), and
@@ -47,10 +47,12 @@ TIME=/usr/bin/time
 [ -x $TIME ] || TIME=
 
 # "STEPS SECONDS" of one run's loop, from vmsim's summary line "K steps
-# in S s (U us/step": K U, finer than the rounded S
+# in S s (U us/step": K and K U / 1e6 (finer than the rounded S); fails
+# when the line is missing
 loop_time() {
     awk '/ steps in / { for (i = 1; i <= NF; i++) if ($i == "steps" && $(i+1) == "in") { k = $(i-1); u = $(i+4) } }
-         END { sub(/^\(/, "", u); if (k > 0) printf "%d %.9g\n", k, 1e-6 * k * u; else print "0 nan" }' "$1"
+         END { sub(/^\(/, "", u); if (k > 0) printf "%d %.9g\n", k, 1e-6 * k * u; else exit 1 }' "$1" ||
+        { echo "bench: no summary line in $1:" >&2; cat "$1" >&2; exit 1; }
 }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
 
@@ -70,7 +72,7 @@ row() {
     tissue $N
     local tend
     tend=$(awk -v s=$steps 'BEGIN { print s * 0.02 }')
-    local tshort
+    local tshort long short
     tshort=$(awk -v s=$steps 'BEGIN { print s / 5 * 0.02 }')
     for r in $(seq $REPS); do
         ${TIME:+$TIME -f %M -o $T/mem_run$N} $BIN/vmsim init=$TIS/relaxed$N.h5 "$@" threads=$th \
@@ -79,7 +81,9 @@ row() {
             t_end=$tshort out=$T/run.h5 2>$T/log_short || { cat $T/log_short >&2; exit 1; }
         # the loop's time per step, then the long run's (the whole run's
         # average, as this table gave until 2026-12-22), kept beside it
-        echo "$(loop_time $T/log) $(loop_time $T/log_short)" |
+        long=$(loop_time $T/log)
+        short=$(loop_time $T/log_short)
+        echo "$long $short" |
             awk '{ printf "%.9g %.9g\n", 1e6 * ($2 - $4) / ($1 - $3), 1e6 * $2 / $1 }'
     done >$T/times
     local whole
@@ -109,8 +113,9 @@ fi
 if [ -n "${BENCH_STREAM:-}" ] && [ -x "$BENCH_STREAM" ]; then
     echo "memory bandwidth, one core (triad, 3 x 256 MB arrays, best of 10): $($BENCH_STREAM) GB/s"
 fi
-# the cost of a page translation the TLB does not hold: the tables of N =
-# 1e4 (about 14 MB) fit within its reach, those of 1e5 (144 MB) do not
+# the cost of a load whose page translation the TLB does not hold: on the
+# project's machine its reach (about 16 MB) holds the step's tables of N =
+# 1e4 (about 7 MB), not those of 1e5 (about 70 MB)
 if [ -n "${BENCH_PAGES:-}" ] && [ -x "$BENCH_PAGES" ]; then
     echo "page translation (tests/bench/pages.c): $($BENCH_PAGES)"
 fi

@@ -4,18 +4,23 @@
  *   build/opt/tests/bench_pages
  *
  * A chain of dependent loads visits one cache line in each of P pages of
- * 4 KB, in a random cyclic order (the line's place in its page staggered,
- * so that the P lines do not crowd a few cache sets).  The P lines take
- * P x 64 bytes, at most 1 MB here, which the caches hold, so what grows
- * with the span P x 4 KB is the cost of translating the addresses: flat
- * while the TLB holds the P pages, then a page walk per load.  Printed
- * for spans of 4, 16, 32 and 64 MB, and the 64 MB one again with
- * transparent huge pages requested (madvise), with how much of it the
- * kernel gave as huge pages: where the host backs the guest's memory by
- * small pages, the guest's huge pages do not widen the TLB's reach.  The
- * step's tables at N = 1e5 span about 144 MB (make bench's stepping
- * memory) and are read in several passes a step. */
+ * 4 KB, in a random cyclic order.  Beside it, the control: the same chain
+ * through P lines packed side by side (P x 64 bytes, at most 1 MB here),
+ * which costs what the caches cost and nothing for translation, since
+ * its pages are few.  What the spread chain costs beyond the control is
+ * the translation: nothing while the TLB holds the P pages; beyond that
+ * a share of the loads (1 - reach / span, in random order) each pay a
+ * page walk.  Printed for spans of 4, 16, 32 and 64 MB, and the 64 MB
+ * one again with transparent huge pages requested (madvise), with how
+ * much of it the kernel gave as huge pages (the plain buffer is kept in
+ * small pages by MADV_NOHUGEPAGE).  Where the guest's huge pages bring
+ * the 64 MB chain back to the control, they widen the TLB's reach; where
+ * they do not, something below the guest (the host's own paging) keeps
+ * it small.  The line's place in its page is a hash of the page's number
+ * that does not follow its low bits, so that the lines also spread over
+ * the cache's sets inside a huge page. */
 #define _DEFAULT_SOURCE
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,9 +38,9 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static unsigned long rng = 88172645463325252UL;
+static uint64_t rng = 88172645463325252u;
 
-static unsigned long next_random(void)   /* xorshift64 */
+static uint64_t next_random(void)   /* xorshift64 */
 {
     rng ^= rng << 13;
     rng ^= rng >> 7;
@@ -43,12 +48,16 @@ static unsigned long next_random(void)   /* xorshift64 */
     return rng;
 }
 
-/* The line visited in page i. */
-static char *line_of(char *buf, size_t i) { return buf + i * PAGE + (i % (PAGE / LINE)) * LINE; }
+/* The line visited in page i (spread) or the i-th line (packed). */
+static char *line_of(char *buf, size_t i, int spread)
+{
+    if (!spread) return buf + i * LINE;
+    size_t h = (i * 2654435761u >> 8) % (PAGE / LINE);
+    return buf + i * PAGE + h * LINE;
+}
 
-/* ns per load of a random cycle through one line of each of the first
- * p pages of buf. */
-static double chase(char *buf, size_t p, size_t *perm)
+/* ns per load of a random cycle through p lines of buf. */
+static double chase(char *buf, size_t p, int spread, size_t *perm)
 {
     for (size_t i = 0; i < p; i++) perm[i] = i;
     for (size_t i = p - 1; i > 0; i--) {
@@ -56,9 +65,11 @@ static double chase(char *buf, size_t p, size_t *perm)
         perm[i] = perm[j];
         perm[j] = t;
     }
-    for (size_t i = 0; i < p; i++)
-        memcpy(line_of(buf, perm[i]), &(char *){line_of(buf, perm[(i + 1) % p])}, sizeof(char *));
-    char *at = line_of(buf, perm[0]);
+    for (size_t i = 0; i < p; i++) {
+        char *to = line_of(buf, perm[(i + 1) % p], spread);
+        memcpy(line_of(buf, perm[i], spread), &to, sizeof to);
+    }
+    char *at = line_of(buf, perm[0], spread);
     size_t n = 4000000;
     for (size_t k = 0; k < p; k++) memcpy(&at, at, sizeof at);   /* warm the lines */
     double t0 = now();
@@ -85,13 +96,22 @@ static char *pages(int huge)
     void *p = NULL;
     size_t bytes = (size_t)MAX_PAGES * PAGE;
     if (posix_memalign(&p, (size_t)2 << 20, bytes) != 0) return NULL;
-#ifdef MADV_HUGEPAGE
-    if (huge) madvise(p, bytes, MADV_HUGEPAGE);
+#if defined(MADV_HUGEPAGE) && defined(MADV_NOHUGEPAGE)
+    madvise(p, bytes, huge ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
 #else
     (void)huge;
 #endif
     memset(p, 1, bytes);
     return p;
+}
+
+static void print_huge(void)
+{
+    long kb = huge_kb();
+    if (kb < 0)
+        printf("unknown");
+    else
+        printf("%ld MB", kb / 1024);
 }
 
 int main(void)
@@ -102,20 +122,25 @@ int main(void)
         fprintf(stderr, "bench_pages: out of memory\n");
         return 1;
     }
-    printf("a load per 4 KB page, random order: ");
+    printf("a load per 4 KB page in random order (the same lines packed): ");
     for (size_t mb = 4; mb <= 64; mb *= 2) {
         if (mb == 8) continue;
-        printf("%zu MB %.1f ns, ", mb, chase(small, mb << 20 >> 12, perm));
+        size_t p = mb << 20 >> 12;
+        double spread = chase(small, p, 1, perm), packed = chase(small, p, 0, perm);
+        printf("%zu MB %.1f (%.1f) ns, ", mb, spread, packed);
     }
+    printf("huge pages ");
+    print_huge();
     free(small);
     char *huge = pages(1);
     if (!huge) {
         fprintf(stderr, "bench_pages: out of memory\n");
         return 1;
     }
-    double t = chase(huge, MAX_PAGES, perm);
-    printf("64 MB with huge pages requested %.1f ns (%ld MB of them granted)\n", t,
-           huge_kb() / 1024);
+    double t = chase(huge, MAX_PAGES, 1, perm);
+    printf("; 64 MB with huge pages requested %.1f ns (", t);
+    print_huge();
+    printf(" of them granted)\n");
     free(huge);
     free(perm);
     return 0;
