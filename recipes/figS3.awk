@@ -7,8 +7,9 @@
 # Inputs: the steady-state sweep (columns align_n ab dt seed run_ok q k_T1 v
 # v_se cells_end), the n = 0 shear numbers per ab (recipes/fig5.awk: alpha_beta
 # G0 gamma_c gamma_half rigid), Fig. 3's sweep (the neighbour average: ab
-# run_ok q), Fig. 5's summary (the same columns as the shear numbers), and the C_Q files named by corr= (vmanalyze corr:
-# R C_v C_Q pairs, then '# v = ..; ..; l_Q = X').
+# run_ok q), Fig. 5's summary (the same columns as the shear numbers), and
+# the C_Q files named by corr= (vmanalyze corr: R C_v C_Q pairs, then
+# '# v = ..; ..; l_Q = X').
 # Only seed 1 enters the steady-state keys: n >= 1 is run for seed 1 alone
 # (seeds 2 and 3 of n = 0 are there for the shear average), so every
 # comparison across n is one run against one run.

@@ -79,8 +79,8 @@ row() {
             t_end=$tend out=$T/run.h5 2>$T/log || { cat $T/log >&2; exit 1; }
         $BIN/vmsim init=$TIS/relaxed$N.h5 "$@" threads=$th \
             t_end=$tshort out=$T/run.h5 2>$T/log_short || { cat $T/log_short >&2; exit 1; }
-        # the loop's time per step, then the long run's (the whole run's
-        # average, as this table gave until 2026-12-22), kept beside it
+        # the loop's time per step, then the long run's own average over
+        # its whole loop (the measure up to 6cabcf6's table), kept beside it
         long=$(loop_time $T/log)
         short=$(loop_time $T/log_short)
         echo "$long $short" |
@@ -89,10 +89,10 @@ row() {
     local whole
     whole=$(awk '{ print $2 }' $T/times | median)
     awk '{ print $1 }' $T/times | median | awk -v n="$name" -v N=$N -v th=$th -v w=$whole '
-        { printf "%-30s %7d %7d %12.2f %14.2f %16.2f\n", n, N, th, $1, 1e3 * $1 / (2 * N), w }'
+        { printf "%-30s %7d %7d %12.2f %14.2f %18.2f\n", n, N, th, $1, 1e3 * $1 / (2 * N), w }'
 }
 
-printf "%-30s %7s %7s %12s %14s %16s\n" workload N threads us/step ns/vertex-step "us/step(whole)"
+printf "%-30s %7s %7s %12s %14s %18s\n" workload N threads us/step ns/vertex-step "whole-loop us/step"
 row "(a) active ab=2.4" 1000 1 100000 $MODEL
 row "(b) passive P0=3.8 Kp=1" 1000 1 10000 Ka=1 Kp=1 P0=3.8 alpha=0 beta=0 \
     frame_every=1e9 series_every=1e9

@@ -30,6 +30,7 @@
 #define PAGE 4096
 #define LINE 64
 #define MAX_PAGES 16384   /* 64 MB of pages, 1 MB of lines */
+#define HUGE_PAGE (2u << 20)   /* the buffers' alignment, so that huge pages may back them */
 
 static double now(void)
 {
@@ -95,7 +96,7 @@ static char *pages(int huge)
 {
     void *p = NULL;
     size_t bytes = (size_t)MAX_PAGES * PAGE;
-    if (posix_memalign(&p, (size_t)2 << 20, bytes) != 0) return NULL;
+    if (posix_memalign(&p, HUGE_PAGE, bytes) != 0) return NULL;
 #if defined(MADV_HUGEPAGE) && defined(MADV_NOHUGEPAGE)
     madvise(p, bytes, huge ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
 #else
@@ -125,11 +126,11 @@ int main(void)
     printf("a load per 4 KB page in random order (the same lines packed): ");
     for (size_t mb = 4; mb <= 64; mb *= 2) {
         if (mb == 8) continue;
-        size_t p = mb << 20 >> 12;
+        size_t p = (mb << 20) / PAGE;
         double spread = chase(small, p, 1, perm), packed = chase(small, p, 0, perm);
         printf("%zu MB %.1f (%.1f) ns, ", mb, spread, packed);
     }
-    printf("huge pages ");
+    printf("in huge pages ");
     print_huge();
     free(small);
     char *huge = pages(1);
