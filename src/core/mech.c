@@ -30,6 +30,8 @@ mech_ws_t *mech_ws_alloc(int N, int V)
     w->tp = malloc(sizeof(double) * (size_t)N);
     w->vedge = malloc(sizeof(int) * 3 * (size_t)V);
     w->ejl = malloc(sizeof(int) * ne);
+    w->eperm = malloc(sizeof(int) * ne);
+    w->etmp = malloc(sizeof(int) * ne);
     w->vst = calloc((size_t)V, sizeof(unsigned));
     w->est = calloc(ne, sizeof(unsigned));
     w->cst = calloc((size_t)N, sizeof(unsigned));
@@ -39,8 +41,8 @@ mech_ws_t *mech_ws_alloc(int N, int V)
     w->cl = malloc(sizeof(int) * (size_t)N);
     if (!w->area || !w->perim || !w->nb || !w->sidx || !w->ssg || !w->eu || !w->ev || !w->ecl ||
         !w->ecr || !w->ex || !w->ey || !w->el || !w->ei || !w->fe || !w->te || !w->hm ||
-        !w->tp || !w->vedge || !w->ejl || !w->vst || !w->est || !w->cst || !w->wl || !w->xl ||
-        !w->fl || !w->cl) {
+        !w->tp || !w->vedge || !w->ejl || !w->eperm || !w->etmp || !w->vst || !w->est ||
+        !w->cst || !w->wl || !w->xl || !w->fl || !w->cl) {
         mech_ws_free(w);
         return NULL;
     }
@@ -69,6 +71,8 @@ void mech_ws_free(mech_ws_t *w)
     free(w->tp);
     free(w->vedge);
     free(w->ejl);
+    free(w->eperm);
+    free(w->etmp);
     free(w->vst);
     free(w->est);
     free(w->cst);
@@ -78,6 +82,8 @@ void mech_ws_free(mech_ws_t *w)
     free(w->cl);
     free(w);
 }
+
+static void number_edges_by_share(const mesh_t *m, mech_ws_t *w);
 
 void mech_update_topology(const mesh_t *m, mech_ws_t *w)
 {
@@ -133,6 +139,7 @@ void mech_update_topology(const mesh_t *m, mech_ws_t *w)
         }
     }
     w->E = E;
+    number_edges_by_share(m, w);
     w->topology_ready = 1;
 }
 
@@ -444,12 +451,13 @@ int mech_geometry(const mesh_t *m, mech_ws_t *w)
     double *ex = w->ex, *ey = w->ey, *el = w->el, *ei = w->ei;
     double *area = w->area, *perim = w->perim;
     int nth = w->threads, N = m->N, E = w->E;
+    const int *esplit = nth > 1 ? w->esplit : NULL;
     /* the check in each thread's own share: a serial pass would pull the
      * other core's half of the areas across every step */
     int flag[PAR_MAX_THREADS];
     for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
     PAR_REGION(nth,
-               PAR_STAGE(nth, E, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
+               PAR_STAGE_AT(nth, E, esplit, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
                PAR_SYNC(nth);
                PAR_STAGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim);
                          flag[par_thread()] = cells_any_inverted(lo, hi, area, perim)));
@@ -576,6 +584,7 @@ void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, do
                        double *sxx, double *sxy, double *syy)
 {
     int nth = w->threads, N = m->N, E = w->E, V = m->V;
+    const int *esplit = nth > 1 ? w->esplit : NULL;
     const mech_params_t pp = *p;
     const double *area = w->area, *perim = w->perim;
     const double *qx = Qxx && Qxy && alpha != 0.0 ? Qxx : NULL, *qy = qx ? Qxy : NULL;
@@ -589,7 +598,7 @@ void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, do
     PAR_REGION(nth,
                PAR_STAGE(nth, N, lo, hi, cells_coefficients(lo, hi, area, perim, pp, alpha, qx, qy, hm, tp));
                PAR_SYNC(nth);
-               PAR_STAGE(nth, E, lo, hi, edges_force_stress(lo, hi, ecl, ecr, ex, ey, ei, hm, tp, fe, te));
+               PAR_STAGE_AT(nth, E, esplit, lo, hi, edges_force_stress(lo, hi, ecl, ecr, ex, ey, ei, hm, tp, fe, te));
                PAR_SYNC(nth);
                if (fx) PAR_STAGE(nth, V, lo, hi, vertices_force(lo, hi, vedge, fe, fx, fy, f2part + par_thread()));
                if (sxx) PAR_STAGE(nth, N, lo, hi, cells_stress(lo, hi, nv, sidx, area, te, pp.Ka, pp.A0, sxx, sxy, syy)));
@@ -642,4 +651,65 @@ void mech_shape_tensor(const mech_ws_t *w, int c, int nsides, double *Sxx, doubl
     /* traceless: (axx + ayy) = P, so Sxx = (axx - ayy) / (2P) */
     *Sxx = 0.5 * (axx - ayy) * ip;
     *Sxy = axy * ip;
+}
+
+/* Apply the renumbering eperm (old id -> new) to an edge array. */
+static void permute_edges(const mech_ws_t *w, int *a)
+{
+    for (int e = 0; e < w->E; e++) w->etmp[w->eperm[e]] = a[e];
+    for (int e = 0; e < w->E; e++) a[e] = w->etmp[e];
+}
+
+/* Where an edge's step work falls among nth shares (par_owner): the
+ * share of the cell that creates it (ecl), and within that 0 if it reads a
+ * vertex or cell of a lower share, 2 if of a higher one, else 1. */
+static int edge_share_key(const mesh_t *m, const mech_ws_t *w, int e, int nth)
+{
+    int t = par_owner(m->N, nth, w->ecl[e]), lo = 0, hi = 0;
+    int ref[3] = {par_owner(m->N, nth, w->ecr[e]), par_owner(m->V, nth, w->eu[e]),
+                  par_owner(m->V, nth, w->ev[e])};
+    for (int k = 0; k < 3; k++) {
+        lo |= ref[k] < t;
+        hi |= ref[k] > t;
+    }
+    return 3 * t + (lo ? 0 : hi ? 2 : 1);
+}
+
+/* With threads > 1, renumber the edges share by share (esplit), each
+ * share's edges that touch a lower share first and those that touch a
+ * higher one last.  A thread then writes, and the next reads across, a
+ * few packed cache lines of each edge array where the shares meet instead
+ * of lines strewn through the other share's range: on the 2-core VM a line
+ * one core wrote costs the other about 120 ns.  The results do not depend
+ * on the numbering (see mech.h), and local updates keep it roughly (a T2
+ * moves three edges). */
+static void number_edges_by_share(const mesh_t *m, mech_ws_t *w)
+{
+    int nth = w->threads, E = w->E;
+    if (nth <= 1) return;
+    int count[3 * PAR_MAX_THREADS];
+    for (int k = 0; k < 3 * nth; k++) count[k] = 0;
+    for (int e = 0; e < E; e++) count[edge_share_key(m, w, e, nth)]++;
+    /* stable counting sort: class starts, then each edge's new id */
+    int at = 0;
+    for (int k = 0; k < 3 * nth; k++) {
+        int n = count[k];
+        count[k] = at;
+        at += n;
+        if (k % 3 == 0) w->esplit[k / 3] = count[k];
+    }
+    w->esplit[nth] = E;
+    for (int e = 0; e < E; e++) w->eperm[e] = count[edge_share_key(m, w, e, nth)]++;
+    permute_edges(w, w->eu);
+    permute_edges(w, w->ev);
+    permute_edges(w, w->ecl);
+    permute_edges(w, w->ecr);
+    permute_edges(w, w->ejl);
+    for (int c = 0; c < m->N; c++)
+        for (int j = 0; j < m->nv[c]; j++) {
+            int *q = w->sidx + (size_t)c * MESH_KMAX + j;
+            *q = w->eperm[*q];
+        }
+    for (int v = 0; v < 3 * m->V; v++)
+        if (w->vedge[v] >= 0) w->vedge[v] = 2 * w->eperm[w->vedge[v] >> 1] + (w->vedge[v] & 1);
 }

@@ -58,6 +58,11 @@ typedef struct {
     int *ejl;               /* [E] the slot of edge e in cell ecl[e] (where it runs eu -> ev) */
     double f2max;           /* largest |f|^2 of the forces mech_force_stress last computed */
     double f2part[PAR_MAX_THREADS];   /* the same per thread */
+    /* threads > 1: thread t's edges are [esplit[t], esplit[t+1]) (the last
+     * share ends at E), numbered by mech_update_topology so that the edges
+     * each share has in common with another sit together (mech.c) */
+    int esplit[PAR_MAX_THREADS + 1];
+    int *eperm, *etmp;      /* [E] scratch of that numbering */
     int topology_ready;     /* mech_update_topology ran for the current mesh */
     long long local_fallbacks;   /* mech_update_topology_local calls that rebuilt everything */
     /* scratch of mech_update_topology_local: stamps and lists, no allocation per step */
@@ -79,7 +84,9 @@ void mech_ws_free(mech_ws_t *w);
  * of this numbering without reading it: a vertex's forces in ascending
  * (ecl, ejl), the mean tension over the cells' slots that create edges.
  * So any numbering of the edges gives the same bits, which is what lets
- * mech_update_topology_local reuse edge ids. */
+ * mech_update_topology_local reuse edge ids, and lets this function,
+ * when w->threads > 1, renumber them by thread share (esplit) once they
+ * are made. */
 void mech_update_topology(const mesh_t *m, mech_ws_t *w);
 
 /* The same tables after T1s (mesh_t1_flip) and T2s (mesh_t2_collapse)

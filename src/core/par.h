@@ -18,15 +18,21 @@
  *
  * PAR_REGION(nth, body) runs several such loops in one parallel region,
  * so that the step pays one fork and join for them instead of one each
- * (about 3 us on the 2-core VM, against 1 us for a barrier): inside the
+ * (about 3 us on the 2-core VM, against 0.2 us for PAR_SYNC's spin
+ * barrier): inside the
  * body, PAR_STAGE(nth, n, lo, hi, call) is one loop on the thread's share
  * and PAR_SYNC(nth) waits until every thread has done the loops before
  * it (a loop that reads what another wrote must follow one).  Every
  * thread must meet the same stages and syncs, so any condition around
  * them may read only what all threads share.  Serial (nth == 1) the body
- * runs once with the whole range, again without a runtime call. */
+ * runs once with the whole range, again without a runtime call.
+ *
+ * PAR_STAGE_AT takes the shares' cuts instead of equal counts (the
+ * edges, which mech.c numbers by share). */
 #ifndef VM_PAR_H
 #define VM_PAR_H
+
+#include <stddef.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -55,6 +61,32 @@ static inline void par_share(int n, int *lo, int *hi)
     long chunk = ((long)n + T - 1) / T, a = chunk * t, b = a + chunk;
     *lo = (int)(a < n ? a : n);
     *hi = (int)(b < n ? b : n);
+}
+
+/* The share among T threads (as par_share) that element i of 0..n-1 is in. */
+static inline int par_owner(int n, int T, int i)
+{
+    long chunk = ((long)n + T - 1) / T;
+    return (int)(i / chunk);
+}
+
+/* This thread's share [*lo, *hi) of 0..n-1 in the current team, cut at
+ * split[0..T] (the last share ends at n; a cut beyond n, which removals
+ * leave, is clamped), or equal shares if split is NULL. */
+static inline void par_share_at(int n, const int *split, int *lo, int *hi)
+{
+    if (!split) {
+        par_share(n, lo, hi);
+        return;
+    }
+#ifdef _OPENMP
+    int t = omp_get_thread_num(), T = omp_get_num_threads();
+#else
+    int t = 0, T = 1;
+#endif
+    int a = split[t], b = t + 1 < T ? split[t + 1] : n;
+    *lo = a < n ? a : n;
+    *hi = b < n ? b : n;
 }
 
 /* Whether any of the first nth per-thread flags of a parallel loop is set
@@ -94,18 +126,54 @@ static inline int par_any_flag(const int *flag, int nth)
         }                                                                         \
     } while (0)
 
-#define PAR_STAGE(nth, n, lo, hi, ...)                                            \
+/* PAR_STAGE on the shares cut at split (par_share_at; NULL: equal shares). */
+#define PAR_STAGE_AT(nth, n, split, lo, hi, ...)                                  \
     do {                                                                          \
         int lo = 0, hi = (n);                                                     \
-        if ((nth) > 1) par_share(hi, &lo, &hi);                                   \
+        if ((nth) > 1) par_share_at(hi, (split), &lo, &hi);                       \
         __VA_ARGS__;                                                              \
     } while (0)
+#define PAR_STAGE(nth, n, lo, hi, ...) PAR_STAGE_AT(nth, n, NULL, lo, hi, __VA_ARGS__)
+
+/* The barrier of PAR_SYNC.  libgomp's ends every barrier with a futex
+ * system call, and on the 2-core VM a system call costs about 1 us and,
+ * worse, leaves the translation buffer empty (likely page-table isolation
+ * without PCID), so that the stage after it refills it page by page
+ * (docs/PERFORMANCE.md).  This one spins on a generation count; after
+ * PAR_SPIN_LIMIT rounds it yields the core at each round, so that more
+ * threads than cores still make progress. */
+#define PAR_SPIN_LIMIT 100000
+typedef struct {
+    int count, gen;
+} par_barrier_t;
+extern par_barrier_t par_barrier_;   /* par.c; one team at a time */
+void par_yield(void);
+
+static inline void par_spin_sync(void)
+{
+#ifdef _OPENMP
+    int T = omp_get_num_threads();  /* the team may be smaller than asked */
+#else
+    int T = 1;
+#endif
+    if (T <= 1) return;
+    int g = __atomic_load_n(&par_barrier_.gen, __ATOMIC_ACQUIRE);
+    if (__atomic_add_fetch(&par_barrier_.count, 1, __ATOMIC_ACQ_REL) == T) {
+        __atomic_store_n(&par_barrier_.count, 0, __ATOMIC_RELAXED);
+        __atomic_store_n(&par_barrier_.gen, g + 1, __ATOMIC_RELEASE);
+        return;
+    }
+    for (long k = 0; __atomic_load_n(&par_barrier_.gen, __ATOMIC_ACQUIRE) == g; k++) {
+        if (k >= PAR_SPIN_LIMIT) par_yield();
+#if defined(__x86_64__) || defined(__i386__)
+        else __builtin_ia32_pause();
+#endif
+    }
+}
 
 #define PAR_SYNC(nth)                                                             \
     do {                                                                          \
-        if ((nth) > 1) {                                                          \
-            _Pragma("omp barrier")                                                \
-        }                                                                         \
+        if ((nth) > 1) par_spin_sync();                                           \
     } while (0)
 
 #endif

@@ -5,6 +5,7 @@
 #include "topocmp.h"
 
 #include "mech.h"
+#include "par.h"
 #include "voronoi.h"
 
 #include <math.h>
@@ -229,11 +230,12 @@ static int reduce_and_extrude(mesh_t *m, int c, int *cells, int *n)
  * rounds two, beside T1s), the local update must give the full rebuild's
  * tables up to the numbering of the edges, and so the same forces and
  * mean tension to the last bit. */
-static void local_update_rounds(int with_t2)
+static void local_update_rounds(int with_t2, int threads)
 {
     mesh_t *m = voronoi_random(with_t2 ? 400 : 150, 4, err, sizeof err);
     if (!m) return;
     mech_ws_t *a = mech_ws_alloc(m->N, m->V), *b = mech_ws_alloc(m->N, m->V);
+    a->threads = threads;  /* its edges numbered by share, its kernels split */
     mesh_t *scratch = mesh_alloc(m->N, m->V);
     mech_params_t p = {1.0, 1.0, 0.1, -0.5};
     double *fa = malloc(sizeof(double) * 4 * (size_t)m->V), *fb = fa + 2 * m->V;
@@ -304,8 +306,81 @@ static void local_update_rounds(int with_t2)
     mesh_free(m);
 }
 
-static void local_topology_update_matches_full_rebuild(void) { local_update_rounds(0); }
-static void local_topology_update_after_t2_matches_full_rebuild(void) { local_update_rounds(1); }
+static void local_topology_update_matches_full_rebuild(void) { local_update_rounds(0, 1); }
+static void local_topology_update_after_t2_matches_full_rebuild(void) { local_update_rounds(1, 1); }
+static void local_topology_update_2_threads_matches_full_rebuild(void) { local_update_rounds(0, 2); }
+static void local_topology_update_after_t2_2_threads_matches_full_rebuild(void)
+{
+    local_update_rounds(1, 2);
+}
+
+/* With threads > 1 the full rebuild numbers the edges by thread share
+ * (mech.c): share t's edges [esplit[t], esplit[t+1]) are those its cells
+ * create, those that read a lower share's vertex or cell first and those
+ * that read a higher share's last; the tables are the one-thread
+ * rebuild's up to that numbering, and the forces and stresses, computed
+ * on 2 and 3 threads, its bits. */
+static void edges_numbered_by_share(void)
+{
+    mesh_t *m = voronoi_random(500, 3, err, sizeof err);
+    if (!m) return;
+    mech_params_t p = {1.0, 1.0, 0.1, -0.5};
+    mech_ws_t *one = mech_ws_alloc(m->N, m->V);
+    double *f = malloc(sizeof(double) * (4 * (size_t)m->V + 6 * (size_t)m->N));
+    double *qx = malloc(sizeof(double) * 2 * (size_t)m->N), *qy = qx + m->N;
+    unsigned long seed = 3;
+    for (int c = 0; c < m->N; c++) {
+        qx[c] = 0.001 * (double)(lcg(&seed) % 200) - 0.1;
+        qy[c] = 0.001 * (double)(lcg(&seed) % 200) - 0.1;
+    }
+    double *f1 = f, *f2 = f + 2 * m->V, *s1 = f + 4 * m->V, *s2 = s1 + 3 * m->N;
+    mech_geometry(m, one);
+    mech_force_stress(m, one, &p, -1.3, qx, qy, f1, f1 + m->V, s1, s1 + m->N, s1 + 2 * m->N);
+    for (int nth = 2; nth <= 3; nth++) {
+        mech_ws_t *w = mech_ws_alloc(m->N, m->V);
+        w->threads = nth;
+        mech_update_topology(m, w);
+        int order = 0, owner = 0, boundary = 0, bits = 0;
+        CHECK(w->esplit[0] == 0 && w->esplit[nth] == w->E, "%d threads: cuts %d .. %d of %d",
+              nth, w->esplit[0], w->esplit[nth], w->E);
+        for (int t = 0; t < nth; t++) {
+            int last = -1;
+            for (int e = w->esplit[t]; e < w->esplit[t + 1]; e++) {
+                int ref[3] = {par_owner(m->N, nth, w->ecr[e]), par_owner(m->V, nth, w->eu[e]),
+                              par_owner(m->V, nth, w->ev[e])};
+                int lo = 0, hi = 0;
+                for (int k = 0; k < 3; k++) {
+                    lo |= ref[k] < t;
+                    hi |= ref[k] > t;
+                }
+                int cls = lo ? 0 : hi ? 2 : 1;
+                owner += par_owner(m->N, nth, w->ecl[e]) != t;
+                order += cls < last;
+                boundary += cls != 1;
+                last = cls;
+            }
+        }
+        CHECK(owner == 0, "%d threads: %d edges in a share their creating cell is not in", nth,
+              owner);
+        CHECK(order == 0, "%d threads: %d edges out of their share's order", nth, order);
+        CHECK(boundary > 0 && boundary < w->E / 4, "%d threads: %d of %d edges on share edges",
+              nth, boundary, w->E);
+        CHECK(tables_differ(m, w, one) == 0, "%d threads: tables unlike the one-thread rebuild's",
+              nth);
+        mech_geometry(m, w);
+        mech_force_stress(m, w, &p, -1.3, qx, qy, f2, f2 + m->V, s2, s2 + m->N, s2 + 2 * m->N);
+        for (int k = 0; k < 2 * m->V; k++) bits += f1[k] != f2[k];
+        for (int k = 0; k < 3 * m->N; k++) bits += s1[k] != s2[k];
+        bits += mech_mean_tension(m, w, &p) != mech_mean_tension(m, one, &p);
+        CHECK(bits == 0, "%d threads: %d forces, stresses or the mean tension differ in bits", nth,
+              bits);
+        mech_ws_free(w);
+    }
+    free(f);
+    free(qx);
+    mech_ws_free(one);
+    mesh_free(m);
+}
 
 /* The edges a T2 drops can hold the highest ids (the full rebuild numbers
  * edges in cell order, so the last cells' edges come last): extruding the
@@ -394,6 +469,9 @@ int main(void)
     RUN(energy_is_sum_over_cells);
     RUN(local_topology_update_matches_full_rebuild);
     RUN(local_topology_update_after_t2_matches_full_rebuild);
+    RUN(local_topology_update_2_threads_matches_full_rebuild);
+    RUN(local_topology_update_after_t2_2_threads_matches_full_rebuild);
+    RUN(edges_numbered_by_share);
     RUN(t2_of_the_last_cells_compacts_the_edge_ids);
     RUN(zero_length_edge_forces_finite);
     TESTS_DONE();
