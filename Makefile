@@ -87,8 +87,9 @@ fuzz:
 	@$(MAKE) --no-print-directory SAN=1 all build/san/tests/test_fuzz
 	@BIN=build/san/bin FUZZ_BUDGET=$(FUZZ_BUDGET) build/san/tests/test_fuzz
 
-bench: $(PROGS) $(BUILD)/tests/bench_stream $(BUILD)/tests/bench_pages
-	@BENCH_STREAM=$(BUILD)/tests/bench_stream BENCH_PAGES=$(BUILD)/tests/bench_pages tests/bench.sh $(BIN)
+bench: $(PROGS) $(BUILD)/tests/bench_stream $(BUILD)/tests/bench_pages $(BUILD)/tests/bench_cores
+	@BENCH_STREAM=$(BUILD)/tests/bench_stream BENCH_PAGES=$(BUILD)/tests/bench_pages \
+	  BENCH_CORES=$(BUILD)/tests/bench_cores tests/bench.sh $(BIN)
 # one core's memory bandwidth, the bound of the step at large N (tests/bench.sh)
 $(BUILD)/tests/bench_stream: tests/bench/stream.c
 	@mkdir -p $(dir $@)
@@ -97,6 +98,10 @@ $(BUILD)/tests/bench_stream: tests/bench/stream.c
 $(BUILD)/tests/bench_pages: tests/bench/pages.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(OPT) $< -o $@
+# what two threads pay to share data: a line the other core wrote, a system call (tests/bench.sh)
+$(BUILD)/tests/bench_cores: tests/bench/cores.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CSTD) $(OPT) -pthread $< -o $@
 
 # large tissues start: N = 4e4 (seeds 1-4) and 1e5 (tens of minutes; not in check)
 check-large: $(PROGS)

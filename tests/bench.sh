@@ -21,7 +21,8 @@
 # tissue and while stepping (GNU time's maximum resident set size), and
 # one core's memory bandwidth (BENCH_STREAM: tests/bench/stream.c, which
 # make bench builds) and the cost of a load whose page translation the TLB
-# does not hold, over spans of 4 to 64 MB (BENCH_PAGES: tests/bench/pages.c).
+# does not hold, over spans of 4 to 64 MB (BENCH_PAGES: tests/bench/pages.c),
+# and what two threads pay to share data (BENCH_CORES: tests/bench/cores.c).
 # The relaxed tissues (building the N = 1e5 one takes most of the bench's
 # time) and their build's peak memory are kept in BENCH_CACHE (default
 # build/bench-cache), under the binary's checksum, so that running the bench
@@ -118,5 +119,11 @@ fi
 # 1e4 (about 7 MB), not those of 1e5 (about 70 MB)
 if [ -n "${BENCH_PAGES:-}" ] && [ -x "$BENCH_PAGES" ]; then
     echo "page translation (tests/bench/pages.c): $($BENCH_PAGES)"
+fi
+# what the two threads of (d) pay to share one tissue: each line of the
+# other thread's share that a stage reads, and each system call (libgomp's
+# fork, join and barrier make one each)
+if [ -n "${BENCH_CORES:-}" ] && [ -x "$BENCH_CORES" ]; then
+    echo "two cores (tests/bench/cores.c): $($BENCH_CORES)"
 fi
 echo "machine: $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), load $(cut -d' ' -f1-3 /proc/loadavg)"
