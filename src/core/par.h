@@ -139,14 +139,15 @@ static inline int par_any_flag(const int *flag, int nth)
  * system call, and on the 2-core VM a system call costs about 1 us and,
  * worse, leaves the translation buffer empty (likely page-table isolation
  * without PCID), so that the stage after it refills it page by page
- * (docs/PERFORMANCE.md).  This one spins on a generation count; after
- * PAR_SPIN_LIMIT rounds it yields the core at each round, so that more
- * threads than cores still make progress. */
-#define PAR_SPIN_LIMIT 100000
+ * (docs/PERFORMANCE.md).  This one spins on a generation count for
+ * par_spin_rounds(T) rounds (about 70 us), then yields the core at each
+ * round: a thread that waits that long waits for one the system has
+ * descheduled.  A team larger than the processors yields at once. */
 typedef struct {
     int count, gen;
 } par_barrier_t;
 extern par_barrier_t par_barrier_;   /* par.c; one team at a time */
+long par_spin_rounds(int T);
 void par_yield(void);
 
 static inline void par_spin_sync(void)
@@ -163,8 +164,9 @@ static inline void par_spin_sync(void)
         __atomic_store_n(&par_barrier_.gen, g + 1, __ATOMIC_RELEASE);
         return;
     }
+    long spin = par_spin_rounds(T);
     for (long k = 0; __atomic_load_n(&par_barrier_.gen, __ATOMIC_ACQUIRE) == g; k++) {
-        if (k >= PAR_SPIN_LIMIT) par_yield();
+        if (k >= spin) par_yield();
 #if defined(__x86_64__) || defined(__i386__)
         else __builtin_ia32_pause();
 #endif
