@@ -122,7 +122,7 @@ if [ -n "${BENCH_PAGES:-}" ] && [ -x "$BENCH_PAGES" ]; then
 fi
 # what the two threads of (d) pay to share one tissue: each line of the
 # other thread's share that a stage reads, and each system call (libgomp's
-# fork, join and barrier make one each)
+# fork and join of each parallel region make one; the barriers spin)
 if [ -n "${BENCH_CORES:-}" ] && [ -x "$BENCH_CORES" ]; then
     echo "two cores (tests/bench/cores.c): $($BENCH_CORES)"
 fi

@@ -23,9 +23,10 @@ run_one() {
     fi
 }
 
+# a unit test that hangs (a broken barrier, say) fails instead of holding CI
 for t in "$BUILD"/tests/test_*; do
     [ -x "$t" ] || continue
-    run_one "$(basename "$t")" "$t"
+    run_one "$(basename "$t")" timeout 900 "$t"
 done
 for t in tests/cli/*.sh; do
     [ -f "$t" ] || continue

@@ -98,11 +98,11 @@ void mech_update_topology(const mesh_t *m, mech_ws_t *w)
             w->nb[(size_t)c * K + j] = across;
         }
     }
-    /* Each undirected edge once, numbered in the order of the cell lists
-     * (which a trajectory stores as they are, so a restart numbers them
-     * alike): created at the slot where it runs from the lower vertex index
-     * to the higher, its reverse slot found by vertex pair (two cells of a
-     * small box may share more than one edge). */
+    /* Each undirected edge once, first numbered in the order of the cell
+     * lists (renumbered by thread share below when threads > 1): created at
+     * the slot where it runs from the lower vertex index to the higher, its
+     * reverse slot found by vertex pair (two cells of a small box may share
+     * more than one edge). */
     int E = 0;
     for (int v = 0; v < 3 * m->V; v++) w->vedge[v] = -1;
     for (int c = 0; c < m->N; c++) {
@@ -451,7 +451,7 @@ int mech_geometry(const mesh_t *m, mech_ws_t *w)
     double *ex = w->ex, *ey = w->ey, *el = w->el, *ei = w->ei;
     double *area = w->area, *perim = w->perim;
     int nth = w->threads, N = m->N, E = w->E;
-    const int *esplit = nth > 1 ? w->esplit : NULL;
+    const int *esplit = nth > 1 && w->esplit_n == nth ? w->esplit : NULL;
     /* the check in each thread's own share: a serial pass would pull the
      * other core's half of the areas across every step */
     int flag[PAR_MAX_THREADS];
@@ -531,7 +531,7 @@ static void edges_force_stress(int lo, int hi, const int *restrict ecl, const in
 }
 
 /* Vertices' forces: their edges' contributions in canonical order
- * (ascending edge_key, as mech_update_topology numbers them). */
+ * (ascending edge_key, the order in which vedge lists them; mech.h). */
 static void vertices_force(int lo, int hi, const int *restrict vedge, const double *restrict fe,
                            double *restrict fx, double *restrict fy, double *restrict f2max)
 {
@@ -584,7 +584,7 @@ void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, do
                        double *sxx, double *sxy, double *syy)
 {
     int nth = w->threads, N = m->N, E = w->E, V = m->V;
-    const int *esplit = nth > 1 ? w->esplit : NULL;
+    const int *esplit = nth > 1 && w->esplit_n == nth ? w->esplit : NULL;
     const mech_params_t pp = *p;
     const double *area = w->area, *perim = w->perim;
     const double *qx = Qxx && Qxy && alpha != 0.0 ? Qxx : NULL, *qy = qx ? Qxy : NULL;
@@ -681,11 +681,15 @@ static int edge_share_key(const mesh_t *m, const mech_ws_t *w, int e, int nth)
  * few packed cache lines of each edge array where the shares meet instead
  * of lines strewn through the other share's range: on the 2-core VM a line
  * one core wrote costs the other about 120 ns.  The results do not depend
- * on the numbering (see mech.h), and local updates keep it roughly (a T2
- * moves three edges). */
+ * on the numbering (see mech.h).  Local updates keep the numbering and the
+ * cuts of the last full rebuild: a T1's edges keep their ids, a T2 moves
+ * the three last-numbered edges into its holes, which may lie in another
+ * share, and the last share shrinks; only the speed drifts, until the next
+ * full rebuild. */
 static void number_edges_by_share(const mesh_t *m, mech_ws_t *w)
 {
     int nth = w->threads, E = w->E;
+    w->esplit_n = 0;
     if (nth <= 1) return;
     int count[3 * PAR_MAX_THREADS];
     for (int k = 0; k < 3 * nth; k++) count[k] = 0;
@@ -699,6 +703,7 @@ static void number_edges_by_share(const mesh_t *m, mech_ws_t *w)
         if (k % 3 == 0) w->esplit[k / 3] = count[k];
     }
     w->esplit[nth] = E;
+    w->esplit_n = nth;
     for (int e = 0; e < E; e++) w->eperm[e] = count[edge_share_key(m, w, e, nth)]++;
     permute_edges(w, w->eu);
     permute_edges(w, w->ev);

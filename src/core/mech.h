@@ -58,10 +58,12 @@ typedef struct {
     int *ejl;               /* [E] the slot of edge e in cell ecl[e] (where it runs eu -> ev) */
     double f2max;           /* largest |f|^2 of the forces mech_force_stress last computed */
     double f2part[PAR_MAX_THREADS];   /* the same per thread */
-    /* threads > 1: thread t's edges are [esplit[t], esplit[t+1]) (the last
-     * share ends at E), numbered by mech_update_topology so that the edges
-     * each share has in common with another sit together (mech.c) */
-    int esplit[PAR_MAX_THREADS + 1];
+    /* thread t's edges are [esplit[t], esplit[t+1]) (the last share ends at
+     * E), numbered so by the last full rebuild (mech_update_topology) for
+     * esplit_n = threads > 1 shares, so that the edges each share has in
+     * common with another sit together (mech.c); 0: not numbered so (the
+     * stages then split the edges equally) */
+    int esplit[PAR_MAX_THREADS + 1], esplit_n;
     int *eperm, *etmp;      /* [E] scratch of that numbering */
     int topology_ready;     /* mech_update_topology ran for the current mesh */
     long long local_fallbacks;   /* mech_update_topology_local calls that rebuilt everything */
@@ -78,15 +80,15 @@ void mech_ws_free(mech_ws_t *w);
  * the first time).
  *
  * Canonical order.  Edges are numbered here in the order of the cell
- * lists (edge e is created at slot ejl[e] of cell ecl[e]), but nothing
- * that the results depend on reads that numbering: each kernel is a map
+ * lists (edge e is created at slot ejl[e] of cell ecl[e]), then, when
+ * w->threads > 1, share by share (esplit), but nothing that the results
+ * depend on reads that numbering: each kernel is a map
  * over edges, and the two sums over several edges take them in the order
  * of this numbering without reading it: a vertex's forces in ascending
  * (ecl, ejl), the mean tension over the cells' slots that create edges.
  * So any numbering of the edges gives the same bits, which is what lets
- * mech_update_topology_local reuse edge ids, and lets this function,
- * when w->threads > 1, renumber them by thread share (esplit) once they
- * are made. */
+ * mech_update_topology_local reuse edge ids and this function number them
+ * by share.  Set w->threads before calling it. */
 void mech_update_topology(const mesh_t *m, mech_ws_t *w);
 
 /* The same tables after T1s (mesh_t1_flip) and T2s (mesh_t2_collapse)

@@ -3,25 +3,37 @@
 #include "par.h"
 
 #include <sched.h>
-#include <unistd.h>
 
-par_barrier_t par_barrier_;
+par_barrier_t *par_team_barrier;
 
-/* A pause is about 18 ns on the project's machine: 4000 of them, some 70 us,
- * are more than a stage's threads wait for each other (a few us) unless
- * one of them is not running. */
-#define PAR_SPIN_LIMIT 4000L
+static long yields;
+
+/* A pause is about 18 ns on the project's machine: 1e5 of them, some
+ * 2 ms (libgomp spins about as long before it sleeps), cover a stage's
+ * imbalance and a worker's wake-up at the start of a region (tens of us
+ * when libgomp put it to sleep between steps); a thread that waits longer
+ * waits for one the system has descheduled. */
+#define PAR_SPIN_LIMIT 100000L
 
 long par_spin_rounds(int T)
 {
-    static long procs;   /* the processors online, once (every thread stores the same) */
-    long p = __atomic_load_n(&procs, __ATOMIC_RELAXED);
+    static int procs;   /* the processors this process may run on, once */
+    int p = __atomic_load_n(&procs, __ATOMIC_RELAXED);
     if (p == 0) {
-        p = sysconf(_SC_NPROCESSORS_ONLN);
-        if (p < 1) p = 1;
+#ifdef _OPENMP
+        p = omp_get_num_procs();   /* the affinity mask's, as taskset sets it */
+#else
+        p = 1;
+#endif
         __atomic_store_n(&procs, p, __ATOMIC_RELAXED);
     }
     return T <= p ? PAR_SPIN_LIMIT : 0;
 }
 
-void par_yield(void) { sched_yield(); }
+void par_yield(void)
+{
+    __atomic_add_fetch(&yields, 1, __ATOMIC_RELAXED);
+    sched_yield();
+}
+
+long par_yield_count(void) { return __atomic_load_n(&yields, __ATOMIC_RELAXED); }

@@ -117,10 +117,15 @@ static inline int par_any_flag(const int *flag, int nth)
 #define PAR_REGION(nth, ...)                                                      \
     do {                                                                          \
         if ((nth) > 1) {                                                          \
+            /* this team's barrier for PAR_SYNC; the encountering thread's    \
+             * pointer is put back after, for the team it may belong to */    \
+            par_barrier_t par_bar_ = {0u, 0u}, *par_outer_ = par_team_barrier;   \
             _Pragma("omp parallel num_threads(nth)")                              \
             {                                                                     \
+                par_team_barrier = &par_bar_;                                     \
                 __VA_ARGS__;                                                      \
             }                                                                     \
+            par_team_barrier = par_outer_;                                        \
         } else {                                                                  \
             __VA_ARGS__;                                                          \
         }                                                                         \
@@ -139,16 +144,22 @@ static inline int par_any_flag(const int *flag, int nth)
  * system call, and on the 2-core VM a system call costs about 1 us and,
  * worse, leaves the translation buffer empty (likely page-table isolation
  * without PCID), so that the stage after it refills it page by page
- * (docs/PERFORMANCE.md).  This one spins on a generation count for
- * par_spin_rounds(T) rounds (about 70 us), then yields the core at each
- * round: a thread that waits that long waits for one the system has
- * descheduled.  A team larger than the processors yields at once. */
+ * (docs/PERFORMANCE.md).  This one spins on a generation count (0.19 us
+ * for two threads here, session 13) for par_spin_rounds(T) rounds (about
+ * 2 ms), then yields the core at each round: a thread that waits that
+ * long waits for one the system has descheduled.  A team larger than the
+ * processors yields at once.  Each PAR_REGION has its own, which its
+ * threads find in par_team_barrier, so that two teams never share one. */
 typedef struct {
-    int count, gen;
+    unsigned count, gen;
 } par_barrier_t;
-extern par_barrier_t par_barrier_;   /* par.c; one team at a time */
+extern par_barrier_t *par_team_barrier;   /* par.c; one per thread */
+#ifdef _OPENMP
+#pragma omp threadprivate(par_team_barrier)
+#endif
 long par_spin_rounds(int T);
 void par_yield(void);
+long par_yield_count(void);   /* the yields so far (for tests) */
 
 static inline void par_spin_sync(void)
 {
@@ -158,17 +169,18 @@ static inline void par_spin_sync(void)
     int T = 1;
 #endif
     if (T <= 1) return;
-    int g = __atomic_load_n(&par_barrier_.gen, __ATOMIC_ACQUIRE);
-    if (__atomic_add_fetch(&par_barrier_.count, 1, __ATOMIC_ACQ_REL) == T) {
-        __atomic_store_n(&par_barrier_.count, 0, __ATOMIC_RELAXED);
-        __atomic_store_n(&par_barrier_.gen, g + 1, __ATOMIC_RELEASE);
+    par_barrier_t *b = par_team_barrier;
+    unsigned g = __atomic_load_n(&b->gen, __ATOMIC_ACQUIRE);
+    if (__atomic_add_fetch(&b->count, 1u, __ATOMIC_ACQ_REL) == (unsigned)T) {
+        __atomic_store_n(&b->count, 0u, __ATOMIC_RELAXED);
+        __atomic_store_n(&b->gen, g + 1u, __ATOMIC_RELEASE);
         return;
     }
     long spin = par_spin_rounds(T);
-    for (long k = 0; __atomic_load_n(&par_barrier_.gen, __ATOMIC_ACQUIRE) == g; k++) {
+    for (long k = 0; __atomic_load_n(&b->gen, __ATOMIC_ACQUIRE) == g; k++) {
         if (k >= spin) par_yield();
 #if defined(__x86_64__) || defined(__i386__)
-        else __builtin_ia32_pause();
+        else __builtin_ia32_pause();   /* elsewhere the loop spins bare */
 #endif
     }
 }

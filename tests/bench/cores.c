@@ -12,19 +12,22 @@
  *    A thread of the step pays this for every line of another thread's
  *    share its gathers read, and the owner pays again to write the line
  *    the next step (docs/PERFORMANCE.md, 2026-12-22, session 14).
- * 2. A system call.  The time of getppid() alone, and what a chain of
- *    dependent loads through one line in each of 512 pages (2 MB) costs
- *    more when a system call comes just before it than when none does:
- *    where a system call empties the TLB (page-table isolation without
- *    PCID), every page of the chain needs a page walk again.  libgomp's
- *    fork, join and barrier each make one (a futex). */
+ * 2. A system call.  The time of getppid() alone, and what one chain of
+ *    dependent loads through one line in each of 512 pages (2 MB, kept in
+ *    small pages) costs more when a system call comes just before it than
+ *    when none does: where a system call empties the TLB (page-table
+ *    isolation without PCID), every page of the chain needs a page walk
+ *    again.  libgomp's fork and join each make one (a futex); the step's
+ *    barriers spin (par.h).
+ * The threads are not pinned: with one processor, or the other core busy,
+ * the first number is not the other core's (it says so with one). */
 #define _DEFAULT_SOURCE
 #include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/syscall.h>
+#include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -58,7 +61,8 @@ static int gen;                   /* the barrier's generation */
 static int arrived;
 static double remote_s, local_s;
 
-static void barrier(void)   /* two threads */
+/* two threads, spinning (the bench is one file; par.h's is the step's) */
+static void barrier(void)
 {
     int g = __atomic_load_n(&gen, __ATOMIC_ACQUIRE);
     if (__atomic_add_fetch(&arrived, 1, __ATOMIC_ACQ_REL) == 2) {
@@ -109,9 +113,9 @@ static void *reader(void *arg)
     return NULL;
 }
 
-/* ns per page of a dependent chain through one line in each of the
- * pages, each pass after a system call (syscall = 1) or not. */
-static double page_chain(char *pages, int syscall_first)
+/* Link the pages into one dependent chain through one line of each, in
+ * random order; returns its start. */
+static char *page_chain(char *pages)
 {
     size_t perm[CHAIN_PAGES];
     for (size_t i = 0; i < CHAIN_PAGES; i++) perm[i] = i;
@@ -120,16 +124,19 @@ static double page_chain(char *pages, int syscall_first)
         perm[i] = perm[j];
         perm[j] = t;
     }
-    for (size_t i = 0; i < CHAIN_PAGES; i++) {
-        size_t h = (perm[i] * 2654435761u >> 8) % (PAGE / LINE);
-        size_t hn = (perm[(i + 1) % CHAIN_PAGES] * 2654435761u >> 8) % (PAGE / LINE);
-        char *to = pages + perm[(i + 1) % CHAIN_PAGES] * PAGE + hn * LINE;
-        memcpy(pages + perm[i] * PAGE + h * LINE, &to, sizeof to);
-    }
-    char *at = pages + perm[0] * PAGE + (perm[0] * 2654435761u >> 8) % (PAGE / LINE) * LINE;
+    char *line[CHAIN_PAGES];
+    for (size_t i = 0; i < CHAIN_PAGES; i++)
+        line[i] = pages + perm[i] * PAGE + (perm[i] * 2654435761u >> 8) % (PAGE / LINE) * LINE;
+    for (size_t i = 0; i < CHAIN_PAGES; i++) memcpy(line[i], &line[(i + 1) % CHAIN_PAGES], sizeof(char *));
+    return line[0];
+}
+
+/* ns per page of the chain from at, each pass after a system call or not */
+static double follow_pages(char *at, int syscall_first)
+{
     double t = 0.0;
     for (int r = 0; r < 400; r++) {
-        if (syscall_first) syscall(SYS_getppid);
+        if (syscall_first) (void)getppid();
         double t0 = now();
         for (int k = 0; k < CHAIN_PAGES; k++) memcpy(&at, at, sizeof at);
         t += now() - t0;
@@ -138,16 +145,27 @@ static double page_chain(char *pages, int syscall_first)
     return t / 400.0 / CHAIN_PAGES * 1e9;
 }
 
+/* size bytes aligned to 2 MB and kept in small pages, so that the page
+ * chain's TLB reach is that of 4 KB pages */
+static char *small_pages(size_t size)
+{
+    void *p = NULL;
+    if (posix_memalign(&p, 2u << 20, size) != 0) return NULL;
+#ifdef MADV_NOHUGEPAGE
+    madvise(p, size, MADV_NOHUGEPAGE);
+#endif
+    memset(p, 0, size);
+    return p;
+}
+
 int main(void)
 {
-    buf = malloc(SPAN);
-    char *pages = malloc((size_t)CHAIN_PAGES * PAGE);
+    buf = small_pages(SPAN);
+    char *pages = small_pages((size_t)CHAIN_PAGES * PAGE);
     if (!buf || !pages) {
         fprintf(stderr, "bench_cores: out of memory\n");
         return 1;
     }
-    memset(buf, 0, SPAN);
-    memset(pages, 0, (size_t)CHAIN_PAGES * PAGE);
     /* NLINES distinct lines of the span, in random order */
     for (int k = 0; k < NLINES; k++) {
         size_t off;
@@ -159,11 +177,12 @@ int main(void)
         } while (dup);
         line_at[k] = off;
     }
-    /* system calls first, on one thread */
+    /* system calls first, on one thread, through one chain both ways */
     double t0 = now();
-    for (int k = 0; k < 100000; k++) syscall(SYS_getppid);
+    for (int k = 0; k < 100000; k++) (void)getppid();
     double sc_us = (now() - t0) / 100000 * 1e6;
-    double quiet = page_chain(pages, 0), after = page_chain(pages, 1);
+    char *chain = page_chain(pages);
+    double quiet = follow_pages(chain, 0), after = follow_pages(chain, 1);
     pthread_t a, b;
     if (pthread_create(&a, NULL, writer, NULL) != 0 || pthread_create(&b, NULL, reader, NULL) != 0) {
         fprintf(stderr, "bench_cores: cannot start threads\n");
@@ -172,11 +191,12 @@ int main(void)
     pthread_join(a, NULL);
     pthread_join(b, NULL);
     double n = (double)ROUNDS * NLINES;
-    printf("a line the other core wrote %.0f ns (from its own cache %.1f ns); "
+    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    printf("a line the other core wrote %.0f ns (from its own cache %.1f ns)%s; "
            "a system call %.2f us, and after it %.1f ns more per page "
            "(%d pages: %.1f against %.1f ns)\n",
-           remote_s / n * 1e9, local_s / n * 1e9, sc_us, after - quiet, CHAIN_PAGES, after,
-           quiet);
+           remote_s / n * 1e9, local_s / n * 1e9, cpus < 2 ? " [one processor: not another core]" : "",
+           sc_us, after - quiet, CHAIN_PAGES, after, quiet);
     free(buf);
     free(pages);
     return 0;

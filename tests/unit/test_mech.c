@@ -247,7 +247,7 @@ static void local_update_rounds(int with_t2, int threads)
     }
     mech_update_topology(m, a);
     int cells[4 * 8 + 2 * 4 * MESH_KMAX], bad_tables = 0, bad_bits = 0, fallbacks = 0;
-    int flips = 0, t2s = 0, E0 = a->E, bad_mesh = 0;
+    int flips = 0, t2s = 0, E0 = a->E, bad_mesh = 0, bad_cuts = 0;
     for (int round = 0; round < 400; round++) {
         int n = 0, want = 1 + (int)(lcg(&seed) % 8);
         for (int tries = 0; tries < 50 && n < 4 * want; tries++) {
@@ -271,6 +271,10 @@ static void local_update_rounds(int with_t2, int threads)
         fallbacks += mech_update_topology_local(m, a, cells, n);
         mech_update_topology(m, b);
         bad_tables += tables_differ(m, a, b);
+        if (threads > 1) {  /* the cuts of the rebuild still cut 0..E-1 into shares */
+            bad_cuts += a->esplit_n != threads || a->esplit[0] != 0;
+            for (int t = 0; t < threads; t++) bad_cuts += a->esplit[t] > a->esplit[t + 1];
+        }
         mech_geometry(m, a);
         mech_geometry(m, b);
         mech_forces(m, a, &p, -1.3, qx, qy, fa, fa + m->V);
@@ -288,6 +292,8 @@ static void local_update_rounds(int with_t2, int threads)
     CHECK(fallbacks == 0, "%d local updates fell back to the full rebuild", fallbacks);
     CHECK(bad_tables == 0, "%d table entries differ from the full rebuild", bad_tables);
     CHECK(bad_bits == 0, "%d forces or tensions differ in bits", bad_bits);
+    CHECK(bad_cuts == 0, "%d rounds left the edge cuts unordered", bad_cuts);
+
     /* the edge ids are 0..E-1, each made at exactly one slot */
     int *seen = calloc((size_t)a->E, sizeof(int)), dup = 0, made = 0;
     for (int c = 0; c < m->N; c++)
