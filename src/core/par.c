@@ -3,8 +3,9 @@
 #include "par.h"
 
 #include <sched.h>
+#include <unistd.h>
 
-par_barrier_t *par_team_barrier;
+par_barrier_t par_barrier_;
 
 static long yields;
 
@@ -17,14 +18,11 @@ static long yields;
 
 long par_spin_rounds(int T)
 {
-    static int procs;   /* the processors this process may run on, once */
-    int p = __atomic_load_n(&procs, __ATOMIC_RELAXED);
+    static long procs;   /* the processors online, once (every thread stores the same) */
+    long p = __atomic_load_n(&procs, __ATOMIC_RELAXED);
     if (p == 0) {
-#ifdef _OPENMP
-        p = omp_get_num_procs();   /* the affinity mask's, as taskset sets it */
-#else
-        p = 1;
-#endif
+        p = sysconf(_SC_NPROCESSORS_ONLN);
+        if (p < 1) p = 1;
         __atomic_store_n(&procs, p, __ATOMIC_RELAXED);
     }
     return T <= p ? PAR_SPIN_LIMIT : 0;

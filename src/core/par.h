@@ -117,15 +117,10 @@ static inline int par_any_flag(const int *flag, int nth)
 #define PAR_REGION(nth, ...)                                                      \
     do {                                                                          \
         if ((nth) > 1) {                                                          \
-            /* this team's barrier for PAR_SYNC; the encountering thread's    \
-             * pointer is put back after, for the team it may belong to */    \
-            par_barrier_t par_bar_ = {0u, 0u}, *par_outer_ = par_team_barrier;   \
             _Pragma("omp parallel num_threads(nth)")                              \
             {                                                                     \
-                par_team_barrier = &par_bar_;                                     \
                 __VA_ARGS__;                                                      \
             }                                                                     \
-            par_team_barrier = par_outer_;                                        \
         } else {                                                                  \
             __VA_ARGS__;                                                          \
         }                                                                         \
@@ -148,15 +143,16 @@ static inline int par_any_flag(const int *flag, int nth)
  * for two threads here, session 13) for par_spin_rounds(T) rounds (about
  * 2 ms), then yields the core at each round: a thread that waits that
  * long waits for one the system has descheduled.  A team larger than the
- * processors yields at once.  Each PAR_REGION has its own, which its
- * threads find in par_team_barrier, so that two teams never share one. */
+ * processors yields at once.  There is one such barrier (par.c), so one
+ * team may sync at a time: no PAR_SYNC in a region nested in another's
+ * thread, nor in two simulations stepped on two threads of one process
+ * (a barrier per region, found through a threadprivate pointer, moved the
+ * step's kernels in the binary and cost one thread 5 %: docs/PERFORMANCE.md,
+ * session 14). */
 typedef struct {
     unsigned count, gen;
 } par_barrier_t;
-extern par_barrier_t *par_team_barrier;   /* par.c; one per thread */
-#ifdef _OPENMP
-#pragma omp threadprivate(par_team_barrier)
-#endif
+extern par_barrier_t par_barrier_;
 long par_spin_rounds(int T);
 void par_yield(void);
 long par_yield_count(void);   /* the yields so far (for tests) */
@@ -169,7 +165,7 @@ static inline void par_spin_sync(void)
     int T = 1;
 #endif
     if (T <= 1) return;
-    par_barrier_t *b = par_team_barrier;
+    par_barrier_t *b = &par_barrier_;
     unsigned g = __atomic_load_n(&b->gen, __ATOMIC_ACQUIRE);
     if (__atomic_add_fetch(&b->count, 1u, __ATOMIC_ACQ_REL) == (unsigned)T) {
         __atomic_store_n(&b->count, 0u, __ATOMIC_RELAXED);

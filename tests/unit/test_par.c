@@ -1,12 +1,13 @@
+#define _POSIX_C_SOURCE 200809L  /* sysconf */
 /* par.h: the shares cut at given points cover the range once, and the
  * spin barrier of PAR_SYNC orders a team's writes (with more threads than
- * the machine has cores too, where it must yield, and after a region
- * nested in one of the team's threads). */
+ * the machine has cores too, where it must yield). */
 #include "testlib.h"
 
 #include "par.h"
 
 #include <stdlib.h>
+#include <unistd.h>
 
 /* Every index of 0..n-1 in exactly one thread's share of a team, for
  * cuts made for that many threads (one of them beyond n, as removals
@@ -57,7 +58,7 @@ static void cut_shares_cover_the_range_once(void)
 }
 
 /* Rounds of: each thread writes its slot, PAR_SYNC, each reads every
- * slot, PAR_SYNC, in a PAR_REGION (which gives the team its barrier).  A
+ * slot, PAR_SYNC, in a PAR_REGION.  A
  * barrier that let a thread through early would show a slot of the round
  * before (or after).  A team larger than the processors must yield. */
 static void spin_barrier_orders_writes(int nth, int rounds)
@@ -81,8 +82,8 @@ static void spin_barrier_orders_writes(int nth, int rounds)
     for (int t = 0; t < 8; t++) bad += wrong[t];
     CHECK(team == nth, "team of %d threads asked for %d", team, nth);
     CHECK(bad == 0, "%d of %d reads saw another round's slot", bad, team * team * rounds);
-    if (nth > omp_get_num_procs())
-        CHECK(yields > 0, "%d threads on %d processors never yielded", nth, omp_get_num_procs());
+    long procs = sysconf(_SC_NPROCESSORS_ONLN);
+    if (nth > procs) CHECK(yields > 0, "%d threads on %ld processors never yielded", nth, procs);
 #else
     (void)nth;
     (void)rounds;
@@ -92,38 +93,10 @@ static void spin_barrier_orders_writes_2_threads(void) { spin_barrier_orders_wri
 /* four threads on the two cores of the CI machine: the waiting ones yield */
 static void spin_barrier_orders_writes_4_threads(void) { spin_barrier_orders_writes(4, 300); }
 
-static void inner_region(void)
-{
-    int nth = 2;   /* asks for two: nested, it gets a team of one */
-    PAR_REGION(nth, PAR_SYNC(nth));
-}
-
-/* A region inside a region's thread (an inactive nested region, a team
- * of one) leaves the outer team its own barrier. */
-static void nested_region_keeps_the_outer_barrier(void)
-{
-#ifdef _OPENMP
-    int slot[2] = {0}, wrong = 0, nth = 2;
-    PAR_REGION(nth, {
-        int t = omp_get_thread_num();
-        for (int r = 1; r <= 1000; r++) {
-            if (t == 0) inner_region();
-            __atomic_store_n(&slot[t], r, __ATOMIC_RELAXED);
-            PAR_SYNC(nth);
-            if (__atomic_load_n(&slot[1 - t], __ATOMIC_RELAXED) != r)
-                __atomic_add_fetch(&wrong, 1, __ATOMIC_RELAXED);
-            PAR_SYNC(nth);
-        }
-    });
-    CHECK(wrong == 0, "%d reads saw another round's slot after a nested region", wrong);
-#endif
-}
-
 int main(void)
 {
     RUN(cut_shares_cover_the_range_once);
     RUN(spin_barrier_orders_writes_2_threads);
     RUN(spin_barrier_orders_writes_4_threads);
-    RUN(nested_region_keeps_the_outer_barrier);
     TESTS_DONE();
 }
