@@ -91,15 +91,15 @@ bench: $(PROGS) $(BUILD)/tests/bench_stream $(BUILD)/tests/bench_pages $(BUILD)/
 	@BENCH_STREAM=$(BUILD)/tests/bench_stream BENCH_PAGES=$(BUILD)/tests/bench_pages \
 	  BENCH_CORES=$(BUILD)/tests/bench_cores tests/bench.sh $(BIN)
 # one core's memory bandwidth, the bound of the step at large N (tests/bench.sh)
-$(BUILD)/tests/bench_stream: tests/bench/stream.c
+$(BUILD)/tests/bench_stream: tests/bench/stream.c tests/bench/bench.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(OPT) $< -o $@
 # what a load costs when its page translation is not at hand (tests/bench.sh)
-$(BUILD)/tests/bench_pages: tests/bench/pages.c
+$(BUILD)/tests/bench_pages: tests/bench/pages.c tests/bench/bench.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(OPT) $< -o $@
 # what two threads pay to share data: a line the other core wrote, a system call (tests/bench.sh)
-$(BUILD)/tests/bench_cores: tests/bench/cores.c
+$(BUILD)/tests/bench_cores: tests/bench/cores.c tests/bench/bench.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CSTD) $(OPT) -pthread $< -o $@
 

@@ -19,10 +19,10 @@
  * PAR_REGION(nth, body) runs several such loops in one parallel region,
  * so that the step pays one fork and join for them instead of one each
  * (about 3 us on the 2-core VM, against 0.2 us for PAR_SYNC's spin
- * barrier): inside the
- * body, PAR_STAGE(nth, n, lo, hi, call) is one loop on the thread's share
- * and PAR_SYNC(nth) waits until every thread has done the loops before
- * it (a loop that reads what another wrote must follow one).  Every
+ * barrier): inside the body, PAR_STAGE(nth, n, lo, hi, call) is one loop
+ * on the thread's share and PAR_SYNC(nth) waits until every thread has
+ * done the loops before it (a loop that reads what another wrote must
+ * follow one).  Every
  * thread must meet the same stages and syncs, so any condition around
  * them may read only what all threads share.  Serial (nth == 1) the body
  * runs once with the whole range, again without a runtime call.

@@ -22,38 +22,17 @@
  * The threads are not pinned: with one processor, or the other core busy,
  * the first number is not the other core's (it says so with one). */
 #define _DEFAULT_SOURCE
+#include "bench.h"
+
 #include <pthread.h>
-#include <stdint.h>
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#include <sys/mman.h>
-#include <time.h>
 #include <unistd.h>
 
-#define PAGE 4096
-#define LINE 64
+#define LINE BENCH_LINE
 #define SPAN (4u << 20)
 #define NLINES 256
 #define ROUNDS 2000
 #define CHAIN_PAGES 512
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static uint64_t rng = 88172645463325252u;
-
-static uint64_t next_random(void)   /* xorshift64 */
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return rng;
-}
 
 static char *buf;
 static size_t line_at[NLINES];   /* byte offsets of the chain's lines, in chain order */
@@ -126,7 +105,7 @@ static char *page_chain(char *pages)
     }
     char *line[CHAIN_PAGES];
     for (size_t i = 0; i < CHAIN_PAGES; i++)
-        line[i] = pages + perm[i] * PAGE + (perm[i] * 2654435761u >> 8) % (PAGE / LINE) * LINE;
+        line[i] = page_line(pages, perm[i]);
     for (size_t i = 0; i < CHAIN_PAGES; i++) memcpy(line[i], &line[(i + 1) % CHAIN_PAGES], sizeof(char *));
     return line[0];
 }
@@ -145,23 +124,11 @@ static double follow_pages(char *at, int syscall_first)
     return t / 400.0 / CHAIN_PAGES * 1e9;
 }
 
-/* size bytes aligned to 2 MB and kept in small pages, so that the page
- * chain's TLB reach is that of 4 KB pages */
-static char *small_pages(size_t size)
-{
-    void *p = NULL;
-    if (posix_memalign(&p, 2u << 20, size) != 0) return NULL;
-#ifdef MADV_NOHUGEPAGE
-    madvise(p, size, MADV_NOHUGEPAGE);
-#endif
-    memset(p, 0, size);
-    return p;
-}
-
 int main(void)
 {
-    buf = small_pages(SPAN);
-    char *pages = small_pages((size_t)CHAIN_PAGES * PAGE);
+    /* in small pages, so that the page chain's TLB reach is that of 4 KB pages */
+    buf = bench_buffer(SPAN, 0, 0);
+    char *pages = bench_buffer((size_t)CHAIN_PAGES * BENCH_PAGE, 0, 0);
     if (!buf || !pages) {
         fprintf(stderr, "bench_cores: out of memory\n");
         return 1;

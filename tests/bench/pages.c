@@ -20,41 +20,18 @@
  * that does not follow its low bits, so that the lines also spread over
  * the cache's sets inside a huge page. */
 #define _DEFAULT_SOURCE
-#include <stdint.h>
+#include "bench.h"
+
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#include <sys/mman.h>
-#include <time.h>
 
-#define PAGE 4096
-#define LINE 64
+#define PAGE BENCH_PAGE
+#define LINE BENCH_LINE
 #define MAX_PAGES 16384   /* 64 MB of pages, 1 MB of lines */
-#define HUGE_PAGE (2u << 20)   /* the buffers' alignment, so that huge pages may back them */
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static uint64_t rng = 88172645463325252u;
-
-static uint64_t next_random(void)   /* xorshift64 */
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return rng;
-}
 
 /* The line visited in page i (spread) or the i-th line (packed). */
 static char *line_of(char *buf, size_t i, int spread)
 {
-    if (!spread) return buf + i * LINE;
-    size_t h = (i * 2654435761u >> 8) % (PAGE / LINE);
-    return buf + i * PAGE + h * LINE;
+    return spread ? page_line(buf, i) : buf + i * LINE;
 }
 
 /* ns per load of a random cycle through p lines of buf. */
@@ -92,19 +69,7 @@ static long huge_kb(void)
     return kb;
 }
 
-static char *pages(int huge)
-{
-    void *p = NULL;
-    size_t bytes = (size_t)MAX_PAGES * PAGE;
-    if (posix_memalign(&p, HUGE_PAGE, bytes) != 0) return NULL;
-#if defined(MADV_HUGEPAGE) && defined(MADV_NOHUGEPAGE)
-    madvise(p, bytes, huge ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
-#else
-    (void)huge;
-#endif
-    memset(p, 1, bytes);
-    return p;
-}
+static char *pages(int huge) { return bench_buffer((size_t)MAX_PAGES * PAGE, huge, 1); }
 
 static void print_huge(void)
 {

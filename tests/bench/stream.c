@@ -10,17 +10,10 @@
  * of its tables from memory takes at least W / (that bandwidth): with the
  * stepping memory make bench prints for N = 1e5, a lower bound to read
  * its N = 1e5 row by (tests/bench.sh; README, "Tests and speed"). */
-#define _POSIX_C_SOURCE 199309L
-#include <stdio.h>
-#include <stdlib.h>
-#include <time.h>
+#define _DEFAULT_SOURCE
+#include "bench.h"
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
+#include <stdio.h>
 
 int main(int argc, char **argv)
 {

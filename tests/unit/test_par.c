@@ -1,7 +1,7 @@
-#define _POSIX_C_SOURCE 200809L  /* sysconf */
 /* par.h: the shares cut at given points cover the range once, and the
  * spin barrier of PAR_SYNC orders a team's writes (with more threads than
  * the machine has cores too, where it must yield). */
+#define _POSIX_C_SOURCE 200809L   /* sysconf */
 #include "testlib.h"
 
 #include "par.h"
@@ -58,9 +58,9 @@ static void cut_shares_cover_the_range_once(void)
 }
 
 /* Rounds of: each thread writes its slot, PAR_SYNC, each reads every
- * slot, PAR_SYNC, in a PAR_REGION.  A
- * barrier that let a thread through early would show a slot of the round
- * before (or after).  A team larger than the processors must yield. */
+ * slot, PAR_SYNC, in a PAR_REGION.  A barrier that let a thread through
+ * early would show a slot of the round before (or after).  A team larger
+ * than the processors must yield. */
 static void spin_barrier_orders_writes(int nth, int rounds)
 {
 #ifdef _OPENMP
