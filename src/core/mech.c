@@ -384,7 +384,7 @@ int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, 
  * pointers, so that each is one tight loop. */
 
 /* Edges' minimum-image vectors, lengths and inverse lengths. */
-static void edges_geometry(int lo, int hi, box_t b, const double *restrict x,
+PAR_KERNEL static void edges_geometry(int lo, int hi, box_t b, const double *restrict x,
                            const double *restrict y, const int *restrict eu,
                            const int *restrict ev, double *restrict ex, double *restrict ey,
                            double *restrict el, double *restrict ei)
@@ -408,7 +408,7 @@ static void edges_geometry(int lo, int hi, box_t b, const double *restrict x,
 /* Cells' areas and perimeters from their edges: the shoelace on positions
  * relative to the first vertex, each edge taken in the cell's direction
  * (the reverse one negated, which is exact).  Extruded cells: zero. */
-static void cells_area_perim(int lo, int hi, const int *restrict nv, const int *restrict sidx,
+PAR_KERNEL static void cells_area_perim(int lo, int hi, const int *restrict nv, const int *restrict sidx,
                              const double *restrict ssg, const double *restrict ex,
                              const double *restrict ey, const double *restrict el,
                              double *restrict area, double *restrict perim)
@@ -441,9 +441,8 @@ static int cells_any_inverted(int lo, int hi, const double *restrict area,
     return n > 0.0;
 }
 
-int mech_geometry(const mesh_t *m, mech_ws_t *w)
+void mech_geometry_team(const mesh_t *m, mech_ws_t *w, int *flag)
 {
-    if (!w->topology_ready) mech_update_topology(m, w);
     const box_t b = m->box;
     const double *x = m->x, *y = m->y;
     const int *eu = w->eu, *ev = w->ev, *nv = m->nv, *sidx = w->sidx;
@@ -454,17 +453,27 @@ int mech_geometry(const mesh_t *m, mech_ws_t *w)
     const int *esplit = nth > 1 && w->esplit_n == nth ? w->esplit : NULL;
     /* the check in each thread's own share: a serial pass would pull the
      * other core's half of the areas across every step */
-    int flag[PAR_MAX_THREADS];
-    for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
-    PAR_REGION(nth,
-               PAR_STAGE_AT(nth, E, esplit, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
-               PAR_SYNC(nth);
-               PAR_STAGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim);
-                         flag[par_thread()] = cells_any_inverted(lo, hi, area, perim)));
-    if (!par_any_flag(flag, nth)) return -1;
-    for (int c = 0; c < N; c++)
-        if (nv[c] > 0 && !(area[c] > 0.0)) return c;
+    PAR_STAGE_AT(nth, E, esplit, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
+    PAR_SYNC(nth);
+    PAR_STAGE(nth, N, lo, hi, cells_area_perim(lo, hi, nv, sidx, ssg, ex, ey, el, area, perim);
+              flag[par_thread()] = cells_any_inverted(lo, hi, area, perim));
+}
+
+int mech_geometry_inverted(const mesh_t *m, const mech_ws_t *w, const int *flag)
+{
+    if (!par_any_flag(flag, w->threads)) return -1;
+    for (int c = 0; c < m->N; c++)
+        if (m->nv[c] > 0 && !(w->area[c] > 0.0)) return c;
     return -1;
+}
+
+int mech_geometry(const mesh_t *m, mech_ws_t *w)
+{
+    if (!w->topology_ready) mech_update_topology(m, w);
+    int nth = w->threads, flag[PAR_MAX_THREADS];
+    for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
+    PAR_REGION(nth, mech_geometry_team(m, w, flag));
+    return mech_geometry_inverted(m, w, flag);
 }
 
 double mech_energy(const mech_ws_t *w, const mech_params_t *p)
@@ -500,7 +509,7 @@ static void cells_coefficients(int lo, int hi, const double *restrict area,
 
 /* Edges' forces on their two ends (mech.h), if fe, and their tension
  * tensors T e (x) e / |e|, if te. */
-static void edges_force_stress(int lo, int hi, const int *restrict ecl, const int *restrict ecr,
+PAR_KERNEL static void edges_force_stress(int lo, int hi, const int *restrict ecl, const int *restrict ecr,
                                const double *restrict ex, const double *restrict ey,
                                const double *restrict ei, const double *restrict hm,
                                const double *restrict tp, double *restrict fe,
@@ -532,7 +541,7 @@ static void edges_force_stress(int lo, int hi, const int *restrict ecl, const in
 
 /* Vertices' forces: their edges' contributions in canonical order
  * (ascending edge_key, the order in which vedge lists them; mech.h). */
-static void vertices_force(int lo, int hi, const int *restrict vedge, const double *restrict fe,
+PAR_KERNEL static void vertices_force(int lo, int hi, const int *restrict vedge, const double *restrict fe,
                            double *restrict fx, double *restrict fy, double *restrict f2max)
 {
     double big = 0.0;
@@ -553,7 +562,7 @@ static void vertices_force(int lo, int hi, const int *restrict vedge, const doub
 }
 
 /* Cells' elastic stress (Eq. 6) from their edges' tension tensors. */
-static void cells_stress(int lo, int hi, const int *restrict nv, const int *restrict sidx,
+PAR_KERNEL static void cells_stress(int lo, int hi, const int *restrict nv, const int *restrict sidx,
                          const double *restrict area, const double *restrict te, double Ka,
                          double A0, double *restrict sxx, double *restrict sxy,
                          double *restrict syy)
@@ -579,9 +588,9 @@ static void cells_stress(int lo, int hi, const int *restrict nv, const int *rest
     }
 }
 
-void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,
-                       const double *Qxx, const double *Qxy, double *fx, double *fy,
-                       double *sxx, double *sxy, double *syy)
+void mech_force_stress_team(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,
+                            const double *Qxx, const double *Qxy, double *fx, double *fy,
+                            double *sxx, double *sxy, double *syy)
 {
     int nth = w->threads, N = m->N, E = w->E, V = m->V;
     const int *esplit = nth > 1 && w->esplit_n == nth ? w->esplit : NULL;
@@ -592,22 +601,37 @@ void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, do
     const int *ecl = w->ecl, *ecr = w->ecr, *vedge = w->vedge, *nv = m->nv, *sidx = w->sidx;
     const double *ex = w->ex, *ey = w->ey, *ei = w->ei;
     double *fe = fx ? w->fe : NULL, *te = sxx ? w->te : NULL, *f2part = w->f2part;
-    for (int t = 0; t < nth; t++) f2part[t] = 0.0;  /* a smaller team leaves some unset */
     /* the vertices' forces and the cells' stresses read different outputs
      * of the edge loop, so they need no sync between them */
-    PAR_REGION(nth,
-               PAR_STAGE(nth, N, lo, hi, cells_coefficients(lo, hi, area, perim, pp, alpha, qx, qy, hm, tp));
-               PAR_SYNC(nth);
-               PAR_STAGE_AT(nth, E, esplit, lo, hi, edges_force_stress(lo, hi, ecl, ecr, ex, ey, ei, hm, tp, fe, te));
-               PAR_SYNC(nth);
-               if (fx) PAR_STAGE(nth, V, lo, hi, vertices_force(lo, hi, vedge, fe, fx, fy, f2part + par_thread()));
-               if (sxx) PAR_STAGE(nth, N, lo, hi, cells_stress(lo, hi, nv, sidx, area, te, pp.Ka, pp.A0, sxx, sxy, syy)));
-    if (fx) {
-        double big = 0.0;
-        for (int t = 0; t < nth; t++)
-            if (f2part[t] > big) big = f2part[t];
-        w->f2max = big;
-    }
+    PAR_STAGE(nth, N, lo, hi, cells_coefficients(lo, hi, area, perim, pp, alpha, qx, qy, hm, tp));
+    PAR_SYNC(nth);
+    PAR_STAGE_AT(nth, E, esplit, lo, hi, edges_force_stress(lo, hi, ecl, ecr, ex, ey, ei, hm, tp, fe, te));
+    PAR_SYNC(nth);
+    if (fx) PAR_STAGE(nth, V, lo, hi, vertices_force(lo, hi, vedge, fe, fx, fy, f2part + par_thread()));
+    if (sxx) PAR_STAGE(nth, N, lo, hi, cells_stress(lo, hi, nv, sidx, area, te, pp.Ka, pp.A0, sxx, sxy, syy));
+}
+
+void mech_force_stress_clear(mech_ws_t *w)
+{
+    for (int t = 0; t < w->threads; t++) w->f2part[t] = 0.0;  /* a smaller team leaves some unset */
+}
+
+double mech_force_stress_f2max(const mech_ws_t *w)
+{
+    double big = 0.0;
+    for (int t = 0; t < w->threads; t++)
+        if (w->f2part[t] > big) big = w->f2part[t];
+    return big;
+}
+
+void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,
+                       const double *Qxx, const double *Qxy, double *fx, double *fy,
+                       double *sxx, double *sxy, double *syy)
+{
+    int nth = w->threads;
+    mech_force_stress_clear(w);
+    PAR_REGION(nth, mech_force_stress_team(m, w, p, alpha, Qxx, Qxy, fx, fy, sxx, sxy, syy));
+    if (fx) w->f2max = mech_force_stress_f2max(w);
 }
 
 void mech_forces(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,

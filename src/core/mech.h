@@ -119,6 +119,25 @@ void mech_force_stress(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, do
                        const double *Qxx, const double *Qxy, double *fx, double *fy,
                        double *sxx, double *sxy, double *syy);
 
+/* The two functions above split for a caller that runs them, and more,
+ * in one parallel region (PAR_REGION, par.h): every thread of the team
+ * calls the _team function (or the one thread, serially), and reads what
+ * another thread wrote only after a PAR_SYNC.  mech_geometry_team needs
+ * the topology tables made (mech_update_topology) and sets
+ * flag[par_thread()] if its share has a cell that is not extruded and has
+ * no positive area; the caller clears flag[0..threads) before the team,
+ * and mech_geometry_inverted, after a sync, returns -1 or the first such
+ * cell.  mech_force_stress_team leaves each thread's largest |f|^2 in
+ * w->f2part, which mech_force_stress_clear zeroes before the team and
+ * mech_force_stress_f2max reduces after a sync. */
+void mech_geometry_team(const mesh_t *m, mech_ws_t *w, int *flag);
+int mech_geometry_inverted(const mesh_t *m, const mech_ws_t *w, const int *flag);
+void mech_force_stress_team(const mesh_t *m, mech_ws_t *w, const mech_params_t *p, double alpha,
+                            const double *Qxx, const double *Qxy, double *fx, double *fy,
+                            double *sxx, double *sxy, double *syy);
+void mech_force_stress_clear(mech_ws_t *w);
+double mech_force_stress_f2max(const mech_ws_t *w);
+
 /* Energy of one cell (Eq. 1): the one definition the total energy, the
  * T1 acceptance test and the force tests use. */
 static inline double mech_cell_energy(const mech_params_t *p, double area, double perim)

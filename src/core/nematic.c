@@ -252,7 +252,7 @@ static void cells_weighted_deviator(int lo, int hi, const double *restrict area,
 
 /* Eq. 5's right-hand side for cells lo..hi-1, from the (weighted)
  * deviatoric stresses wdxx, wdxy of their neighbourhoods. */
-static void cells_rhs(int lo, int hi, const int *restrict start, const int *restrict end,
+PAR_KERNEL static void cells_rhs(int lo, int hi, const int *restrict start, const int *restrict end,
                       const int *restrict list,
                       const double *restrict wdxx, const double *restrict wdxy,
                       const double *restrict area, double m_coef, double beta, double inv_tau,
@@ -291,21 +291,29 @@ static void cells_rhs(int lo, int hi, const int *restrict start, const int *rest
     }
 }
 
-void nematic_rhs(nematic_ws_t *w, const double *area, double m_coef, double beta,
-                 double tau_q,
-                 const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
-                 const double *syy, double *dQxx, double *dQxy)
+void nematic_rhs_team(nematic_ws_t *w, const double *area, double m_coef, double beta,
+                      double tau_q, const double *Qxx, const double *Qxy, const double *sxx,
+                      const double *sxy, const double *syy, double *dQxx, double *dQxy)
 {
     double inv_tau = 1.0 / tau_q;
     int N = w->N, nth = w->threads;
     double *wdxx = w->wdxx, *wdxy = w->wdxy;
     const int *start = w->start, *end = w->end, *list = w->list;
-    PAR_REGION(nth,
-               if (beta != 0.0) {
-                   PAR_STAGE(nth, N, lo, hi, cells_weighted_deviator(lo, hi, area, sxx, sxy, syy, wdxx, wdxy));
-                   PAR_SYNC(nth);
-               }
-               PAR_STAGE(nth, N, lo, hi,
-                         cells_rhs(lo, hi, start, end, list, wdxx, wdxy, area, m_coef, beta, inv_tau, Qxx,
-                                   Qxy, dQxx, dQxy)));
+    if (beta != 0.0) {
+        PAR_STAGE(nth, N, lo, hi, cells_weighted_deviator(lo, hi, area, sxx, sxy, syy, wdxx, wdxy));
+        PAR_SYNC(nth);
+    }
+    PAR_STAGE(nth, N, lo, hi,
+              cells_rhs(lo, hi, start, end, list, wdxx, wdxy, area, m_coef, beta, inv_tau, Qxx, Qxy,
+                        dQxx, dQxy));
+}
+
+void nematic_rhs(nematic_ws_t *w, const double *area, double m_coef, double beta,
+                 double tau_q,
+                 const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
+                 const double *syy, double *dQxx, double *dQxy)
+{
+    int nth = w->threads;
+    PAR_REGION(nth, nematic_rhs_team(w, area, m_coef, beta, tau_q, Qxx, Qxy, sxx, sxy, syy, dQxx,
+                                     dQxy));
 }

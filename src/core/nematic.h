@@ -57,4 +57,10 @@ void nematic_rhs(nematic_ws_t *w, const double *area, double m_coef, double beta
                  const double *Qxx, const double *Qxy, const double *sxx, const double *sxy,
                  const double *syy, double *dQxx, double *dQxy);
 
+/* nematic_rhs for a team already running (as mech_geometry_team,
+ * mech.h): every thread calls it; the stresses must be synced before. */
+void nematic_rhs_team(nematic_ws_t *w, const double *area, double m_coef, double beta,
+                      double tau_q, const double *Qxx, const double *Qxy, const double *sxx,
+                      const double *sxy, const double *syy, double *dQxx, double *dQxy);
+
 #endif

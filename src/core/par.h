@@ -38,6 +38,15 @@
 #include <omp.h>
 #endif
 
+/* A step kernel (the loop a PAR_STAGE runs) stays a function of its own:
+ * its code then does not depend on which team function calls it and how
+ * those are inlined, and a profile names it. */
+#ifdef __GNUC__
+#define PAR_KERNEL __attribute__((noinline))
+#else
+#define PAR_KERNEL
+#endif
+
 #define PAR_MAX_THREADS 256   /* the threads= key's bound */
 
 /* The calling thread's number in the current team (0 outside one). */

@@ -160,28 +160,56 @@ static void compute_stress(sim_t *s)
     s->stress_fresh = 1;
 }
 
+/* sim_compute's loops in one parallel region (par.h): the geometry, then,
+ * if no cell is inverted, the forces and stresses, then Q's rate.  The
+ * decision to go on reads flags every thread sees after the sync, so all
+ * take it alike. */
+static void compute_team(sim_t *s, int want_stress, int *gflag)
+{
+    int nth = s->p.threads;
+    mech_geometry_team(s->m, s->mw, gflag);
+    PAR_SYNC(nth);
+    if (par_any_flag(gflag, nth)) return;
+    mech_force_stress_team(s->m, s->mw, &s->mp, s->p.alpha, s->Qxx, s->Qxy, s->fx, s->fy,
+                           want_stress ? s->sxx : NULL, s->sxy, s->syy);
+    PAR_SYNC(nth);
+    nematic_rhs_team(s->nw, s->p.align_area_weights ? s->mw->area : NULL, s->p.m, s->p.beta,
+                     s->p.tau_q, s->Qxx, s->Qxy, s->sxx, s->sxy, s->syy, s->dQxx, s->dQxy);
+}
+
 int sim_compute(sim_t *s, char *err, int errlen)
 {
-    int bad = mech_geometry(s->m, s->mw);
+    mech_ws_t *mw = s->mw;
+    if (!mw->topology_ready) mech_update_topology(s->m, mw);
+    /* forces and (when Q aligns to it) the elastic stress in one pass */
+    int want_stress = s->p.beta != 0.0, nth = s->p.threads, *gflag = s->gflag;
+    for (int t = 0; t < nth; t++) gflag[t] = 0;  /* a smaller team leaves some unset */
+    mech_force_stress_clear(mw);
+    if (want_stress && s->p.align == ALIGN_RADIUS) {
+        /* the neighbourhoods are found again between the stress and Q's
+         * rate, serially: three regions */
+        PAR_REGION(nth, mech_geometry_team(s->m, mw, gflag));
+        if (!par_any_flag(gflag, nth)) {
+            PAR_REGION(nth, mech_force_stress_team(s->m, mw, &s->mp, s->p.alpha, s->Qxx, s->Qxy,
+                                                   s->fx, s->fy, s->sxx, s->sxy, s->syy));
+            if (nematic_neighbourhood_radius(s->nw, s->m, s->p.align_n * R0_HEX) != 0) {
+                snprintf(err, (size_t)errlen, "out of memory");
+                return SIM_ENOMEM;
+            }
+            nematic_rhs(s->nw, s->p.align_area_weights ? mw->area : NULL, s->p.m, s->p.beta,
+                        s->p.tau_q, s->Qxx, s->Qxy, s->sxx, s->sxy, s->syy, s->dQxx, s->dQxy);
+        }
+    } else {
+        PAR_REGION(nth, compute_team(s, want_stress, gflag));
+    }
+    int bad = mech_geometry_inverted(s->m, mw, gflag);
     if (bad >= 0) {
         char what[96];
-        snprintf(what, sizeof what, "has area %g", s->mw->area[bad]);
+        snprintf(what, sizeof what, "has area %g", mw->area[bad]);
         return numeric_failure(s, bad, what, err, errlen);
     }
-    /* forces and (when Q aligns to it) the elastic stress in one pass */
-    int want_stress = s->p.beta != 0.0;
-    mech_force_stress(s->m, s->mw, &s->mp, s->p.alpha, s->Qxx, s->Qxy, s->fx, s->fy,
-                      want_stress ? s->sxx : NULL, s->sxy, s->syy);
+    mw->f2max = mech_force_stress_f2max(mw);
     s->stress_fresh = want_stress;
-    if (want_stress) {
-        if (s->p.align == ALIGN_RADIUS &&
-            nematic_neighbourhood_radius(s->nw, s->m, s->p.align_n * R0_HEX) != 0) {
-            snprintf(err, (size_t)errlen, "out of memory");
-            return SIM_ENOMEM;
-        }
-    }
-    nematic_rhs(s->nw, s->p.align_area_weights ? s->mw->area : NULL, s->p.m, s->p.beta, s->p.tau_q, s->Qxx, s->Qxy, s->sxx, s->sxy, s->syy,
-                s->dQxx, s->dQxy);
     s->computed = 1;
     return SIM_OK;
 }
@@ -229,6 +257,14 @@ static void reduce_to_triangle(sim_t *s, int c)
     }
 }
 
+/* How far a vertex moved at most this step (so a cell's area changed by
+ * at most P d + n d^2): the state-k area is a safe filter for the T2 pass
+ * (small cells can swing with period two, so no looser rule will do). */
+static double t2_reach(const sim_t *s)
+{
+    return s->p.dt / s->p.nu * s->fmax * (1.0 + 1e-9) + 1e-15;
+}
+
 /* The T2 pass of sim_advance: extrude every cell whose area fell below
  * t2_area in this step (sim.h).  Returns the number extruded, or
  * -SIM_ENUMERIC with err. */
@@ -236,17 +272,10 @@ static int t2_pass(sim_t *s, char *err, int errlen)
 {
     mesh_t *m = s->m;
     int t2 = 0;
-    /* a vertex moved at most d this step, so a cell's area changed by at
-     * most P d + n d^2: the state-k area is a safe filter (small cells
-     * can swing with period two, so no looser rule will do) */
-    double d = s->p.dt / s->p.nu * s->fmax * (1.0 + 1e-9) + 1e-15, d2 = d * d;
+    double d = t2_reach(s), d2 = d * d;
     const double *area = s->mw->area, *perim = s->mw->perim, t2_area = s->p.t2_area;
-    /* each thread filters its own share (see mech_geometry) */
-    int nth = s->p.threads, *flag = s->flag;
-    for (int t = 0; t < nth; t++) flag[t] = 0;  /* a smaller team leaves some unset */
-    PAR_RANGE(nth, m->N, lo, hi,
-              flag[par_thread()] = t2_candidates(lo, hi, area, perim, d, d2, t2_area));
-    if (!par_any_flag(flag, nth)) return 0;
+    /* each thread filtered its own share in sim_advance's region */
+    if (!par_any_flag(s->t2flag, s->p.threads)) return 0;
     for (int c = 0; c < m->N; c++) {
         if (m->nv[c] == 0 || !(area[c] - perim[c] * d - m->nv[c] * d2 < t2_area)) continue;
         double a, per;
@@ -305,40 +334,61 @@ static int cells_advance_q(int lo, int hi, double dt, const double *restrict dQx
     return bad > 0.0;
 }
 
-int sim_advance(sim_t *s, char *err, int errlen)
+/* sim_advance's loops in one parallel region: the vertices and Q move
+ * (independently: no sync between), each thread filters its share for
+ * the T2 pass (state-k areas, which the move does not touch), then, after
+ * a sync, the vertices that left the box are wrapped and the T1 pass's
+ * scan finds the edges short now. */
+static void advance_team(sim_t *s, double slack)
 {
     mesh_t *m = s->m;
     double h = s->p.dt / s->p.nu, dt = s->p.dt;
     int nth = s->p.threads, V = m->V, N = m->N;
     const double *fx = s->fx, *fy = s->fy;
-    /* of state k, found by the force loop: the T1 and T2 filters need it */
-    s->fmax = sqrt(s->mw->f2max);
-    int *flag = s->flag, *qflag = s->qflag;
     double *Qxx = s->Qxx, *Qxy = s->Qxy;
     const double *dQxx = s->dQxx, *dQxy = s->dQxy;
-    for (int t = 0; t < nth; t++) flag[t] = qflag[t] = 0;  /* a smaller team leaves some unset */
-    /* the vertices and Q move independently: one region, no sync */
-    PAR_REGION(nth,
-               PAR_STAGE(nth, V, lo, hi,
-                         flag[par_thread()] = vertices_move(lo, hi, h, fx, fy, m->box.Lx, m->box.Ly, m->x, m->y));
-               PAR_STAGE(nth, N, lo, hi, qflag[par_thread()] = cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy)));
-    if (par_any_flag(flag, nth)) PAR_RANGE(nth, V, lo, hi, vertices_wrap(lo, hi, m->box, m->x, m->y));
-    if (par_any_flag(qflag, nth)) {
+    PAR_STAGE(nth, V, lo, hi,
+              s->flag[par_thread()] = vertices_move(lo, hi, h, fx, fy, m->box.Lx, m->box.Ly, m->x, m->y));
+    PAR_STAGE(nth, N, lo, hi, s->qflag[par_thread()] = cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy));
+    if (s->p.t2_area > 0.0) {
+        double d = t2_reach(s), d2 = d * d;
+        PAR_STAGE(nth, N, lo, hi,
+                  s->t2flag[par_thread()] =
+                      t2_candidates(lo, hi, s->mw->area, s->mw->perim, d, d2, s->p.t2_area));
+    }
+    PAR_SYNC(nth);
+    if (par_any_flag(s->flag, nth)) {
+        PAR_STAGE(nth, V, lo, hi, vertices_wrap(lo, hi, m->box, m->x, m->y));
+        PAR_SYNC(nth);
+    }
+    if (s->p.t1_threshold > 0.0) t1_scan_team(s->tw, m, s->mw, s->p.t1_threshold, slack);
+}
+
+int sim_advance(sim_t *s, char *err, int errlen)
+{
+    mesh_t *m = s->m;
+    double h = s->p.dt / s->p.nu;
+    int nth = s->p.threads, N = m->N;
+    /* of state k, found by the force loop: the T1 and T2 filters need it */
+    s->fmax = sqrt(s->mw->f2max);
+    /* only edges that were within reach of the threshold before the move:
+     * no edge changed by more than twice the largest displacement */
+    double slack = 2.0 * h * s->fmax * (1.0 + 1e-9) + 1e-12;
+    for (int t = 0; t < nth; t++) s->flag[t] = s->qflag[t] = s->t2flag[t] = 0;  /* a smaller team leaves some unset */
+    t1_scan_clear(s->tw);
+    PAR_REGION(nth, advance_team(s, slack));
+    if (par_any_flag(s->qflag, nth)) {
         for (int c = 0; c < N; c++)
-            if (!isfinite(Qxx[c]) || !isfinite(Qxy[c]))
+            if (!isfinite(s->Qxx[c]) || !isfinite(s->Qxy[c]))
                 return numeric_failure(s, c, "has a non-finite Q", err, errlen);
     }
     s->step++;
     if (s->p.inject_nan_step >= 0 && s->step == s->p.inject_nan_step) m->x[0] = NAN;
-    /* only edges that were within reach of the threshold before the move:
-     * no edge changed by more than twice the largest displacement */
-    double slack = 2.0 * h * s->fmax * (1.0 + 1e-9) + 1e-12;
     int flips = 0, t2 = 0;
     s->tw->nchanged = s->nt2_cells = 0;
     if (s->p.t1_threshold > 0.0)
-        flips = t1_pass_near(s->tw, m, s->mw, &s->mp, s->p.t1_threshold, slack,
-                             s->p.t1_new_len);
-    /* the T2 filter reads the state-k geometry, which the T1s above did
+        flips = t1_pass_scanned(s->tw, m, &s->mp, s->p.t1_threshold, s->p.t1_new_len);
+    /* the T2 filter read the state-k geometry, which the T1s above did
      * not touch (the workspace is refreshed only below) */
     if (s->p.t2_area > 0.0) {
         t2 = t2_pass(s, err, errlen);

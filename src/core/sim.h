@@ -52,6 +52,8 @@ typedef struct {
     double fmax;        /* largest vertex force of the current state */
     int flag[PAR_MAX_THREADS];  /* per-thread flags of the parallel loops */
     int qflag[PAR_MAX_THREADS]; /* the same of the Q update, which shares the move's region */
+    int gflag[PAR_MAX_THREADS]; /* the same of the inverted-cell check (sim_compute) */
+    int t2flag[PAR_MAX_THREADS]; /* the same of the T2 filter (sim_advance) */
     /* the cells this step's T2 pass changed (its T1s' four, each T2's cell
      * and neighbours); -1 when more than fit: then everything is rebuilt */
     int t2_cells[SIM_T2_CELLS], nt2_cells;

@@ -114,7 +114,7 @@ static int visit_vertex(t1_ws_t *w, mesh_t *m, const mech_params_t *p, int a, do
  * a NaN el is not, and its edge is tested too.  The length now is tested
  * exactly as try_edge tests it.  The workspace's edges run from the lower
  * vertex index to the higher. */
-static void short_edges(int lo, int hi, const double *restrict el, const int *restrict eu,
+PAR_KERNEL static void short_edges(int lo, int hi, const double *restrict el, const int *restrict eu,
                         const int *restrict ev, const double *restrict x,
                         const double *restrict y, box_t b, double bound, double th2,
                         int *restrict out, int *at, int *n)
@@ -137,31 +137,38 @@ static int int_ascending(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
-                 double threshold, double slack, double new_len)
+/* Mark the lower end of every edge that is now short.  The full scan
+ * tries nothing at an unmarked vertex: until a pass's flips reach them,
+ * an edge's two vertices keep their places and the edge its cells (a
+ * refused flip is undone bit for bit), and the edges a flip reaches have
+ * a vertex that flipped, which the pass tries no more.  So visiting only
+ * the marked vertices, in vertex order, gives the same flips and the same
+ * refused tries.  Each thread scans its share of the edges (the tables
+ * and the vertices its own kernels wrote: a serial scan, or a serial test
+ * of every candidate's length, would pull the other core's half of them
+ * across every step), listing the short edges from the start of its
+ * range; t1_pass_scanned then sets the marks serially. */
+void t1_scan_clear(t1_ws_t *w)
 {
-    /* mark the lower end of every edge that is now short.  The full scan
-     * tries nothing at an unmarked vertex: until a pass's flips reach them,
-     * an edge's two vertices keep their places and the edge its cells (a
-     * refused flip is undone bit for bit), and the edges a flip reaches
-     * have a vertex that flipped, which the pass tries no more.  So
-     * visiting only the marked vertices, in vertex order, gives the same
-     * flips and the same refused tries. */
-    double bound = threshold + slack, th2 = threshold * threshold;
+    for (int t = 0; t < w->threads; t++) w->ncand[t] = 0;  /* a smaller team leaves some unset */
+}
+
+void t1_scan_team(t1_ws_t *w, const mesh_t *m, const mech_ws_t *mw, double threshold,
+                  double slack)
+{
+    int nth = w->threads;
+    PAR_STAGE(nth, mw->E, lo, hi,
+              short_edges(lo, hi, mw->el, mw->eu, mw->ev, m->x, m->y, m->box, threshold + slack,
+                          threshold * threshold, w->cand, w->cand_lo + par_thread(),
+                          w->ncand + par_thread()));
+}
+
+int t1_pass_scanned(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold,
+                    double new_len)
+{
+    double th2 = threshold * threshold;
     unsigned pass = next_pass(w);
-    /* each thread scans its share of the edges (the tables and the
-     * vertices its own kernels wrote: a serial scan, or a serial test of
-     * every candidate's length, would pull the other core's half of them
-     * across every step), listing the short edges from the start of its
-     * range; the marks are then set serially */
     int nth = w->threads, *cand = w->cand, *ncand = w->ncand, *cand_lo = w->cand_lo;
-    const double *el = mw->el, *x = m->x, *y = m->y;
-    const int *eu = mw->eu, *ev = mw->ev;
-    const box_t box = m->box;
-    for (int t = 0; t < nth; t++) ncand[t] = 0;  /* a smaller team leaves some unset */
-    PAR_RANGE(nth, mw->E, lo, hi,
-              short_edges(lo, hi, el, eu, ev, x, y, box, bound, th2, cand, cand_lo + par_thread(),
-                          ncand + par_thread()));
     /* the marked vertices, each once, in the list visit[] */
     int nvisit = 0, *visit = w->visit;
     for (int t = 0; t < nth; t++)
@@ -187,6 +194,15 @@ int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t
     }
     w->flips += flips;
     return flips;
+}
+
+int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
+                 double threshold, double slack, double new_len)
+{
+    int nth = w->threads;
+    t1_scan_clear(w);
+    PAR_REGION(nth, t1_scan_team(w, m, mw, threshold, slack));
+    return t1_pass_scanned(w, m, p, threshold, new_len);
 }
 
 int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, double new_len)

@@ -49,6 +49,16 @@ int t1_pass(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold, dou
 int t1_pass_near(t1_ws_t *w, mesh_t *m, const mech_ws_t *mw, const mech_params_t *p,
                  double threshold, double slack, double new_len);
 
+/* t1_pass_near in its three parts, for a caller that runs the scan in a
+ * parallel region of its own (as mech_geometry_team, mech.h):
+ * t1_scan_clear before the team, t1_scan_team by every thread of it (each
+ * scans its share of the edges), t1_pass_scanned after it. */
+void t1_scan_clear(t1_ws_t *w);
+void t1_scan_team(t1_ws_t *w, const mesh_t *m, const mech_ws_t *mw, double threshold,
+                  double slack);
+int t1_pass_scanned(t1_ws_t *w, mesh_t *m, const mech_params_t *p, double threshold,
+                    double new_len);
+
 /* Energy of cell c alone, 1/2 [Ka (A - A0)^2 + Kp (P - P0)^2], from the mesh. */
 double t1_cell_energy(const mesh_t *m, const mech_params_t *p, int c);
 
