@@ -31,7 +31,11 @@ else
   OPT := -O3 -fno-math-errno -g
 endif
 CFLAGS := $(CSTD) $(OPT) -fopenmp $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/meanfield
-LDFLAGS := $(SANFLAGS) -fopenmp
+# the step kernels' section first and page-aligned (src/core/kernels.ld);
+# KERNEL_PAD shifts them, chosen by measurement (docs/PERFORMANCE.md)
+KERNEL_LD := src/core/kernels.ld
+KERNEL_PAD := 16
+LDFLAGS := $(SANFLAGS) -fopenmp -Wl,-T,$(KERNEL_LD) -Wl,--defsym=KERNEL_PAD=$(KERNEL_PAD)
 
 # provenance stamped into the programs (the commit they were built from)
 GIT_COMMIT := $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell \
@@ -64,15 +68,15 @@ $(BUILD)/%.o: src/%.c
 	$(CC) $(CFLAGS) -MMD -MP -c $< -o $@
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 $(BUILD)/libvmcore.a: $(CORE_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(BUILD)/libvmanalysis.a: $(ANALYSIS_OBJ)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 $(BUILD)/libvmmeanfield.a: $(MEANFIELD_OBJ)
-	ar rcs $@ $^
-$(BIN)/%: $(BUILD)/prog/%.o $(LIBS)
+	rm -f $@ && ar rcs $@ $^
+$(BIN)/%: $(BUILD)/prog/%.o $(LIBS) $(KERNEL_LD)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
-$(BUILD)/tests/%: tests/unit/%.c $(LIBS)
+$(BUILD)/tests/%: tests/unit/%.c $(LIBS) $(KERNEL_LD)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Itests/unit -MMD -MP $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
 

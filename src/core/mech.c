@@ -433,7 +433,7 @@ PAR_KERNEL static void cells_area_perim(int lo, int hi, const int *restrict nv, 
 
 /* Whether a cell that is not extruded (perimeter not zero, which a NaN
  * is not) has no positive area; branch-free, so that it vectorises. */
-static int cells_any_inverted(int lo, int hi, const double *restrict area,
+PAR_KERNEL static int cells_any_inverted(int lo, int hi, const double *restrict area,
                               const double *restrict perim)
 {
     double n = 0.0;
@@ -488,7 +488,7 @@ double mech_energy(const mech_ws_t *w, const mech_params_t *p)
 
 /* Cells' coefficients: half of M_c = Ka (A - A0) I + alpha Q_c (Qxx NULL:
  * no active stress), and tp_c = Kp (P - P0) = dE_c/dP. */
-static void cells_coefficients(int lo, int hi, const double *restrict area,
+PAR_KERNEL static void cells_coefficients(int lo, int hi, const double *restrict area,
                                const double *restrict perim, mech_params_t p, double alpha,
                                const double *restrict Qxx, const double *restrict Qxy,
                                double *restrict hm, double *restrict tp)

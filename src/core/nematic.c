@@ -234,7 +234,7 @@ int nematic_neighbourhood_radius(nematic_ws_t *w, const mesh_t *m, double radius
 
 /* Cells' deviatoric elastic stress, weighted by their area if area is
  * not NULL: each cell's once, for every neighbourhood that holds it. */
-static void cells_weighted_deviator(int lo, int hi, const double *restrict area,
+PAR_KERNEL static void cells_weighted_deviator(int lo, int hi, const double *restrict area,
                                     const double *restrict sxx, const double *restrict sxy,
                                     const double *restrict syy, double *restrict wdxx,
                                     double *restrict wdxy)

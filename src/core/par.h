@@ -38,11 +38,15 @@
 #include <omp.h>
 #endif
 
-/* A step kernel (the loop a PAR_STAGE runs) stays a function of its own:
- * its code then does not depend on which team function calls it and how
- * those are inlined, and a profile names it. */
+/* A step kernel (the loop a PAR_STAGE runs) stays a function of its own,
+ * in a section of its own (.text.vmstep), which src/core/kernels.ld links
+ * first and page-aligned.  Its code then does not depend on which team
+ * function calls it and how those are inlined, and its place in the
+ * cache lines depends only on the kernels' own code: where the linker put
+ * the kernels moved the step by up to 15 % (docs/PERFORMANCE.md, session
+ * 14), so any change elsewhere in the program could. */
 #ifdef __GNUC__
-#define PAR_KERNEL __attribute__((noinline))
+#define PAR_KERNEL __attribute__((noinline, section(".text.vmstep")))
 #else
 #define PAR_KERNEL
 #endif

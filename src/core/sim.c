@@ -218,7 +218,7 @@ int sim_compute(sim_t *s, char *err, int errlen)
  * t2_pass's filter (at most MESH_KMAX sides; extruded cells have zero
  * perimeter), branch-free and without the int sides, so that gcc
  * vectorises it: nearly every step has no candidate at all. */
-static int t2_candidates(int lo, int hi, const double *restrict area,
+PAR_KERNEL static int t2_candidates(int lo, int hi, const double *restrict area,
                          const double *restrict perim, double d, double d2, double t2_area)
 {
     double n = 0.0, slack = MESH_KMAX * d2;
@@ -298,7 +298,7 @@ static int t2_pass(sim_t *s, char *err, int errlen)
  * finite).  No branch in the loop, so that it vectorises: a vertex
  * crosses the boundary in only a few steps of a hundred, and then
  * vertices_wrap puts it back (box_wrap leaves the others alone). */
-static int vertices_move(int lo, int hi, double h, const double *restrict fx,
+PAR_KERNEL static int vertices_move(int lo, int hi, double h, const double *restrict fx,
                          const double *restrict fy, double Lx, double Ly, double *restrict x,
                          double *restrict y)
 {
@@ -313,14 +313,14 @@ static int vertices_move(int lo, int hi, double h, const double *restrict fx,
     return out > 0.0;
 }
 
-static void vertices_wrap(int lo, int hi, box_t b, double *restrict x, double *restrict y)
+PAR_KERNEL static void vertices_wrap(int lo, int hi, box_t b, double *restrict x, double *restrict y)
 {
     for (int v = lo; v < hi; v++) box_wrap(&b, &x[v], &y[v]);
 }
 
 /* Q of cells lo..hi-1 advanced by dt dQ/dt; returns nonzero if a new Q
  * is not finite (branch-free, as above). */
-static int cells_advance_q(int lo, int hi, double dt, const double *restrict dQxx,
+PAR_KERNEL static int cells_advance_q(int lo, int hi, double dt, const double *restrict dQxx,
                            const double *restrict dQxy, double *restrict Qxx,
                            double *restrict Qxy)
 {
