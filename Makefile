@@ -34,8 +34,9 @@ CFLAGS := $(CSTD) $(OPT) -fopenmp $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/
 # the step kernels' section first and page-aligned (src/core/kernels.ld);
 # KERNEL_PAD shifts them, chosen by measurement (docs/PERFORMANCE.md)
 KERNEL_LD := src/core/kernels.ld
-KERNEL_PAD := 16
-LDFLAGS := $(SANFLAGS) -fopenmp -Wl,-T,$(KERNEL_LD) -Wl,--defsym=KERNEL_PAD=$(KERNEL_PAD)
+KERNEL_PAD := 0
+LINK_FLAGS := $(SANFLAGS) -fopenmp -Wl,-T,$(KERNEL_LD)
+LDFLAGS := $(LINK_FLAGS) -Wl,--defsym=KERNEL_PAD=$(KERNEL_PAD)
 
 # provenance stamped into the programs (the commit they were built from)
 GIT_COMMIT := $(shell git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)$(shell \
@@ -46,6 +47,9 @@ $(BUILD)/prog/%.o: CFLAGS += -DVM_GIT_COMMIT='"$(GIT_COMMIT)"'
 VM_COMMIT_STAMP := $(BUILD)/git_commit
 $(shell mkdir -p $(BUILD) && { echo '$(GIT_COMMIT)' | cmp -s - $(VM_COMMIT_STAMP) || echo '$(GIT_COMMIT)' > $(VM_COMMIT_STAMP); })
 $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/prog/*.c)): $(VM_COMMIT_STAMP)
+# the same for the link: a new KERNEL_PAD relinks every program
+KERNEL_PAD_STAMP := $(BUILD)/kernel_pad
+$(shell { echo '$(KERNEL_PAD)' | cmp -s - $(KERNEL_PAD_STAMP) || echo '$(KERNEL_PAD)' > $(KERNEL_PAD_STAMP); })
 
 CORE_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/core/*.c))
 ANALYSIS_OBJ := $(patsubst src/%.c,$(BUILD)/%.o,$(wildcard src/analysis/*.c))
@@ -58,7 +62,7 @@ PROGS := $(patsubst src/prog/%.c,$(BIN)/%,$(wildcard src/prog/*.c))
 PROG_OBJ := $(patsubst src/prog/%.c,$(BUILD)/prog/%.o,$(wildcard src/prog/*.c))
 TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(wildcard tests/unit/test_*.c))
 
-.PHONY: all check check-large bench bench-instructions clean figures paper update-reference fuzz help
+.PHONY: all check check-large bench bench-pad bench-instructions clean figures paper update-reference fuzz help
 .DEFAULT_GOAL := all
 all: $(PROGS) $(PROG_OBJ)
 
@@ -73,10 +77,10 @@ $(BUILD)/libvmanalysis.a: $(ANALYSIS_OBJ)
 	rm -f $@ && ar rcs $@ $^
 $(BUILD)/libvmmeanfield.a: $(MEANFIELD_OBJ)
 	rm -f $@ && ar rcs $@ $^
-$(BIN)/%: $(BUILD)/prog/%.o $(LIBS) $(KERNEL_LD)
+$(BIN)/%: $(BUILD)/prog/%.o $(LIBS) $(KERNEL_LD) $(KERNEL_PAD_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
-$(BUILD)/tests/%: tests/unit/%.c $(LIBS) $(KERNEL_LD)
+$(BUILD)/tests/%: tests/unit/%.c $(LIBS) $(KERNEL_LD) $(KERNEL_PAD_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Itests/unit -MMD -MP $(LDFLAGS) $< $(LIBS) $(PKG_LIBS) -o $@
 
@@ -94,6 +98,9 @@ fuzz:
 bench: $(PROGS) $(BUILD)/tests/bench_stream $(BUILD)/tests/bench_pages $(BUILD)/tests/bench_cores
 	@BENCH_STREAM=$(BUILD)/tests/bench_stream BENCH_PAGES=$(BUILD)/tests/bench_pages \
 	  BENCH_CORES=$(BUILD)/tests/bench_cores tests/bench.sh $(BIN)
+# which KERNEL_PAD runs bench (a) fastest (tests/bench_pad.sh)
+bench-pad: $(PROGS)
+	@tests/bench_pad.sh $(BIN) $(CC) $(LINK_FLAGS) $(BUILD)/prog/vmsim.o $(LIBS) $(PKG_LIBS)
 # one core's memory bandwidth, the bound of the step at large N (tests/bench.sh)
 $(BUILD)/tests/bench_stream: tests/bench/stream.c tests/bench/bench.h
 	@mkdir -p $(dir $@)
@@ -126,6 +133,7 @@ help:
 	  '                        CHECK_FIGURES=0 skips the gate, SAN=1 builds with ASan/UBSan (build/san/)' \
 	  'make bench              speed of the step loop (microseconds per step)' \
 	  'make bench-instructions instructions per vertex-step of bench (a) (callgrind)' \
+	  'make bench-pad          the KERNEL_PAD (offset of the step kernels) that runs bench (a) fastest' \
 	  'make check-large        large tissues start: N = 4e4 seeds 1-4, N = 1e5 (tens of minutes)' \
 	  'make fuzz               the long fuzz run (5000 mutated inputs on the sanitizer build)' \
 	  'make demo               a short run and figures/demo.png (cells coloured by q_J, director sticks)' \

@@ -94,8 +94,9 @@ sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double 
     s->fx = calloc((size_t)V, sizeof(double));
     s->fy = calloc((size_t)V, sizeof(double));
     s->topo_cells = malloc(sizeof(int) * (T1_CHANGED_ROOM(V) + SIM_T2_CELLS));
+    s->t2cand = malloc(sizeof(int) * (size_t)N);
     if (!s->mw || !s->nw || !s->tw || !s->Qxx || !s->Qxy || !s->dQxx || !s->dQxy || !s->sxx ||
-        !s->sxy || !s->syy || !s->fx || !s->fy || !s->topo_cells) {
+        !s->sxy || !s->syy || !s->fx || !s->fy || !s->topo_cells || !s->t2cand) {
         s->m = NULL; /* the caller keeps its mesh on failure */
         sim_free(s);
         return NULL;
@@ -129,6 +130,7 @@ void sim_free(sim_t *s)
     free(s->fx);
     free(s->fy);
     free(s->topo_cells);
+    free(s->t2cand);
     free(s);
 }
 
@@ -214,17 +216,24 @@ int sim_compute(sim_t *s, char *err, int errlen)
     return SIM_OK;
 }
 
-/* Whether any cell may have fallen below t2_area: a looser form of
- * t2_pass's filter (at most MESH_KMAX sides; extruded cells have zero
- * perimeter), branch-free and without the int sides, so that gcc
- * vectorises it: nearly every step has no candidate at all. */
+/* The cells of lo..hi-1 that may have fallen below t2_area, listed from
+ * out[lo]; returns how many.  The filter is a looser form of t2_pass's
+ * (at most MESH_KMAX sides, since a T2 before in the pass may change a
+ * cell's; extruded cells have zero perimeter).  Nearly every step has no
+ * candidate at all, so it is first counted branch-free and without the
+ * int sides, which gcc vectorises, and listed only if there is one. */
 PAR_KERNEL static int t2_candidates(int lo, int hi, const double *restrict area,
-                         const double *restrict perim, double d, double d2, double t2_area)
+                         const double *restrict perim, double d, double d2, double t2_area,
+                         int *restrict out)
 {
     double n = 0.0, slack = MESH_KMAX * d2;
     for (int c = lo; c < hi; c++)
         n += (perim[c] > 0.0) & (area[c] - perim[c] * d - slack < t2_area) ? 1.0 : 0.0;
-    return n > 0.0;
+    if (!(n > 0.0)) return 0;
+    int k = lo;
+    for (int c = lo; c < hi; c++)
+        if ((perim[c] > 0.0) & (area[c] - perim[c] * d - slack < t2_area)) out[k++] = c;
+    return k - lo;
 }
 
 /* A small polygon about to be extruded is first reduced to a triangle:
@@ -274,23 +283,26 @@ static int t2_pass(sim_t *s, char *err, int errlen)
     int t2 = 0;
     double d = t2_reach(s), d2 = d * d;
     const double *area = s->mw->area, *perim = s->mw->perim, t2_area = s->p.t2_area;
-    /* each thread filtered its own share in sim_advance's region */
-    if (!par_any_flag(s->t2flag, s->p.threads)) return 0;
-    for (int c = 0; c < m->N; c++) {
-        if (m->nv[c] == 0 || !(area[c] - perim[c] * d - m->nv[c] * d2 < t2_area)) continue;
-        double a, per;
-        mesh_cell_area_perimeter(m, c, &a, &per);
-        if (!(a < s->p.t2_area)) continue;
-        reduce_to_triangle(s, c);
-        int changed[4] = {c};  /* the cell and its three neighbours */
-        int rc = mesh_t2_collapse(m, c, changed + 1, err, errlen);
-        if (rc < 0) return -numeric_failure(s, c, "could not be extruded", err, errlen);
-        if (rc == 0) {
-            note_t2_cells(s, changed, 4);
-            s->Qxx[c] = s->Qxy[c] = 0.0;
-            t2++;
+    /* each thread listed its own share's candidates in sim_advance's
+     * region; the shares ascend with the thread, so this visits them in
+     * index order, as a scan of every cell would */
+    for (int t = 0; t < s->p.threads; t++)
+        for (int k = 0; k < s->t2n[t]; k++) {
+            int c = s->t2cand[s->t2lo[t] + k];
+            if (m->nv[c] == 0 || !(area[c] - perim[c] * d - m->nv[c] * d2 < t2_area)) continue;
+            double a, per;
+            mesh_cell_area_perimeter(m, c, &a, &per);
+            if (!(a < s->p.t2_area)) continue;
+            reduce_to_triangle(s, c);
+            int changed[4] = {c};  /* the cell and its three neighbours */
+            int rc = mesh_t2_collapse(m, c, changed + 1, err, errlen);
+            if (rc < 0) return -numeric_failure(s, c, "could not be extruded", err, errlen);
+            if (rc == 0) {
+                note_t2_cells(s, changed, 4);
+                s->Qxx[c] = s->Qxy[c] = 0.0;
+                t2++;
+            }
         }
-    }
     return t2;
 }
 
@@ -352,9 +364,9 @@ static void advance_team(sim_t *s, double slack)
     PAR_STAGE(nth, N, lo, hi, s->qflag[par_thread()] = cells_advance_q(lo, hi, dt, dQxx, dQxy, Qxx, Qxy));
     if (s->p.t2_area > 0.0) {
         double d = t2_reach(s), d2 = d * d;
-        PAR_STAGE(nth, N, lo, hi,
-                  s->t2flag[par_thread()] =
-                      t2_candidates(lo, hi, s->mw->area, s->mw->perim, d, d2, s->p.t2_area));
+        PAR_STAGE(nth, N, lo, hi, s->t2lo[par_thread()] = lo;
+                  s->t2n[par_thread()] = t2_candidates(lo, hi, s->mw->area, s->mw->perim, d, d2,
+                                                       s->p.t2_area, s->t2cand));
     }
     PAR_SYNC(nth);
     if (par_any_flag(s->flag, nth)) {
@@ -374,7 +386,7 @@ int sim_advance(sim_t *s, char *err, int errlen)
     /* only edges that were within reach of the threshold before the move:
      * no edge changed by more than twice the largest displacement */
     double slack = 2.0 * h * s->fmax * (1.0 + 1e-9) + 1e-12;
-    for (int t = 0; t < nth; t++) s->flag[t] = s->qflag[t] = s->t2flag[t] = 0;  /* a smaller team leaves some unset */
+    for (int t = 0; t < nth; t++) s->flag[t] = s->qflag[t] = s->t2n[t] = 0;  /* a smaller team leaves some unset */
     t1_scan_clear(s->tw);
     PAR_REGION(nth, advance_team(s, slack));
     if (par_any_flag(s->qflag, nth)) {

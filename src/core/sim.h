@@ -53,7 +53,11 @@ typedef struct {
     int flag[PAR_MAX_THREADS];  /* per-thread flags of the parallel loops */
     int qflag[PAR_MAX_THREADS]; /* the same of the Q update, which shares the move's region */
     int gflag[PAR_MAX_THREADS]; /* the same of the inverted-cell check (sim_compute) */
-    int t2flag[PAR_MAX_THREADS]; /* the same of the T2 filter (sim_advance) */
+    /* the T2 filter's candidates (sim_advance): thread t lists its share's
+     * from t2cand[t2lo[t]], t2n[t] of them, so that the serial pass visits
+     * only those, in index order, instead of every cell */
+    int *t2cand;        /* [N] */
+    int t2lo[PAR_MAX_THREADS], t2n[PAR_MAX_THREADS];
     /* the cells this step's T2 pass changed (its T1s' four, each T2's cell
      * and neighbours); -1 when more than fit: then everything is rebuilt */
     int t2_cells[SIM_T2_CELLS], nt2_cells;

@@ -1,0 +1,61 @@
+#!/bin/bash
+# make bench-pad: where the step kernels should sit (src/core/kernels.ld).
+#
+# The kernels' section starts at a page; KERNEL_PAD bytes before the first
+# kernel shift them all.  Which shift runs fastest is found by measuring,
+# not by a rule: on the project's machine the time of bench (a) moves by up
+# to 15 % with the kernels' offset within the 64-byte lines, periodic in
+# 64 bytes (docs/PERFORMANCE.md, sessions 14 and 15).  So after a change to
+# any kernel (it moves the ones linked after it), run this and set the
+# Makefile's KERNEL_PAD to the fastest row; the change of KERNEL_PAD and
+# the table go in the commit.
+#
+# Method: the program is linked once per pad (0, 16, 32, 48: the period)
+# into a scratch directory, with the objects of the build.  Each is timed
+# on bench (a)'s workload (the figure model, N = 1000, one thread, pinned
+# to one core when taskset exists): the marginal time of a step, a run of
+# LONG steps minus one of LONG/10 from the same relaxed tissue, so that
+# what a run pays once cancels.  The pads take turns, REPS rounds
+# (BENCH_PAD_REPS, default 5), so that the machine's drift between hours
+# falls on all of them alike; each row is the median over the rounds.
+#
+# Usage (from the Makefile): tests/bench_pad.sh BIN LINK...  where LINK is
+# the link command without its pad and output (the script appends
+# -Wl,--defsym=KERNEL_PAD=P -o FILE).
+set -eu
+BIN=$1; shift
+REPS=${BENCH_PAD_REPS:-5}
+LONG=20000
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+PADS="0 16 32 48"
+for p in $PADS; do "$@" -Wl,--defsym=KERNEL_PAD=$p -o $T/vmsim$p; done
+AB=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
+MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9"
+PIN=""
+command -v taskset >/dev/null && PIN="taskset -c 0"
+$BIN/vmsim N=1000 seed=1 t_end=0 out=$T/relaxed.h5 quiet=1
+
+# seconds of the step loop of one run of S steps (vmsim's summary line)
+loop_s() {
+    $PIN "$1" init=$T/relaxed.h5 $MODEL t_end=$(awk -v s=$2 'BEGIN { print s * 0.02 }') \
+        out=$T/run.h5 2>$T/log || { cat $T/log >&2; exit 1; }
+    awk '/ steps in / { for (i = 1; i <= NF; i++) if ($i == "steps" && $(i+1) == "in") { k = $(i-1); u = $(i+4) } }
+         END { sub(/^\(/, "", u); if (k > 0) printf "%.9g\n", 1e-6 * k * u; else exit 1 }' $T/log
+}
+for r in $(seq $REPS); do
+    for p in $PADS; do
+        long=$(loop_s $T/vmsim$p $LONG)
+        short=$(loop_s $T/vmsim$p $((LONG / 10)))
+        echo "$p $(awk -v a=$long -v b=$short -v n=$LONG 'BEGIN { printf "%.4f", 1e6 * (a - b) / (0.9 * n) }')"
+    done
+done >$T/times
+printf "%-10s %12s %14s   %s\n" KERNEL_PAD us/step ns/vertex-step "every round"
+for p in $PADS; do
+    awk -v p=$p '$1 == p { print $2 }' $T/times | sort -g |
+        awk -v p=$p '{ v[NR] = $1 } END {
+            m = (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]);
+            printf "%-10s %12.2f %14.2f  ", p, m, 1e3 * m / 2000;
+            for (i = 1; i <= NR; i++) printf " %.2f", v[i]; print "" }'
+done
+echo "first kernel at (KERNEL_PAD 0): $(nm -n $T/vmsim0 | awk '$2 ~ /^[tT]$/ && $1 ~ /5000$/ { print $3; exit }')"
