@@ -30,6 +30,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -595,7 +596,10 @@ int main(int argc, char **argv)
      * and for the last frame the mean with the step before (vl). */
     int N = s->m->N, pending = 0;
     double *vc = r.vel, *vl = r.vel + 2 * N, *vm = r.vel + 4 * N, nu = s->p.nu;
-    long vc_k = -1, vl_k = -1;
+    /* the steps whose velocities vc and vl hold; none yet (not k0 - 1: a
+     * run of no steps from step 0 would take vl's unwritten memory for
+     * the step before its one frame) */
+    long vc_k = LONG_MIN, vl_k = LONG_MIN;
     in_loop = 1;
     for (long k = k0;; k++) {
         if (pending) {  /* the frame of step k - 1 gets its two-step mean */

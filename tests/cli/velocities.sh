@@ -173,4 +173,13 @@ PYEOF
 else
     skip nan_two_step_takes_state "python3-h5py is not installed"
 fi
+# ---- a run of no steps (how a relaxed tissue is made: t_end=0): its one
+# frame has no step before or after, so its two-step velocity is its own
+# velocity (it once read memory that nothing had written) ----------------
+if $S N=30 seed=3 t_end=0 quiet=1 out="$T/zero.h5" &&
+    "$A" snapshot "$T/zero.h5" frame=0 centroids=1 cols=vx,vy velocities=2step | grep -v '^#' >"$T/z.two" &&
+    "$A" snapshot "$T/zero.h5" frame=0 centroids=1 cols=vx,vy velocities=state | grep -v '^#' >"$T/z.state" &&
+    [ -s "$T/z.two" ] && cmp -s "$T/z.two" "$T/z.state"; then
+    pass zero_steps_two_step_is_state
+else fail zero_steps_two_step_is_state "$(diff "$T/z.two" "$T/z.state" 2>&1 | head -3)"; fi
 exit 0
