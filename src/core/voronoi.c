@@ -269,6 +269,56 @@ int voronoi_hilbert_order(double L, int n, double *px, double *py)
     return 0;
 }
 
+/* Renumber the cells of m so that, in each half of the numbering (the
+ * shares of two threads, par.h: cells [0, H) and [H, N), H = ceil(N/2)),
+ * the cells that share a vertex with the other half come where the halves
+ * meet: last in the first half, first in the second, each group keeping
+ * its order; the vertices are then numbered by the cells again.  The lines
+ * of the tables that two threads exchange every step then sit together
+ * instead of strewn through each share (docs/PERFORMANCE.md, session 15).
+ * Each cell keeps its list (so its geometry, to the bit).  0, or -1 when
+ * out of memory. */
+static int number_halves_meeting(mesh_t *m)
+{
+    int N = m->N, V = m->V, H = (N + 1) / 2;
+    char *touch = calloc((size_t)N, 1);
+    int *order = malloc(sizeof(int) * (size_t)N), *inv = malloc(sizeof(int) * (size_t)N);
+    int *cv = malloc(sizeof(int) * MESH_KMAX * (size_t)N), *nv = malloc(sizeof(int) * (size_t)N);
+    int rc = -1;
+    if (!touch || !order || !inv || !cv || !nv) goto out;
+    for (int v = 0; v < V; v++) {
+        const int *c = m->vc + 3 * v;
+        if (c[0] < 0) continue;
+        int h = c[0] >= H;
+        if ((c[1] >= H) == h && (c[2] >= H) == h) continue;
+        touch[c[0]] = touch[c[1]] = touch[c[2]] = 1;
+    }
+    int k = 0;
+    for (int pass = 0; pass < 4; pass++) {  /* inner first half, its rim, the second's rim, inner */
+        int lo = pass < 2 ? 0 : H, hi = pass < 2 ? H : N, rim = pass == 1 || pass == 2;
+        for (int c = lo; c < hi; c++)
+            if (touch[c] == rim) order[k++] = c;
+    }
+    for (int i = 0; i < N; i++) {
+        inv[order[i]] = i;
+        nv[i] = m->nv[order[i]];
+        memcpy(cv + (size_t)i * MESH_KMAX, m->cv + (size_t)order[i] * MESH_KMAX,
+               sizeof(int) * MESH_KMAX);
+    }
+    memcpy(m->nv, nv, sizeof(int) * (size_t)N);
+    memcpy(m->cv, cv, sizeof(int) * MESH_KMAX * (size_t)N);
+    for (int i = 0; i < 3 * V; i++)
+        if (m->vc[i] >= 0) m->vc[i] = inv[m->vc[i]];
+    rc = mesh_renumber_vertices_by_cells(m);
+out:
+    free(touch);
+    free(order);
+    free(inv);
+    free(cv);
+    free(nv);
+    return rc;
+}
+
 mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen)
 {
     return voronoi_random_lloyd(N, seed, 0, err, errlen);
@@ -292,6 +342,11 @@ mesh_t *voronoi_random_lloyd(int N, unsigned long seed, int lloyd, char *err, in
             snprintf(err, (size_t)errlen, "out of memory");
         else
             m = voronoi_periodic(L, L, N, p, p + N, err, errlen);
+        if (m && number_halves_meeting(m) != 0) {
+            snprintf(err, (size_t)errlen, "out of memory");
+            mesh_free(m);
+            m = NULL;
+        }
         /* Lloyd iterations: move each point to its cell's centroid */
         for (int it = 0; it < lloyd && m; it++) {
             for (int i = 0; i < N; i++) mesh_cell_centroid(m, i, &p[i], &p[N + i]);

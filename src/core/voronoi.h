@@ -27,10 +27,15 @@ mesh_t *voronoi_periodic(double Lx, double Ly, int n, const double *px, const do
  * square box of side sqrt(N) (GSL mt19937 seeded with seed, x then y for
  * each point), numbered along a Hilbert curve (voronoi_hilbert_order), so
  * that cells and vertices close in space are close in memory, then
- * tessellated. */
+ * tessellated.  Then, in each half of the cells' numbering (the shares of
+ * two threads), the cells that share a vertex with the other half are
+ * moved to where the halves meet (the end of the first half, the start of
+ * the second), in their Hilbert order, and the vertices are numbered by
+ * the cells again: the two threads then exchange few lines of the tables. */
 mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen);
 /* The same followed by lloyd Lloyd iterations (each point moved to the
- * centroid of its cell and the tissue rebuilt): fewer tiny cells. */
+ * centroid of its cell and the tissue rebuilt, in the same numbering):
+ * fewer tiny cells. */
 mesh_t *voronoi_random_lloyd(int N, unsigned long seed, int lloyd, char *err, int errlen);
 
 /* Reorder n points (px, py in [0,L) x [0,L)) along a Hilbert curve on a

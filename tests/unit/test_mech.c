@@ -369,8 +369,10 @@ static void edges_numbered_by_share(void)
         CHECK(owner == 0, "%d threads: %d edges in a share their creating cell is not in", nth,
               owner);
         CHECK(order == 0, "%d threads: %d edges out of their share's order", nth, order);
-        CHECK(boundary > 0 && boundary < w->E / 4, "%d threads: %d of %d edges on share edges",
-              nth, boundary, w->E);
+        /* a thin rim for the two shares the tissue's numbering was made for
+         * (voronoi.h); three shares cut its rims of the two halves too */
+        CHECK(boundary > 0 && boundary < w->E / (nth == 2 ? 4 : 2),
+              "%d threads: %d of %d edges on share edges", nth, boundary, w->E);
         CHECK(tables_differ(m, w, one) == 0, "%d threads: tables unlike the one-thread rebuild's",
               nth);
         mech_geometry(m, w);

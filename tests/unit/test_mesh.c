@@ -28,6 +28,47 @@ static void random_tissue_is_valid(void)
     }
 }
 
+/* voronoi_random's numbering for two threads (voronoi.h): in each half of
+ * the cells, those that share a vertex with the other half come where the
+ * halves meet, and the vertices are numbered in the order the cells first
+ * name them. */
+static void random_tissue_halves_meet(void)
+{
+    int sizes[] = {21, 1000, 4000};
+    for (int i = 0; i < 3; i++) {
+        int N = sizes[i], H = (N + 1) / 2;
+        mesh_t *m = voronoi_random(N, 1, err, sizeof err);
+        CHECK(m != NULL, "N=%d: %s", N, err);
+        if (!m) continue;
+        CHECK(mesh_check(m, 1e-9, err, sizeof err) == 0, "N=%d: %s", N, err);
+        /* a cell touches the other half if one of its vertices' cells is there */
+        int first = N, last = -1, count = 0;
+        for (int c = 0; c < N; c++) {
+            int touches = 0;
+            for (int j = 0; j < m->nv[c]; j++) {
+                int v = m->cv[(size_t)c * MESH_KMAX + j];
+                for (int k = 0; k < 3; k++) touches |= (m->vc[3 * v + k] >= H) != (c >= H);
+            }
+            if (!touches) continue;
+            count++;
+            if (c < first) first = c;
+            last = c;
+        }
+        CHECK(count > 0 && last - first + 1 == count && first < H && last >= H,
+              "N=%d: %d cells touch the other half, from %d to %d (halves at %d)", N, count,
+              first, last, H);
+        int next = 0, order_ok = 1;
+        for (int c = 0; c < N && order_ok; c++)
+            for (int j = 0; j < m->nv[c]; j++) {
+                int v = m->cv[(size_t)c * MESH_KMAX + j];
+                if (v > next) order_ok = 0;
+                if (v == next) next++;
+            }
+        CHECK(order_ok && next == m->V, "N=%d: vertices not numbered by the cells", N);
+        mesh_free(m);
+    }
+}
+
 static void tiny_box_fails_cleanly(void)
 {
     /* two or three cells: some edge exceeds half the box; an error, no crash */
@@ -266,6 +307,7 @@ static void t2_extrudes_a_triangle(void)
 int main(void)
 {
     RUN(random_tissue_is_valid);
+    RUN(random_tissue_halves_meet);
     RUN(tiny_box_fails_cleanly);
     RUN(seeds_differ);
     RUN(hexagonal_tissue_is_regular);
