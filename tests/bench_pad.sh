@@ -58,4 +58,7 @@ for p in $PADS; do
             printf "%-10s %12.2f %14.2f  ", p, m, 1e3 * m / 2000;
             for (i = 1; i <= NR; i++) printf " %.2f", v[i]; print "" }'
 done
-echo "first kernel at (KERNEL_PAD 0): $(nm -n $T/vmsim0 | awk '$2 ~ /^[tT]$/ && $1 ~ /5000$/ { print $3; exit }')"
+# the kernels' section and its first function, at pad 0
+sec=$(readelf -SW $T/vmsim0 | awk '$2 == ".text.vmstep" { print $4; exit }')
+first=$(nm $T/vmsim0 | awk -v a="$sec" '$1 == a && $2 ~ /^[tT]$/ { print $3; exit }')
+echo "kernels' section at 0x${sec#"${sec%%[!0]*}"} (pad 0), first kernel: ${first:-none}"

@@ -9,9 +9,11 @@
  * was chosen by measurement (docs/PERFORMANCE.md, session 15). */
 SECTIONS
 {
-  .text.vmstep ALIGN(4096) :
+  /* the pad is in the section's address, not its contents, so that a
+   * program without kernels gets no section at all (a section holding
+   * only a pad would be writable and make the text segment so) */
+  .text.vmstep (ALIGN(4096) + (DEFINED(KERNEL_PAD) ? KERNEL_PAD : 0)) :
   {
-    . = . + (DEFINED(KERNEL_PAD) ? KERNEL_PAD : 0);
     *(.text.vmstep)
   }
 }

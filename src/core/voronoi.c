@@ -342,16 +342,18 @@ mesh_t *voronoi_random_lloyd(int N, unsigned long seed, int lloyd, char *err, in
             snprintf(err, (size_t)errlen, "out of memory");
         else
             m = voronoi_periodic(L, L, N, p, p + N, err, errlen);
-        if (m && number_halves_meeting(m) != 0) {
-            snprintf(err, (size_t)errlen, "out of memory");
-            mesh_free(m);
-            m = NULL;
-        }
         /* Lloyd iterations: move each point to its cell's centroid */
         for (int it = 0; it < lloyd && m; it++) {
             for (int i = 0; i < N; i++) mesh_cell_centroid(m, i, &p[i], &p[N + i]);
             mesh_free(m);
             m = voronoi_periodic(L, L, N, p, p + N, err, errlen);
+        }
+        /* last: a tessellation after it would number the cells by the
+         * points again */
+        if (m && number_halves_meeting(m) != 0) {
+            snprintf(err, (size_t)errlen, "out of memory");
+            mesh_free(m);
+            m = NULL;
         }
     }
     free(p);

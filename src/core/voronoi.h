@@ -33,9 +33,9 @@ mesh_t *voronoi_periodic(double Lx, double Ly, int n, const double *px, const do
  * the second), in their Hilbert order, and the vertices are numbered by
  * the cells again: the two threads then exchange few lines of the tables. */
 mesh_t *voronoi_random(int N, unsigned long seed, char *err, int errlen);
-/* The same followed by lloyd Lloyd iterations (each point moved to the
- * centroid of its cell and the tissue rebuilt, in the same numbering):
- * fewer tiny cells. */
+/* The same with lloyd Lloyd iterations (each point moved to the centroid
+ * of its cell and the tissue rebuilt) before the cells of the halves are
+ * moved: fewer tiny cells. */
 mesh_t *voronoi_random_lloyd(int N, unsigned long seed, int lloyd, char *err, int errlen);
 
 /* Reorder n points (px, py in [0,L) x [0,L)) along a Hilbert curve on a

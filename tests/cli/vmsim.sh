@@ -100,20 +100,22 @@ h5diff $T/d1.h5 $T/d2.h5 /frames /frames >/dev/null && h5diff $T/d1.h5 $T/d2.h5 
 h5diff -q $T/d1.h5 $T/d3.h5 /frames/vertices /frames/vertices >/dev/null 2>&1 &&
     fail other_seed_differs "seed 5 and 6 gave the same vertices" || pass other_seed_differs
 
-# threads: the trajectory is the same bit for bit for 1 and 2 threads
-# (pure maps, par.h), in an active run with T1s and T2s
-$VMSIM N=200 seed=3 alpha=-1.7 beta=-1.7 t2_area=0.001 t_end=40 frame_every=10 series_every=1 \
-    threads=1 out=$T/th1.h5 quiet=1
+# threads: the trajectory is the same bit for bit for 1, 2 and 3 threads
+# (pure maps, par.h), in an active run with T1s and T2s (a large t2_area,
+# so that the T2 pass's per-thread candidate lists are used)
+RUN_TH="N=200 seed=3 alpha=-2.2 beta=-2.2 t2_area=0.02 t_end=40 frame_every=10 series_every=1"
+$VMSIM $RUN_TH threads=1 out=$T/th1.h5 quiet=1
 ok=1
-for th in 2; do
-    $VMSIM N=200 seed=3 alpha=-1.7 beta=-1.7 t2_area=0.001 t_end=40 frame_every=10 series_every=1 \
-        threads=$th out=$T/th$th.h5 quiet=1 || ok=0
+for th in 2 3; do
+    $VMSIM $RUN_TH threads=$th out=$T/th$th.h5 quiet=1 || ok=0
     h5diff $T/th1.h5 $T/th$th.h5 /frames /frames >/dev/null &&
         h5diff $T/th1.h5 $T/th$th.h5 /series /series >/dev/null || ok=0
 done
 t1s=$(h5dump -d /series/t1_count -s 40 -c 1 $T/th1.h5 2>/dev/null | sed -n 's/^ *(40): //p')
-[ $ok -eq 1 ] && [ "${t1s%.*}" -gt 0 ] 2>/dev/null && pass threads_bit_identical ||
-    fail threads_bit_identical "threads=2 differs from threads=1 (or no T1 happened: '$t1s')"
+t2s=$(h5dump -d /series/t2_count -s 40 -c 1 $T/th1.h5 2>/dev/null | sed -n 's/^ *(40): //p')
+[ $ok -eq 1 ] && [ "${t1s%.*}" -gt 0 ] 2>/dev/null && [ "${t2s%.*}" -gt 0 ] 2>/dev/null &&
+    pass threads_bit_identical ||
+    fail threads_bit_identical "threads=2 or 3 differs from threads=1 (or no T1 or T2 happened: '$t1s', '$t2s')"
 
 # t_end before the time of the init file
 bad t_end_before_init t_end init=$T/a.h5 t_end=1

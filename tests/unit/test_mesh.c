@@ -34,10 +34,10 @@ static void random_tissue_is_valid(void)
  * name them. */
 static void random_tissue_halves_meet(void)
 {
-    int sizes[] = {21, 1000, 4000};
-    for (int i = 0; i < 3; i++) {
+    int sizes[] = {21, 1000, 4000, 1000}, lloyd[] = {0, 0, 0, 3};
+    for (int i = 0; i < 4; i++) {
         int N = sizes[i], H = (N + 1) / 2;
-        mesh_t *m = voronoi_random(N, 1, err, sizeof err);
+        mesh_t *m = voronoi_random_lloyd(N, 1, lloyd[i], err, sizeof err);
         CHECK(m != NULL, "N=%d: %s", N, err);
         if (!m) continue;
         CHECK(mesh_check(m, 1e-9, err, sizeof err) == 0, "N=%d: %s", N, err);
