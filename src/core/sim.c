@@ -221,7 +221,10 @@ int sim_compute(sim_t *s, char *err, int errlen)
  * (at most MESH_KMAX sides, since a T2 before in the pass may change a
  * cell's; extruded cells have zero perimeter).  Nearly every step has no
  * candidate at all, so it is first counted branch-free and without the
- * int sides, which gcc vectorises, and listed only if there is one. */
+ * int sides, which gcc vectorises, and listed only if there is one.  A
+ * live cell of perimeter exactly 0 (all its vertices at one point, never
+ * seen) is no candidate; the full scan before the lists took it only on
+ * steps when another cell had opened the pass. */
 PAR_KERNEL static int t2_candidates(int lo, int hi, const double *restrict area,
                          const double *restrict perim, double d, double d2, double t2_area,
                          int *restrict out)
