@@ -4,6 +4,7 @@
 #   make check      unit tests, physics checks, CLI tests, figure regression gate
 #   make check SAN=1   the same under AddressSanitizer + UBSan (build/san/)
 #   make bench      speed of the step loop (microseconds per step)
+#   make bench-pad  which KERNEL_PAD (the step kernels' offset) is fastest
 #   make fuzz       the fuzzer on the sanitizer build, FUZZ_BUDGET=5000 inputs
 #   make figN       one figure of the paper (recipes/figN.mk); make figures: all
 #   make help       every target, one line each
