@@ -1,0 +1,33 @@
+#!/bin/bash
+# Where the step kernels sit in vmsim (src/core/kernels.ld, par.h): in a
+# section of their own, .text.vmstep, starting KERNEL_PAD bytes past a page
+# boundary (0 to 48: the Makefile's choice, one of make bench-pad's four),
+# executable and not writable, and holding every function par.h marks
+# PAR_KERNEL (their names from the sources).  If a build dropped the
+# linker script, the kernels would move with every other change again
+# (docs/PERFORMANCE.md, sessions 14 and 15).
+set -u
+BIN=${BIN:-bin}
+pass() { echo "PASS: kernels.sh:$1"; }
+fail() { echo "FAIL: kernels.sh:$1${2:+: $2}"; }
+if ! command -v readelf >/dev/null || ! command -v nm >/dev/null; then
+    echo "SKIP: kernels.sh:kernels_in_own_section: readelf or nm missing (binutils)"; exit 0
+fi
+sec=$(readelf -SW "$BIN/vmsim" | awk '$2 == ".text.vmstep" { print $4, $6, $8; exit }')
+if [ -z "$sec" ]; then fail kernels_in_own_section "no .text.vmstep in $BIN/vmsim"; exit 0; fi
+set -- $sec
+addr=$((16#$1)) size=$((16#$2)) flags=$3
+names=$(grep -ho 'PAR_KERNEL static [a-z]* *[a-z_0-9]*(' src/core/*.c | sed 's/.* \([a-z_0-9]*\)($/\1/' | sort -u)
+nk=$(echo "$names" | grep -c .)
+outside=""
+for f in $names; do
+    a=$(nm "$BIN/vmsim" | awk -v f="$f" '$3 == f { print $1; exit }')
+    if [ -z "$a" ] || [ $((16#$a)) -lt $addr ] || [ $((16#$a)) -ge $((addr + size)) ]; then outside="$outside $f"; fi
+done
+off=$((addr % 4096))
+if [ $nk -ge 10 ] && [ -z "$outside" ] && [ $off -lt 64 ] && [ "$flags" = AX ]; then
+    pass kernels_in_own_section
+else
+    fail kernels_in_own_section "$nk kernels, outside the section:${outside:- none}; offset in its page $off; flags $flags"
+fi
+exit 0
