@@ -42,20 +42,9 @@ else
     mkdir -p "$TIS"
     find "$CACHE" -mindepth 1 -maxdepth 1 ! -name "$KEY" -exec rm -rf {} +
 fi
-AB=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
-MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9"
+. "$(dirname "$0")/bench/common.sh"   # MODEL, loop_time, median
 TIME=/usr/bin/time
 [ -x $TIME ] || TIME=
-
-# "STEPS SECONDS" of one run's loop, from vmsim's summary line "K steps
-# in S s (U us/step": K and K U / 1e6 (finer than the rounded S); fails
-# when the line is missing
-loop_time() {
-    awk '/ steps in / { for (i = 1; i <= NF; i++) if ($i == "steps" && $(i+1) == "in") { k = $(i-1); u = $(i+4) } }
-         END { sub(/^\(/, "", u); if (k > 0) printf "%d %.9g\n", k, 1e-6 * k * u; else exit 1 }' "$1" ||
-        { echo "bench: no summary line in $1:" >&2; cat "$1" >&2; exit 1; }
-}
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
 
 # relaxed tissue of N cells (loosely relaxed above N = 1000)
 tissue() {

@@ -30,18 +30,18 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 PADS="0 16 32 48"
 for p in $PADS; do "$@" -Wl,--defsym=KERNEL_PAD=$p -o $T/vmsim$p; done
-AB=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
-MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9"
+. "$(dirname "$0")/bench/common.sh"   # MODEL (bench (a)'s), loop_time, median
 PIN=""
 command -v taskset >/dev/null && PIN="taskset -c 0"
 $BIN/vmsim N=1000 seed=1 t_end=0 out=$T/relaxed.h5 quiet=1
 
-# seconds of the step loop of one run of S steps (vmsim's summary line)
+# the step loop's seconds of one run of S steps
 loop_s() {
     $PIN "$1" init=$T/relaxed.h5 $MODEL t_end=$(awk -v s=$2 'BEGIN { print s * 0.02 }') \
         out=$T/run.h5 2>$T/log || { cat $T/log >&2; exit 1; }
-    awk '/ steps in / { for (i = 1; i <= NF; i++) if ($i == "steps" && $(i+1) == "in") { k = $(i-1); u = $(i+4) } }
-         END { sub(/^\(/, "", u); if (k > 0) printf "%.9g\n", 1e-6 * k * u; else exit 1 }' $T/log
+    local t
+    t=$(loop_time $T/log) || exit 1
+    echo "${t#* }"
 }
 for r in $(seq $REPS); do
     for p in $PADS; do
@@ -52,11 +52,9 @@ for r in $(seq $REPS); do
 done >$T/times
 printf "%-10s %12s %14s   %s\n" KERNEL_PAD us/step ns/vertex-step "every round"
 for p in $PADS; do
-    awk -v p=$p '$1 == p { print $2 }' $T/times | sort -g |
-        awk -v p=$p '{ v[NR] = $1 } END {
-            m = (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]);
-            printf "%-10s %12.2f %14.2f  ", p, m, 1e3 * m / 2000;
-            for (i = 1; i <= NR; i++) printf " %.2f", v[i]; print "" }'
+    all=$(awk -v p=$p '$1 == p { print $2 }' $T/times | sort -g | awk '{ printf " %.2f", $1 }')
+    m=$(awk -v p=$p '$1 == p { print $2 }' $T/times | median)
+    awk -v p=$p -v m=$m -v all="$all" 'BEGIN { printf "%-10s %12.2f %14.2f  %s\n", p, m, 1e3 * m / 2000, all }'
 done
 # the kernels' section and its first function, at pad 0
 sec=$(readelf -SW $T/vmsim0 | awk '$2 == ".text.vmstep" { print $4; exit }')

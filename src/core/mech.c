@@ -379,6 +379,14 @@ int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, 
     return 1;
 }
 
+/* The cuts of the edges' shares for the edge stages (PAR_STAGE_AT): the
+ * ones mech_update_topology numbered the edges by, if it did so for this
+ * thread count; NULL (equal shares) otherwise. */
+static const int *edge_cuts(const mech_ws_t *w)
+{
+    return w->threads > 1 && w->esplit_n == w->threads ? w->esplit : NULL;
+}
+
 /* The kernels below loop over a range [lo, hi) of edges, cells or
  * vertices (par.h), take scalars by value and arrays as restrict
  * pointers, so that each is one tight loop. */
@@ -450,7 +458,7 @@ void mech_geometry_team(const mesh_t *m, mech_ws_t *w, int *flag)
     double *ex = w->ex, *ey = w->ey, *el = w->el, *ei = w->ei;
     double *area = w->area, *perim = w->perim;
     int nth = w->threads, N = m->N, E = w->E;
-    const int *esplit = nth > 1 && w->esplit_n == nth ? w->esplit : NULL;
+    const int *esplit = edge_cuts(w);
     /* the check in each thread's own share: a serial pass would pull the
      * other core's half of the areas across every step */
     PAR_STAGE_AT(nth, E, esplit, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));
@@ -593,7 +601,7 @@ void mech_force_stress_team(const mesh_t *m, mech_ws_t *w, const mech_params_t *
                             double *sxx, double *sxy, double *syy)
 {
     int nth = w->threads, N = m->N, E = w->E, V = m->V;
-    const int *esplit = nth > 1 && w->esplit_n == nth ? w->esplit : NULL;
+    const int *esplit = edge_cuts(w);
     const mech_params_t pp = *p;
     const double *area = w->area, *perim = w->perim;
     const double *qx = Qxx && Qxy && alpha != 0.0 ? Qxx : NULL, *qy = qx ? Qxy : NULL;
