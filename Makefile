@@ -15,7 +15,12 @@
 
 SHELL := /bin/bash
 CC := gcc
-CSTD := -std=c99 -Wall -Wextra -pedantic -Werror -ffp-contract=off \
+# -ffp-contract=off: no fused multiply-adds, so every build and vector
+# level rounds alike.  -fno-trapping-math: nothing reads the floating-point
+# exception flags, and without it GCC keeps the branches of the edge
+# geometry kernel, which then does not vectorise (src/core/simd.h); it
+# changes no value.
+CSTD := -std=c99 -Wall -Wextra -pedantic -Werror -ffp-contract=off -fno-trapping-math \
         -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith -Wcast-qual \
         -Wwrite-strings -Wundef -Wformat=2
 PKG_CFLAGS := $(shell pkg-config --cflags hdf5 gsl 2>/dev/null)
@@ -35,7 +40,7 @@ CFLAGS := $(CSTD) $(OPT) -fopenmp $(PKG_CFLAGS) -Isrc/core -Isrc/analysis -Isrc/
 # the step kernels' section first and page-aligned (src/core/kernels.ld);
 # KERNEL_PAD shifts them, chosen by measurement (docs/PERFORMANCE.md)
 KERNEL_LD := src/core/kernels.ld
-KERNEL_PAD := 0
+KERNEL_PAD := 32
 LINK_FLAGS := $(SANFLAGS) -fopenmp -Wl,-T,$(KERNEL_LD)
 LDFLAGS := $(LINK_FLAGS) -Wl,--defsym=KERNEL_PAD=$(KERNEL_PAD)
 

@@ -15,12 +15,21 @@ trap 'rm -rf "$T"' EXIT
 AB=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
 MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9"
 $BIN/vmsim N=1000 seed=1 t_end=0 out=$T/relaxed.h5 quiet=1
-count() {  # count STEPS: instructions of a run of STEPS steps
-    valgrind --tool=callgrind --callgrind-out-file=$T/cg.$1 $BIN/vmsim init=$T/relaxed.h5 $MODEL \
-        t_end=$(awk -v s=$1 'BEGIN { print s * 0.02 }') out=$T/run.h5 quiet=1 2>&1 |
-        awk '/Collected/ { print $4 }'
+# count STEPS SIMD: instructions of a run of STEPS steps at vector level SIMD
+# (simd.h); a run that fails (valgrind cannot run AVX-512) stops the script
+count() {
+    valgrind --tool=callgrind --callgrind-out-file=$T/cg.$1.$2 $BIN/vmsim init=$T/relaxed.h5 \
+        $MODEL simd=$2 t_end=$(awk -v s=$1 'BEGIN { print s * 0.02 }') out=$T/run.h5 quiet=1 \
+        >$T/vg 2>&1 || { echo "bench_instructions: vmsim simd=$2 failed under valgrind:" >&2; tail -3 $T/vg >&2; exit 1; }
+    awk '/Collected/ { print $4 }' $T/vg
 }
-n1=$(count 1000)
-n0=$(count 0)
-awk -v a=$n1 -v b=$n0 'BEGIN { printf "(a) N = 1000, 1000 steps: %.4g instructions, %.1f per vertex-step\n", a - b, (a - b) / 2e6 }'
-callgrind_annotate $T/cg.1000 2>/dev/null | awk '/file:function/ { f = 1; next } f && NF && !/^-/ && n++ < 10'
+# simd=auto is the widest level valgrind's processor reports (AVX2: it runs
+# no AVX-512), so the first row counts the vector path; the second the
+# baseline
+auto=$(valgrind $BIN/vmsim --version 2>/dev/null | sed -n 's/.*simd=auto is \([a-z0-9]*\).*/\1/p')
+for simd in auto base; do
+    n1=$(count 1000 $simd)
+    n0=$(count 0 $simd)
+    awk -v a=$n1 -v b=$n0 -v s="$simd" -v w="$auto" 'BEGIN { printf "(a) N = 1000, 1000 steps, simd=%s%s: %.4g instructions, %.1f per vertex-step\n", s, s == "auto" ? " (" w " under valgrind)" : "", a - b, (a - b) / 2e6 }'
+done
+callgrind_annotate $T/cg.1000.auto 2>/dev/null | awk '/file:function/ { f = 1; next } f && NF && !/^-/ && n++ < 10'

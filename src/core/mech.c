@@ -11,6 +11,7 @@ mech_ws_t *mech_ws_alloc(int N, int V)
     w->N = N;
     w->V = V;
     w->threads = 1;
+    w->simd = simd_best();
     w->area = malloc(sizeof(double) * (size_t)N);
     w->perim = malloc(sizeof(double) * (size_t)N);
     w->nb = malloc(sizeof(int) * ns);
@@ -391,11 +392,23 @@ static const int *edge_cuts(const mech_ws_t *w)
  * vertices (par.h), take scalars by value and arrays as restrict
  * pointers, so that each is one tight loop. */
 
-/* Edges' minimum-image vectors, lengths and inverse lengths. */
-PAR_KERNEL static void edges_geometry(int lo, int hi, box_t b, const double *restrict x,
-                           const double *restrict y, const int *restrict eu,
-                           const int *restrict ev, double *restrict ex, double *restrict ey,
-                           double *restrict el, double *restrict ei)
+/* Edges' minimum-image vectors, lengths and inverse lengths.  One body,
+ * compiled once for each vector level (simd.h) by the kernels below.  Its
+ * branches (the minimum image's shifts, the zero length) become selects
+ * and the loop vectorises only because the build assumes no floating-point
+ * traps (-fno-trapping-math, Makefile), which nothing here reads; the
+ * sqrt and the division, which take most of the loop's time on one lane,
+ * then run four or eight at a time. */
+#ifdef __GNUC__
+#define MECH_BODY static inline __attribute__((always_inline))
+#else
+#define MECH_BODY static inline
+#endif
+#define EDGES_GEOMETRY_PARAMS int lo, int hi, box_t b, const double *restrict x, \
+    const double *restrict y, const int *restrict eu, const int *restrict ev, \
+    double *restrict ex, double *restrict ey, double *restrict el, double *restrict ei
+#define EDGES_GEOMETRY_ARGS lo, hi, b, x, y, eu, ev, ex, ey, el, ei
+MECH_BODY void edges_geometry_body(EDGES_GEOMETRY_PARAMS)
 {
     for (int e = lo; e < hi; e++) {
         int u = eu[e], v = ev[e];
@@ -411,6 +424,32 @@ PAR_KERNEL static void edges_geometry(int lo, int hi, box_t b, const double *res
          * neither end, instead of inf * 0 = NaN */
         ei[e] = len > 0.0 ? 1.0 / len : 0.0;
     }
+}
+typedef void edges_geometry_fn(EDGES_GEOMETRY_PARAMS);
+PAR_KERNEL static void edges_geometry_base(EDGES_GEOMETRY_PARAMS)
+{
+    edges_geometry_body(EDGES_GEOMETRY_ARGS);
+}
+#if SIMD_X86
+PAR_KERNEL SIMD_TARGET_AVX2 static void edges_geometry_avx2(EDGES_GEOMETRY_PARAMS)
+{
+    edges_geometry_body(EDGES_GEOMETRY_ARGS);
+}
+PAR_KERNEL SIMD_TARGET_AVX512 static void edges_geometry_avx512(EDGES_GEOMETRY_PARAMS)
+{
+    edges_geometry_body(EDGES_GEOMETRY_ARGS);
+}
+#endif
+
+/* The edge geometry kernel of a vector level (resolved: not SIMD_AUTO). */
+static edges_geometry_fn *edges_geometry_at(simd_level_t level)
+{
+#if SIMD_X86
+    if (level == SIMD_AVX512) return edges_geometry_avx512;
+    if (level == SIMD_AVX2) return edges_geometry_avx2;
+#endif
+    (void)level;
+    return edges_geometry_base;
 }
 
 /* Cells' areas and perimeters from their edges: the shoelace on positions
@@ -459,6 +498,7 @@ void mech_geometry_team(const mesh_t *m, mech_ws_t *w, int *flag)
     double *area = w->area, *perim = w->perim;
     int nth = w->threads, N = m->N, E = w->E;
     const int *esplit = edge_cuts(w);
+    edges_geometry_fn *edges_geometry = edges_geometry_at(w->simd);
     /* the check in each thread's own share: a serial pass would pull the
      * other core's half of the areas across every step */
     PAR_STAGE_AT(nth, E, esplit, lo, hi, edges_geometry(lo, hi, b, x, y, eu, ev, ex, ey, el, ei));

@@ -33,6 +33,7 @@
 
 #include "mesh.h"
 #include "par.h"
+#include "simd.h"
 
 typedef struct {
     double Ka, A0, Kp, P0;
@@ -41,6 +42,8 @@ typedef struct {
 typedef struct {
     int N, V;
     int threads;            /* OpenMP threads for the step kernels (1: serial) */
+    simd_level_t simd;      /* vector level of the edge geometry kernel (simd.h; never
+                               SIMD_AUTO): mech_ws_alloc sets simd_best(); same bits */
     double *area, *perim;   /* [N] */
     int *nb;                /* [N*MESH_KMAX] cell across each slot's edge */
     int *sidx;              /* [N*MESH_KMAX] the slot's edge */

@@ -1,4 +1,5 @@
 #include "params.h"
+#include "simd.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -60,6 +61,9 @@ const param_info_t params_table[] = {
     {"quiet", PT_INT, "0", "1: no progress line on stderr"},
     {"threads", PT_INT, "1",
      "threads of the step loop (OpenMP); the trajectory is bit-identical for every count"},
+    {"simd", PT_SIMD, "auto",
+     "vector instructions of the vectorised step kernels: auto (the widest this processor "
+     "runs), base, avx2 or avx512; the trajectory is bit-identical for every choice"},
     {NULL, PT_INT, NULL, NULL},
 };
 
@@ -82,6 +86,7 @@ static void *field(params_t *p, const char *key)
     if (strcmp(key, "align") == 0) return &p->align;
     if (strcmp(key, "align_weight") == 0) return &p->align_area_weights;
     if (strcmp(key, "relax_method") == 0) return &p->relax_method;
+    if (strcmp(key, "simd") == 0) return &p->simd;
     return NULL;
 }
 
@@ -207,6 +212,16 @@ int params_set(params_t *p, const char *key, const char *value, char *err, int e
         }
         snprintf(err, (size_t)errlen, "%s: '%s' is not 'euler', 'fire' or 'auto'", key, value);
         return -1;
+    case PT_SIMD: {
+        simd_level_t level;
+        if (simd_parse(value, &level) == 0) {
+            p->simd = (int)level;
+            return 0;
+        }
+        snprintf(err, (size_t)errlen, "%s: '%s' is not 'auto', 'base', 'avx2' or 'avx512'", key,
+                 value);
+        return -1;
+    }
     }
     return -1;
 }
@@ -341,6 +356,9 @@ int params_validate(const params_t *p, char *err, int errlen)
     if (p->quiet != 0 && p->quiet != 1) BAD("quiet", "must be 0 or 1");
     if (p->init_lloyd < 0 || p->init_lloyd > 1000) BAD("init_lloyd", "must be 0..1000");
     if (p->threads < 1 || p->threads > 256) BAD("threads", "must be 1..256");
+    if (!simd_available((simd_level_t)p->simd))
+        BAD("simd", "this processor (or build) does not run %s; the widest it runs is %s",
+            simd_name((simd_level_t)p->simd), simd_name(simd_best()));
 #undef BAD
     return 0;
 }
@@ -368,6 +386,7 @@ void params_format(const params_t *p, const char *key, char *buf, int buflen)
         snprintf(buf, (size_t)buflen, "%s",
                  p->relax_method == RELAX_FIRE ? "fire" : p->relax_method == RELAX_EULER ? "euler" : "auto");
         break;
+    case PT_SIMD: snprintf(buf, (size_t)buflen, "%s", simd_name((simd_level_t)p->simd)); break;
     }
 }
 

@@ -43,12 +43,14 @@ typedef struct {
     char out[PARAMS_PATH_MAX], init[PARAMS_PATH_MAX];
     int quiet;
     int threads;               /* OpenMP threads of the step loop */
+    int simd;                  /* vector level of the vectorised kernels (simd.h:
+                                  SIMD_AUTO, SIMD_BASE, ...); same bits for each */
     long inject_nan_step;      /* testing hook: poison vertex 0 at this step (-1: never);
                                   a hidden key inject_nan_step=K, not in params_table, so
                                   not in --help nor in the file's attributes */
 } params_t;
 
-typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN, PT_WEIGHT, PT_RELAX } param_type_t;
+typedef enum { PT_INT, PT_LONG, PT_ULONG, PT_DOUBLE, PT_STRING, PT_ALIGN, PT_WEIGHT, PT_RELAX, PT_SIMD } param_type_t;
 
 typedef struct {
     const char *key;

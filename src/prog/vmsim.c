@@ -23,6 +23,7 @@
 #include "cellvel.h"
 #include "checkpoint.h"
 #include "params.h"
+#include "simd.h"
 #include "sim.h"
 #include "trajio.h"
 #include "version.h"
@@ -199,8 +200,8 @@ static int same_file(const char *a, const char *b)
 static int inherited(const char *key)
 {
     static const char *const own[] = {"N", "seed", "init_lloyd", "relax_ftol", "relax_tmax",
-                                      "relax_t2_area", "relax_method", "t_end", "checkpoint_every", "threads",
-                                      "out", "init", "quiet", NULL};
+                                      "relax_t2_area", "relax_method", "t_end", "checkpoint_every",
+                                      "threads", "simd", "out", "init", "quiet", NULL};
     for (int i = 0; own[i]; i++)
         if (strcmp(own[i], key) == 0) return 0;
     return 1;
@@ -211,7 +212,8 @@ static int inherited(const char *key)
 static int stored_value(traj_reader_t *r, const param_info_t *q, char *buf, int n)
 {
     double v;
-    if (q->type == PT_STRING || q->type == PT_ALIGN || q->type == PT_WEIGHT || q->type == PT_RELAX)
+    if (q->type == PT_STRING || q->type == PT_ALIGN || q->type == PT_WEIGHT || q->type == PT_RELAX ||
+        q->type == PT_SIMD)
         return traj_attr_string(r, q->key, buf, n);
     if (traj_attr_double(r, q->key, &v) != 0) return -1;
     snprintf(buf, (size_t)n, "%.17g", v);
@@ -288,9 +290,9 @@ static int inherit_params(params_t *p, traj_reader_t *r, const char *path, int a
 static int same_run(traj_reader_t *r, const params_t *p, char *key, int keylen)
 {
     for (const param_info_t *q = params_table; q->key; q++) {
-        /* keys that do not change the trajectory (threads: bit-identical) */
+        /* keys that do not change the trajectory (threads, simd: bit-identical) */
         if (strcmp(q->key, "quiet") == 0 || strcmp(q->key, "checkpoint_every") == 0 ||
-            strcmp(q->key, "threads") == 0)
+            strcmp(q->key, "threads") == 0 || strcmp(q->key, "simd") == 0)
             continue;
         char val[PARAMS_PATH_MAX], mine[PARAMS_PATH_MAX], e2[256];
         params_t fp = *p;
@@ -431,8 +433,8 @@ int main(int argc, char **argv)
             print_help();
             return 0;
         } else if (strcmp(argv[i], "--version") == 0) {
-            printf("vmsim %s (git commit %s, trajectory format %d.%d)\n", VM_VERSION,
-                   VM_GIT_COMMIT, TRAJ_FORMAT, TRAJ_FORMAT_MINOR);
+            printf("vmsim %s (git commit %s, trajectory format %d.%d; simd=auto is %s here)\n",
+                   VM_VERSION, VM_GIT_COMMIT, TRAJ_FORMAT, TRAJ_FORMAT_MINOR, simd_name(simd_best()));
             return 0;
         }
     int n_given = params_given(argc - 1, argv + 1, "N");

@@ -17,7 +17,11 @@ sec=$(readelf -SW "$BIN/vmsim" | awk '$2 == ".text.vmstep" { print $4, $6, $8; e
 if [ -z "$sec" ]; then fail kernels_in_own_section "no .text.vmstep in $BIN/vmsim"; exit 0; fi
 set -- $sec
 addr=$((16#$1)) size=$((16#$2)) flags=$3
-names=$(grep -ho 'PAR_KERNEL static [a-z]* *[a-z_0-9]*(' src/core/*.c | sed 's/.* \([a-z_0-9]*\)($/\1/' | sort -u)
+# (with the vector variants of simd.h, SIMD_TARGET_*, which x86-64 builds compile)
+x86=SIMD_TARGET_NONE
+[ "$(uname -m)" = x86_64 ] && x86='SIMD_TARGET_[A-Z0-9]*'
+names=$(grep -ho "PAR_KERNEL \($x86 \)\?static [a-z]* *[a-z_0-9]*(" src/core/*.c |
+    sed 's/.* \([a-z_0-9]*\)($/\1/' | sort -u)
 nk=$(echo "$names" | grep -c .)
 outside=""
 for f in $names; do

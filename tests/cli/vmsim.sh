@@ -117,6 +117,25 @@ t2s=$(h5dump -d /series/t2_count -s 40 -c 1 $T/th1.h5 2>/dev/null | sed -n 's/^ 
     pass threads_bit_identical ||
     fail threads_bit_identical "threads=2 or 3 differs from threads=1 (or no T1 or T2 happened: '$t1s', '$t2s')"
 
+# simd: the same bits for every vector level of the vectorised kernels
+# (simd.h) that this processor runs, each with two threads, against the
+# baseline on one; a level it does not run is refused (exit 2) and skipped
+$VMSIM $RUN_TH threads=1 simd=base out=$T/sb.h5 quiet=1
+ok=1 ran=base
+for level in avx2 avx512 auto; do
+    $VMSIM $RUN_TH threads=2 simd=$level out=$T/s$level.h5 quiet=1 2>$T/err; rc=$?
+    if [ $rc -eq 2 ] && grep -q "does not run" $T/err; then
+        echo "SKIP: vmsim.sh:simd_bit_identical: this processor does not run simd=$level"
+        continue
+    fi
+    ran="$ran $level"
+    [ $rc -eq 0 ] && h5diff $T/sb.h5 $T/s$level.h5 /frames /frames >/dev/null &&
+        h5diff $T/sb.h5 $T/s$level.h5 /series /series >/dev/null || ok=0
+done
+h5diff $T/sb.h5 $T/th1.h5 /frames /frames >/dev/null || ok=0
+[ $ok -eq 1 ] && pass simd_bit_identical || fail simd_bit_identical "simd levels $ran differ"
+bad simd_unknown simd simd=avx9
+
 # t_end before the time of the init file
 bad t_end_before_init t_end init=$T/a.h5 t_end=1
 

@@ -468,6 +468,62 @@ static void zero_length_edge_forces_finite(void)
     mesh_free(m);
 }
 
+/* The edge geometry kernel's vector variants (simd.h) against the baseline,
+ * bit for bit, on a sheared random tissue whose edges cross every side of
+ * the box (each shift of the minimum image taken), with a zero-length edge
+ * and a vertex at NaN, through both threads' shares. */
+static void edge_geometry_same_bits_every_simd_level(void)
+{
+    mesh_t *m = voronoi_random(400, 5, err, sizeof err);
+    CHECK(m != NULL, "%s", err);
+    if (!m) return;
+    box_set_gamma(&m->box, 0.3);
+    mech_ws_t *w = mech_ws_alloc(m->N, m->V);
+    w->threads = 2;
+    w->simd = SIMD_BASE;
+    mech_geometry(m, w);
+    int u = w->eu[0], v = w->ev[0];
+    m->x[v] = m->x[u];
+    m->y[v] = m->y[u];
+    int far = w->eu[w->E / 2];
+    m->x[far] = NAN;
+    /* every branch of the minimum image: raw vectors beyond half the box */
+    int shifts[4] = {0, 0, 0, 0};
+    for (int e = 0; e < w->E; e++) {
+        double dx = m->x[w->ev[e]] - m->x[w->eu[e]], dy = m->y[w->ev[e]] - m->y[w->eu[e]];
+        shifts[0] += dy > 0.5 * m->box.Ly;
+        shifts[1] += dy < -0.5 * m->box.Ly;
+        shifts[2] += dx > 0.5 * m->box.Lx;
+        shifts[3] += dx < -0.5 * m->box.Lx;
+    }
+    CHECK(shifts[0] && shifts[1] && shifts[2] && shifts[3],
+          "not every side crossed: %d %d %d %d", shifts[0], shifts[1], shifts[2], shifts[3]);
+    size_t bytes = sizeof(double) * (size_t)w->E;
+    double *ref = malloc(4 * bytes);
+    mech_geometry(m, w);
+    CHECK(w->el[0] == 0.0 && w->ei[0] == 0.0, "zero edge: %g %g", w->el[0], w->ei[0]);
+    memcpy(ref, w->ex, bytes);
+    memcpy(ref + w->E, w->ey, bytes);
+    memcpy(ref + 2 * w->E, w->el, bytes);
+    memcpy(ref + 3 * w->E, w->ei, bytes);
+    char seen[64] = "base";
+    for (int level = SIMD_BASE + 1; level <= simd_best(); level++) {
+        strcat(strcat(seen, " "), simd_name((simd_level_t)level));
+        w->simd = (simd_level_t)level;
+        memset(w->ex, 0xff, bytes);
+        memset(w->ei, 0xff, bytes);
+        mech_geometry(m, w);
+        const double *got[4] = {w->ex, w->ey, w->el, w->ei};
+        for (int k = 0; k < 4; k++)
+            CHECK(memcmp(got[k], ref + (size_t)k * w->E, bytes) == 0, "%s: array %d differs",
+                  simd_name((simd_level_t)level), k);
+    }
+    printf("  simd levels compared (those this processor runs): %s\n", seen);
+    free(ref);
+    mech_ws_free(w);
+    mesh_free(m);
+}
+
 int main(void)
 {
     RUN(passive_forces_match_finite_differences);
@@ -482,5 +538,6 @@ int main(void)
     RUN(edges_numbered_by_share);
     RUN(t2_of_the_last_cells_compacts_the_edge_ids);
     RUN(zero_length_edge_forces_finite);
+    RUN(edge_geometry_same_bits_every_simd_level);
     TESTS_DONE();
 }

@@ -1,0 +1,42 @@
+/* simd.h - which vector instructions the step's vectorised kernels use.
+ *
+ * A kernel may be compiled more than once from one C body: for the build's
+ * baseline (SSE2 on x86-64) and, on x86-64 with GCC, for x86-64-v3 (AVX2)
+ * and x86-64-v4 (AVX-512).  Every variant performs the same IEEE operations
+ * on each element in the same order (no FMA contraction: -ffp-contract=off;
+ * no reassociation; the loops are element-wise maps), so they give the same
+ * bits, which tests/unit/test_mech.c and tests/cli/vmsim.sh check; the
+ * wider ones only run faster (docs/PERFORMANCE.md, session 16).
+ *
+ * The level is the run's `simd=` key: auto (the widest this processor
+ * runs), base, avx2 or avx512. */
+#ifndef VM_SIMD_H
+#define VM_SIMD_H
+
+typedef enum { SIMD_AUTO = -1, SIMD_BASE = 0, SIMD_AVX2 = 1, SIMD_AVX512 = 2 } simd_level_t;
+#define SIMD_LEVELS 3   /* base, avx2, avx512 */
+
+/* The widest level this processor and build run (SIMD_BASE off x86-64). */
+simd_level_t simd_best(void);
+
+/* 1 when this processor and build run level (SIMD_AUTO: always). */
+int simd_available(simd_level_t level);
+
+/* SIMD_AUTO resolved to simd_best(); any other level unchanged. */
+simd_level_t simd_resolve(simd_level_t level);
+
+/* The key's text of a level ("auto", "base", "avx2", "avx512"), and back:
+ * 0, or -1 for a text that names none. */
+const char *simd_name(simd_level_t level);
+int simd_parse(const char *text, simd_level_t *level);
+
+/* Whether this build compiles the x86-64 variants (GCC on x86-64). */
+#if defined(__GNUC__) && defined(__x86_64__)
+#define SIMD_X86 1
+#define SIMD_TARGET_AVX2 __attribute__((target("arch=x86-64-v3")))
+#define SIMD_TARGET_AVX512 __attribute__((target("arch=x86-64-v4")))
+#else
+#define SIMD_X86 0
+#endif
+
+#endif
