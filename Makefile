@@ -16,10 +16,11 @@
 SHELL := /bin/bash
 CC := gcc
 # -ffp-contract=off: no fused multiply-adds, so every build and vector
-# level rounds alike.  -fno-trapping-math: nothing reads the floating-point
-# exception flags, and without it GCC keeps the branches of the edge
-# geometry kernel, which then does not vectorise (src/core/simd.h); it
-# changes no value.
+# level rounds alike (tests/cli/kernels.sh checks).  -fno-trapping-math:
+# nothing reads the floating-point exception flags, and without it GCC
+# keeps the branches of the edge geometry kernel, which then does not
+# vectorise (edges_geometry_body in src/core/mech.c); it changes no finite
+# value (NaNs' signs and payloads may differ).
 CSTD := -std=c99 -Wall -Wextra -pedantic -Werror -ffp-contract=off -fno-trapping-math \
         -Wshadow -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith -Wcast-qual \
         -Wwrite-strings -Wundef -Wformat=2

@@ -441,15 +441,23 @@ PAR_KERNEL SIMD_TARGET_AVX512 static void edges_geometry_avx512(EDGES_GEOMETRY_P
 }
 #endif
 
-/* The edge geometry kernel of a vector level (resolved: not SIMD_AUTO). */
+/* The edge geometry kernel of a vector level; a level the processor does
+ * not run (or SIMD_AUTO) takes the widest it does, so that no caller can
+ * reach an illegal instruction. */
 static edges_geometry_fn *edges_geometry_at(simd_level_t level)
 {
+    simd_level_t best = simd_best();
+    if (level == SIMD_AUTO || level > best) level = best;
 #if SIMD_X86
     if (level == SIMD_AVX512) return edges_geometry_avx512;
     if (level == SIMD_AVX2) return edges_geometry_avx2;
 #endif
-    (void)level;
     return edges_geometry_base;
+}
+
+mech_kernel_id_t mech_edges_geometry_kernel(simd_level_t level)
+{
+    return (mech_kernel_id_t)edges_geometry_at(level);
 }
 
 /* Cells' areas and perimeters from their edges: the shoelace on positions

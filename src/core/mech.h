@@ -42,8 +42,9 @@ typedef struct {
 typedef struct {
     int N, V;
     int threads;            /* OpenMP threads for the step kernels (1: serial) */
-    simd_level_t simd;      /* vector level of the edge geometry kernel (simd.h; never
-                               SIMD_AUTO): mech_ws_alloc sets simd_best(); same bits */
+    simd_level_t simd;      /* vector level of the edge geometry kernel (simd.h):
+                               mech_ws_alloc sets simd_best(); one the processor
+                               does not run acts as simd_best(); same bits */
     double *area, *perim;   /* [N] */
     int *nb;                /* [N*MESH_KMAX] cell across each slot's edge */
     int *sidx;              /* [N*MESH_KMAX] the slot's edge */
@@ -111,6 +112,12 @@ int mech_update_topology_local(const mesh_t *m, mech_ws_t *w, const int *cells, 
 /* Edge vectors, areas and perimeters.  Returns -1, or the first cell whose
  * area is not positive (or not finite). */
 int mech_geometry(const mesh_t *m, mech_ws_t *w);
+
+/* Which edge geometry kernel mech_geometry runs at a vector level, as an
+ * opaque function pointer (never called through this type): each level the
+ * processor runs has its own, which tests/unit/test_mech.c checks. */
+typedef void (*mech_kernel_id_t)(void);
+mech_kernel_id_t mech_edges_geometry_kernel(simd_level_t level);
 
 /* Forces on every vertex (if fx, fy are not NULL; w->f2max is then the
  * largest |f|^2 over the vertices) and the elastic stress

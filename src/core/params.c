@@ -390,6 +390,11 @@ void params_format(const params_t *p, const char *key, char *buf, int buflen)
     }
 }
 
+int params_type_is_text(param_type_t type)
+{
+    return !(type == PT_INT || type == PT_LONG || type == PT_ULONG || type == PT_DOUBLE);
+}
+
 int params_numeric(const params_t *p, const char *key, double *value)
 {
     const param_info_t *q = find(key);

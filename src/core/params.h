@@ -59,6 +59,10 @@ typedef struct {
     const char *help;
 } param_info_t;
 
+/* 1 when a key of this type is written and read as text (HDF5 string
+ * attribute), 0 when as a number. */
+int params_type_is_text(param_type_t type);
+
 /* The table, terminated by a NULL key. */
 extern const param_info_t params_table[];
 

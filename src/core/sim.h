@@ -65,7 +65,9 @@ typedef struct {
 } sim_t;
 
 /* Take ownership of mesh m; Q from Qxx, Qxy (NULL: zero), time t0 and
- * t1_base T1s so far.  NULL when out of memory. */
+ * t1_base T1s so far.  NULL when out of memory.  p is taken as
+ * params_validate passed it, except that a simd level the processor does
+ * not run acts as the widest it does (mech.h). */
 sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double *Qxy, double t0,
                   long long t1_base);
 void sim_free(sim_t *s);

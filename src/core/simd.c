@@ -30,7 +30,8 @@ simd_level_t simd_resolve(simd_level_t level)
 
 const char *simd_name(simd_level_t level)
 {
-    return level >= SIMD_BASE && level < SIMD_LEVELS ? names[level] : "auto";
+    if (level == SIMD_AUTO) return "auto";
+    return level >= SIMD_BASE && level < SIMD_LEVELS ? names[level] : "?";
 }
 
 int simd_parse(const char *text, simd_level_t *level)

@@ -13,8 +13,13 @@
 #ifndef VM_SIMD_H
 #define VM_SIMD_H
 
-typedef enum { SIMD_AUTO = -1, SIMD_BASE = 0, SIMD_AVX2 = 1, SIMD_AVX512 = 2 } simd_level_t;
-#define SIMD_LEVELS 3   /* base, avx2, avx512 */
+typedef enum {
+    SIMD_AUTO = -1,
+    SIMD_BASE = 0,
+    SIMD_AVX2 = 1,
+    SIMD_AVX512 = 2,
+    SIMD_LEVELS          /* how many levels there are (auto aside) */
+} simd_level_t;
 
 /* The widest level this processor and build run (SIMD_BASE off x86-64). */
 simd_level_t simd_best(void);
@@ -25,13 +30,16 @@ int simd_available(simd_level_t level);
 /* SIMD_AUTO resolved to simd_best(); any other level unchanged. */
 simd_level_t simd_resolve(simd_level_t level);
 
-/* The key's text of a level ("auto", "base", "avx2", "avx512"), and back:
- * 0, or -1 for a text that names none. */
+/* The key's text of a level ("auto", "base", "avx2", "avx512"; "?" for a
+ * value that is none), and back: 0, or -1 for a text that names none. */
 const char *simd_name(simd_level_t level);
 int simd_parse(const char *text, simd_level_t *level);
 
-/* Whether this build compiles the x86-64 variants (GCC on x86-64). */
-#if defined(__GNUC__) && defined(__x86_64__)
+/* Whether this build compiles the x86-64 variants: GCC 12 or later (the
+ * first to know the level names "x86-64-v3" and "-v4" in the target
+ * attribute and __builtin_cpu_supports; clang, which also defines
+ * __GNUC__, does not know them in the latter) on x86-64. */
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12 && defined(__x86_64__)
 #define SIMD_X86 1
 #define SIMD_TARGET_AVX2 __attribute__((target("arch=x86-64-v3")))
 #define SIMD_TARGET_AVX512 __attribute__((target("arch=x86-64-v4")))

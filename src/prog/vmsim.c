@@ -196,7 +196,8 @@ static int same_file(const char *a, const char *b)
 
 /* Keys a continued run (init=) takes from its file unless given: the model,
  * the numerics and the protocol, everything but how this run starts, ends
- * and is written. */
+ * and is written (threads and simd among those; same_run below lists the
+ * keys a checkpoint's run may differ by). */
 static int inherited(const char *key)
 {
     static const char *const own[] = {"N", "seed", "init_lloyd", "relax_ftol", "relax_tmax",
@@ -212,8 +213,7 @@ static int inherited(const char *key)
 static int stored_value(traj_reader_t *r, const param_info_t *q, char *buf, int n)
 {
     double v;
-    if (q->type == PT_STRING || q->type == PT_ALIGN || q->type == PT_WEIGHT || q->type == PT_RELAX ||
-        q->type == PT_SIMD)
+    if (params_type_is_text(q->type))
         return traj_attr_string(r, q->key, buf, n);
     if (traj_attr_double(r, q->key, &v) != 0) return -1;
     snprintf(buf, (size_t)n, "%.17g", v);
@@ -290,7 +290,8 @@ static int inherit_params(params_t *p, traj_reader_t *r, const char *path, int a
 static int same_run(traj_reader_t *r, const params_t *p, char *key, int keylen)
 {
     for (const param_info_t *q = params_table; q->key; q++) {
-        /* keys that do not change the trajectory (threads, simd: bit-identical) */
+        /* keys that do not change the trajectory (threads, simd: bit-identical);
+         * inherited() above lists those a continued run does not take */
         if (strcmp(q->key, "quiet") == 0 || strcmp(q->key, "checkpoint_every") == 0 ||
             strcmp(q->key, "threads") == 0 || strcmp(q->key, "simd") == 0)
             continue;

@@ -549,6 +549,28 @@ static void nan_is_reported_with_step_and_cell(void)
     sim_free(s);
 }
 
+/* The run's simd key reaches the edge kernel: each level the processor
+ * runs as given, auto as the widest (the kernels' bits: test_mech.c) */
+static void simd_key_reaches_the_workspace(void)
+{
+    params_t p;
+    params_defaults(&p);
+    p.N = 40;
+    CHECK(p.simd == SIMD_AUTO, "the default simd is %s, not auto", simd_name((simd_level_t)p.simd));
+    for (int level = SIMD_AUTO; level <= simd_best(); level++) {
+        mesh_t *m = voronoi_random(p.N, 2, err, sizeof err);
+        if (!m) return;
+        p.simd = level;
+        sim_t *s = sim_create(&p, m, NULL, NULL, 0.0, 0);
+        CHECK(s != NULL, "sim_create");
+        if (!s) return;
+        simd_level_t want = level == SIMD_AUTO ? simd_best() : (simd_level_t)level;
+        CHECK(s->mw->simd == want, "simd=%s: the workspace has %s", simd_name((simd_level_t)level),
+              simd_name(s->mw->simd));
+        sim_free(s);
+    }
+}
+
 int main(void)
 {
     RUN(q_equation_fixed_point_under_uniform_stress);
@@ -566,5 +588,6 @@ int main(void)
     RUN(step_topology_matches_full_rebuild);
     RUN(fire_relaxation_ends_at_a_minimum);
     RUN(nan_is_reported_with_step_and_cell);
+    RUN(simd_key_reaches_the_workspace);
     TESTS_DONE();
 }

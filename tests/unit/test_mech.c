@@ -507,10 +507,27 @@ static void edge_geometry_same_bits_every_simd_level(void)
     memcpy(ref + 2 * w->E, w->el, bytes);
     memcpy(ref + 3 * w->E, w->ei, bytes);
     char seen[64] = "base";
-    for (int level = SIMD_BASE + 1; level <= simd_best(); level++) {
+    simd_level_t best = simd_best();
+    /* each level has its own kernel, and one the processor does not run
+     * takes the widest it does */
+    for (int a = SIMD_BASE; a <= best; a++)
+        for (int b = SIMD_BASE; b < a; b++)
+            CHECK(mech_edges_geometry_kernel((simd_level_t)a) !=
+                      mech_edges_geometry_kernel((simd_level_t)b),
+                  "%s and %s run the same kernel", simd_name((simd_level_t)a),
+                  simd_name((simd_level_t)b));
+    for (int a = best + 1; a < SIMD_LEVELS; a++)
+        CHECK(mech_edges_geometry_kernel((simd_level_t)a) == mech_edges_geometry_kernel(best),
+              "%s, which this processor does not run, is not %s", simd_name((simd_level_t)a),
+              simd_name(best));
+    CHECK(mech_edges_geometry_kernel(SIMD_AUTO) == mech_edges_geometry_kernel(best),
+          "auto is not %s", simd_name(best));
+    for (int level = SIMD_BASE + 1; level <= best; level++) {
         strcat(strcat(seen, " "), simd_name((simd_level_t)level));
         w->simd = (simd_level_t)level;
         memset(w->ex, 0xff, bytes);
+        memset(w->ey, 0xff, bytes);
+        memset(w->el, 0xff, bytes);
         memset(w->ei, 0xff, bytes);
         mech_geometry(m, w);
         const double *got[4] = {w->ex, w->ey, w->el, w->ei};
@@ -518,7 +535,11 @@ static void edge_geometry_same_bits_every_simd_level(void)
             CHECK(memcmp(got[k], ref + (size_t)k * w->E, bytes) == 0, "%s: array %d differs",
                   simd_name((simd_level_t)level), k);
     }
-    printf("  simd levels compared (those this processor runs): %s\n", seen);
+    if (best == SIMD_BASE)
+        printf("SKIP: %s:%s: this processor (or build) runs no vector level beyond base\n",
+               __FILE__, __func__);
+    else
+        printf("  simd levels compared (those this processor runs): %s\n", seen);
     free(ref);
     mech_ws_free(w);
     mesh_free(m);
