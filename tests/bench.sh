@@ -115,4 +115,5 @@ fi
 if [ -n "${BENCH_CORES:-}" ] && [ -x "$BENCH_CORES" ]; then
     echo "two cores (tests/bench/cores.c): $($BENCH_CORES)"
 fi
-echo "machine: $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), load $(cut -d' ' -f1-3 /proc/loadavg)"
+simd=$("$BIN/vmsim" --version | sed -n 's/.*simd=auto is \([a-z0-9]*\).*/\1/p')
+echo "machine: $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), load $(cut -d' ' -f1-3 /proc/loadavg), simd=auto is ${simd:-?}"
