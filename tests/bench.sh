@@ -22,7 +22,8 @@
 # one core's memory bandwidth (BENCH_STREAM: tests/bench/stream.c, which
 # make bench builds) and the cost of a load whose page translation the TLB
 # does not hold, over spans of 4 to 64 MB (BENCH_PAGES: tests/bench/pages.c),
-# and what two threads pay to share data (BENCH_CORES: tests/bench/cores.c).
+# and what two threads pay to share data (BENCH_CORES: tests/bench/cores.c),
+# and each core's speed before and after the table (core_speeds below).
 # The relaxed tissues (building the N = 1e5 one takes most of the bench's
 # time) and their build's peak memory are kept in BENCH_CACHE (default
 # build/bench-cache), under the binary's checksum, so that running the bench
@@ -82,6 +83,23 @@ row() {
         { printf "%-30s %7d %7d %12.2f %14.2f %18.2f\n", n, N, th, $1, 1e3 * $1 / (2 * N), w }'
 }
 
+# each core's speed, before the table and after it: 5000 steps of (a)
+# pinned to the core, us/step of the whole loop.  On the project's virtual
+# machine the host at times takes one core for minutes (2026-12-22: core 0
+# ran (a) at 50-55 us/step against core 1's 32, then both at 32), and the
+# guest sees no steal time, so this is how a table learns that its rows
+# may not compare
+core_speeds() {
+    command -v taskset >/dev/null || return 0
+    tissue 1000
+    local c
+    for c in $(seq 0 $(( $(nproc) - 1 ))); do
+        taskset -c $c $BIN/vmsim init=$TIS/relaxed1000.h5 $MODEL t_end=100 out=$T/core.h5 \
+            2>$T/log_core || { cat $T/log_core >&2; exit 1; }
+        loop_time $T/log_core | awk '{ printf " %.2f", 1e6 * $2 / $1 }'
+    done
+}
+speeds_before=$(core_speeds)
 printf "%-30s %7s %7s %12s %14s %18s\n" workload N threads us/step ns/vertex-step "whole-loop us/step"
 row "(a) active ab=2.4" 1000 1 100000 $MODEL
 row "(b) passive P0=3.8 Kp=1" 1000 1 10000 Ka=1 Kp=1 P0=3.8 alpha=0 beta=0 \
@@ -114,6 +132,12 @@ fi
 # fork and join of each parallel region make one; the barriers spin)
 if [ -n "${BENCH_CORES:-}" ] && [ -x "$BENCH_CORES" ]; then
     echo "two cores (tests/bench/cores.c): $($BENCH_CORES)"
+fi
+speeds_after=$(core_speeds)
+if [ -n "$speeds_before" ]; then
+    echo "each core's speed (5000 steps of (a) pinned to it, us/step; core 0 first): before the table$speeds_before, after it$speeds_after"
+    echo "$speeds_before $speeds_after" | awk '{ lo = hi = $1; for (i = 2; i <= NF; i++) { if ($i < lo) lo = $i; if ($i > hi) hi = $i }
+        if (hi > 1.15 * lo) printf "warning: the cores ran at speeds %.2fx apart: the host took one of them for a while (the guest sees no steal time); rows of this table may not compare with other tables\n", hi / lo }'
 fi
 simd=$("$BIN/vmsim" --version | sed -n 's/.*simd=auto is \([a-z0-9]*\).*/\1/p')
 echo "machine: $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), load $(cut -d' ' -f1-3 /proc/loadavg), simd=auto is ${simd:-?}"
