@@ -43,7 +43,7 @@ else
     mkdir -p "$TIS"
     find "$CACHE" -mindepth 1 -maxdepth 1 ! -name "$KEY" -exec rm -rf {} +
 fi
-. "$(dirname "$0")/bench/common.sh"   # MODEL, loop_time, median
+. "$(dirname "$0")/bench/common.sh"   # MODEL, loop_time, median, simd_auto
 TIME=/usr/bin/time
 [ -x $TIME ] || TIME=
 
@@ -139,5 +139,5 @@ if [ -n "$speeds_before" ]; then
     echo "$speeds_before $speeds_after" | awk '{ lo = hi = $1; for (i = 2; i <= NF; i++) { if ($i < lo) lo = $i; if ($i > hi) hi = $i }
         if (hi > 1.15 * lo) printf "warning: the cores ran at speeds %.2fx apart: the host took one of them for a while (the guest sees no steal time); rows of this table may not compare with other tables\n", hi / lo }'
 fi
-simd=$("$BIN/vmsim" --version | sed -n 's/.*simd=auto is \([a-z0-9]*\).*/\1/p')
+simd=$(simd_auto "$BIN/vmsim")
 echo "machine: $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), load $(cut -d' ' -f1-3 /proc/loadavg), simd=auto is ${simd:-?}"

@@ -12,8 +12,7 @@ BIN=${1:-bin}
 command -v valgrind >/dev/null || { echo "bench_instructions: valgrind is not installed" >&2; exit 2; }
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-AB=$(awk 'BEGIN { printf "%.17g", -sqrt(2.4) }')
-MODEL="alpha=$AB beta=$AB P0=-0.5 m=-1 t2_area=0.001 frame_every=1e9 series_every=1e9"
+. "$(dirname "$0")/bench/common.sh"   # MODEL (bench (a)'s), simd_auto
 $BIN/vmsim N=1000 seed=1 t_end=0 out=$T/relaxed.h5 quiet=1
 # count STEPS SIMD: instructions of a run of STEPS steps at vector level SIMD
 # (simd.h); a run that fails (valgrind cannot run AVX-512) stops the script
@@ -26,7 +25,7 @@ count() {
 # simd=auto is the widest level valgrind's processor reports (AVX2: it runs
 # no AVX-512), so the first row counts the vector path; the second the
 # baseline
-auto=$(valgrind $BIN/vmsim --version 2>/dev/null | sed -n 's/.*simd=auto is \([a-z0-9]*\).*/\1/p')
+auto=$(simd_auto valgrind $BIN/vmsim)
 for simd in auto base; do
     n1=$(count 1000 $simd)
     n0=$(count 0 $simd)

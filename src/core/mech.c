@@ -446,8 +446,7 @@ PAR_KERNEL SIMD_TARGET_AVX512 static void edges_geometry_avx512(EDGES_GEOMETRY_P
  * reach an illegal instruction. */
 static edges_geometry_fn *edges_geometry_at(simd_level_t level)
 {
-    simd_level_t best = simd_best();
-    if (level == SIMD_AUTO || level > best) level = best;
+    level = simd_effective(level);
 #if SIMD_X86
     if (level == SIMD_AVX512) return edges_geometry_avx512;
     if (level == SIMD_AVX2) return edges_geometry_avx2;

@@ -104,7 +104,7 @@ sim_t *sim_create(const params_t *p, mesh_t *m, const double *Qxx, const double 
     if (Qxx) memcpy(s->Qxx, Qxx, sizeof(double) * (size_t)N);
     if (Qxy) memcpy(s->Qxy, Qxy, sizeof(double) * (size_t)N);
     s->mw->threads = s->nw->threads = s->tw->threads = p->threads;
-    s->mw->simd = simd_resolve((simd_level_t)p->simd);
+    s->mw->simd = simd_effective((simd_level_t)p->simd);
     char err[64];
     if (refresh_topology(s, err, sizeof err) != SIM_OK) {
         s->m = NULL;

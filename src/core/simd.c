@@ -23,9 +23,10 @@ int simd_available(simd_level_t level)
     return level == SIMD_AUTO || (level >= SIMD_BASE && level <= simd_best());
 }
 
-simd_level_t simd_resolve(simd_level_t level)
+simd_level_t simd_effective(simd_level_t level)
 {
-    return level == SIMD_AUTO ? simd_best() : level;
+    simd_level_t best = simd_best();
+    return level == SIMD_AUTO || level > best || level < SIMD_AUTO ? best : level;
 }
 
 const char *simd_name(simd_level_t level)

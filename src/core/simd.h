@@ -27,8 +27,9 @@ simd_level_t simd_best(void);
 /* 1 when this processor and build run level (SIMD_AUTO: always). */
 int simd_available(simd_level_t level);
 
-/* SIMD_AUTO resolved to simd_best(); any other level unchanged. */
-simd_level_t simd_resolve(simd_level_t level);
+/* The level that runs for a requested one: itself when the processor runs
+ * it, else (SIMD_AUTO, or one it does not run) simd_best(). */
+simd_level_t simd_effective(simd_level_t level);
 
 /* The key's text of a level ("auto", "base", "avx2", "avx512"; "?" for a
  * value that is none), and back: 0, or -1 for a text that names none. */

@@ -1,6 +1,8 @@
-# tests/bench/common.sh - what tests/bench.sh and tests/bench_pad.sh share
+# tests/bench/common.sh - what tests/bench.sh, tests/bench_pad.sh and
+# tests/bench_instructions.sh share
 # (sourced): the figure model of the active workloads, reading a run's
-# loop time from vmsim's summary line, and the median.
+# loop time from vmsim's summary line, the level simd=auto takes, and the
+# median.
 
 # the figure model in the plastic regime: P0 = -0.5, m = -1,
 # alpha = beta = -sqrt(2.4), t2_area = 0.001, frames and series off
@@ -15,6 +17,9 @@ loop_time() {
          END { sub(/^\(/, "", u); if (k > 0) printf "%d %.9g\n", k, 1e-6 * k * u; else exit 1 }' "$1" ||
         { echo "bench: no summary line in $1:" >&2; cat "$1" >&2; exit 1; }
 }
+
+# the level simd=auto takes for the vmsim command "$@" (vmsim --version)
+simd_auto() { "$@" --version 2>/dev/null | sed -n 's/.*simd=auto is \([a-z0-9]*\).*/\1/p'; }
 
 # the median of the numbers on standard input, one a line
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1]) }'; }
